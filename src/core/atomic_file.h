@@ -1,0 +1,12 @@
+// Writing a file under a temporary name and renaming it into place once it is complete.
+#pragma once
+#include <functional>
+#include <string>
+
+namespace penumbra {
+
+// Calls write(tmpPath), then renames tmpPath to path. If write throws, the temporary is
+// removed and the exception propagates: `path` is either the old file or the complete new one.
+void writeAtomically(const std::string& path, const std::function<void(const std::string&)>& write);
+
+}  // namespace penumbra

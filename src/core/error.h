@@ -1,0 +1,28 @@
+// Errors: InputError for bad user input (exit code 2), check() for broken invariants (exit 1).
+#pragma once
+#include <stdexcept>
+#include <string>
+
+namespace penumbra {
+
+// Bad input: an unreadable or malformed file, or a flag out of range. The message is one line
+// that names the file (or flag) and the problem; the app prints it and exits with code 2.
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Internal failure: a violated precondition or a driver error. The app exits with code 1.
+class InternalError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+[[noreturn]] void throwInternal(const char* expr, const char* file, int line, const std::string& what);
+
+}  // namespace penumbra
+
+#define PENUMBRA_CHECK(cond, what)                                                 \
+  do {                                                                             \
+    if (!(cond)) ::penumbra::throwInternal(#cond, __FILE__, __LINE__, (what));     \
+  } while (0)

@@ -1,0 +1,168 @@
+// Image files through OpenEXR and libpng.
+#include "core/image_io.h"
+
+#include <png.h>
+
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+
+namespace penumbra {
+
+void writeExr(const std::string& path, const Image& image) {
+  writeAtomically(path, [&](const std::string& tmp) {
+    try {
+      Imf::Header header(image.width(), image.height());
+      Imf::FrameBuffer fb;
+      const size_t xStride = sizeof(float) * image.channelCount();
+      const size_t yStride = xStride * image.width();
+      char* base = reinterpret_cast<char*>(const_cast<float*>(image.data().data()));
+      for (int c = 0; c < image.channelCount(); ++c) {
+        header.channels().insert(image.channels()[c], Imf::Channel(Imf::FLOAT));
+        fb.insert(image.channels()[c],
+                  Imf::Slice(Imf::FLOAT, base + c * sizeof(float), xStride, yStride));
+      }
+      Imf::OutputFile file(tmp.c_str(), header);
+      file.setFrameBuffer(fb);
+      file.writePixels(image.height());
+    } catch (const std::exception& e) {
+      throw InputError(path + ": cannot write EXR: " + e.what());
+    }
+  });
+}
+
+Image readExr(const std::string& path) {
+  try {
+    Imf::InputFile file(path.c_str());
+    Imath::Box2i dw = file.header().dataWindow();
+    int w = dw.max.x - dw.min.x + 1, h = dw.max.y - dw.min.y + 1;
+    std::vector<std::string> names;
+    for (auto it = file.header().channels().begin(); it != file.header().channels().end(); ++it)
+      names.push_back(it.name());
+    Image image(w, h, names);
+    Imf::FrameBuffer fb;
+    const size_t xStride = sizeof(float) * names.size();
+    char* base = reinterpret_cast<char*>(image.data().data()) -
+                 (static_cast<ptrdiff_t>(dw.min.x) + static_cast<ptrdiff_t>(dw.min.y) * w) * xStride;
+    for (size_t c = 0; c < names.size(); ++c)
+      fb.insert(names[c], Imf::Slice(Imf::FLOAT, base + c * sizeof(float), xStride, xStride * w));
+    file.setFrameBuffer(fb);
+    file.readPixels(dw.min.y, dw.max.y);
+    return image;
+  } catch (const std::exception& e) {
+    throw InputError(path + ": cannot read EXR: " + e.what());
+  }
+}
+
+namespace {
+
+struct PngWriter {
+  FILE* fp = nullptr;
+  png_structp png = nullptr;
+  png_infop info = nullptr;
+  ~PngWriter() {
+    if (png) png_destroy_write_struct(&png, info ? &info : nullptr);
+    if (fp) std::fclose(fp);
+  }
+};
+
+void writePngFile(const std::string& tmp, const std::string& path, int w, int h, int channels,
+                  int bitDepth, const std::vector<unsigned char>& rows) {
+  PngWriter wr;
+  wr.fp = std::fopen(tmp.c_str(), "wb");
+  if (!wr.fp) throw InputError(path + ": cannot open for writing");
+  wr.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  wr.info = png_create_info_struct(wr.png);
+  if (!wr.png || !wr.info) throw InternalError("libpng: out of memory");
+  if (setjmp(png_jmpbuf(wr.png))) throw InputError(path + ": libpng failed to write");
+  png_init_io(wr.png, wr.fp);
+  int type = channels == 1 ? PNG_COLOR_TYPE_GRAY
+             : channels == 3 ? PNG_COLOR_TYPE_RGB
+                             : PNG_COLOR_TYPE_RGBA;
+  png_set_IHDR(wr.png, wr.info, w, h, bitDepth, type, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  if (bitDepth == 8) png_set_sRGB(wr.png, wr.info, PNG_sRGB_INTENT_PERCEPTUAL);
+  png_write_info(wr.png, wr.info);
+  const size_t stride = static_cast<size_t>(w) * channels * (bitDepth / 8);
+  for (int y = 0; y < h; ++y)
+    png_write_row(wr.png, const_cast<png_bytep>(rows.data() + y * stride));
+  png_write_end(wr.png, nullptr);
+  if (std::fflush(wr.fp) != 0) throw InputError(path + ": write failed");
+}
+
+}  // namespace
+
+void writePng(const std::string& path, const Image& image, PngEncoding encoding) {
+  const int w = image.width(), h = image.height();
+  std::vector<unsigned char> bytes;
+  int channels = 1, bitDepth = 16;
+  if (encoding == PngEncoding::kLinearGrey) {
+    bytes.resize(static_cast<size_t>(w) * h * 2);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        float v = std::clamp(image.at(x, y, 0), 0.0f, 1.0f);
+        auto q = static_cast<unsigned>(std::lround(v * 65535.0f));
+        size_t i = (static_cast<size_t>(y) * w + x) * 2;
+        bytes[i] = static_cast<unsigned char>(q >> 8);  // PNG is big-endian
+        bytes[i + 1] = static_cast<unsigned char>(q & 0xff);
+      }
+  } else {
+    int r = image.channelIndex("R"), g = image.channelIndex("G"), b = image.channelIndex("B");
+    int a = image.channelIndex("A");
+    PENUMBRA_CHECK(r >= 0 && g >= 0 && b >= 0, "colour PNG needs R, G, B channels");
+    channels = a >= 0 ? 4 : 3;
+    bitDepth = 8;
+    bytes.resize(static_cast<size_t>(w) * h * channels);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        size_t i = (static_cast<size_t>(y) * w + x) * channels;
+        bytes[i + 0] = static_cast<unsigned char>(std::lround(255.0f * linearToSrgb(image.at(x, y, r))));
+        bytes[i + 1] = static_cast<unsigned char>(std::lround(255.0f * linearToSrgb(image.at(x, y, g))));
+        bytes[i + 2] = static_cast<unsigned char>(std::lround(255.0f * linearToSrgb(image.at(x, y, b))));
+        if (a >= 0)
+          bytes[i + 3] = static_cast<unsigned char>(
+              std::lround(255.0f * std::clamp(image.at(x, y, a), 0.0f, 1.0f)));
+      }
+  }
+  writeAtomically(path, [&](const std::string& tmp) {
+    writePngFile(tmp, path, w, h, channels, bitDepth, bytes);
+  });
+}
+
+Image readPng(const std::string& path) {
+  png_image img{};
+  img.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&img, path.c_str()))
+    throw InputError(path + ": cannot read PNG: " + img.message);
+  const bool grey = (img.format & PNG_FORMAT_FLAG_COLOR) == 0;
+  const bool alpha = (img.format & PNG_FORMAT_FLAG_ALPHA) != 0;
+  img.format = grey ? PNG_FORMAT_LINEAR_Y : (alpha ? PNG_FORMAT_RGBA : PNG_FORMAT_RGB);
+  std::vector<std::string> names = grey ? std::vector<std::string>{"Y"}
+                                   : alpha ? std::vector<std::string>{"R", "G", "B", "A"}
+                                           : std::vector<std::string>{"R", "G", "B"};
+  Image out(static_cast<int>(img.width), static_cast<int>(img.height), names);
+  if (grey) {
+    // 16-bit linear read: values as stored, without a transfer curve.
+    std::vector<png_uint_16> buf(PNG_IMAGE_SIZE(img) / 2);
+    if (!png_image_finish_read(&img, nullptr, buf.data(), 0, nullptr))
+      throw InputError(path + ": cannot read PNG: " + img.message);
+    for (size_t i = 0; i < buf.size(); ++i) out.data()[i] = buf[i] / 65535.0f;
+  } else {
+    std::vector<png_byte> buf(PNG_IMAGE_SIZE(img));
+    if (!png_image_finish_read(&img, nullptr, buf.data(), 0, nullptr))
+      throw InputError(path + ": cannot read PNG: " + img.message);
+    for (size_t i = 0; i < buf.size(); ++i) out.data()[i] = buf[i] / 255.0f;
+  }
+  return out;
+}
+
+}  // namespace penumbra

@@ -1,0 +1,23 @@
+// Image files: OpenEXR (float32, named channels) and PNG (8-bit sRGB colour or 16-bit grey).
+#pragma once
+#include <string>
+
+#include "core/image.h"
+
+namespace penumbra {
+
+// Writes every channel as float32 (names as in the image: R, G, B, A, Y, ...). The file is
+// written under a temporary name and renamed, so a failure never leaves a partial file.
+void writeExr(const std::string& path, const Image& image);
+// Reads every channel of an EXR as float32. Throws InputError naming the file on failure.
+Image readExr(const std::string& path);
+
+enum class PngEncoding {
+  kSrgbColor,   // channels R, G, B (and A if present), linear -> sRGB, 8 bits
+  kLinearGrey,  // the first channel, clamped to [0, 1], 16 bits, no transfer curve
+};
+void writePng(const std::string& path, const Image& image, PngEncoding encoding);
+// Reads a PNG as floats in [0, 1] (no transfer curve undone), channels named R, G, B, A or Y.
+Image readPng(const std::string& path);
+
+}  // namespace penumbra

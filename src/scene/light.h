@@ -1,0 +1,56 @@
+// Lights: point, rect and disk area lights, their geometry and sampling. Units: metres.
+#pragma once
+#include <vector>
+
+#include "core/math.h"
+
+namespace penumbra::scene {
+
+enum class LightType { kPoint, kRect, kDisk };
+
+// An area light emits only on the side `direction` points to; a point behind its plane gets
+// nothing from it. Emission: `color * intensity` is the radiance L of an area light
+// (uniform, Lambertian emitter) and the radiant intensity I of a point light, so that the
+// unoccluded irradiance is E = L * integral cos_i cos_l / r^2 dA, or E = I cos_i / r^2.
+struct Light {
+  LightType type = LightType::kRect;
+  glm::vec3 position{0.0f, 3.0f, 0.0f};   // centre
+  glm::vec3 direction{0.0f, -1.0f, 0.0f}; // unit normal of the emitting side
+  glm::vec3 up{0.0f, 0.0f, -1.0f};        // unit, orthogonal to direction (orthogonalized on load)
+  glm::vec2 size{1.0f, 1.0f};             // rect: width (along right()) and height (along up), metres
+  float radius = 0.5f;                    // disk radius, metres
+  glm::vec3 color{1.0f};
+  float intensity = 1.0f;
+  bool shadows = true;
+
+  bool isArea() const { return type != LightType::kPoint; }
+  // right = normalize(cross(direction, up)); up' = cross(right, direction) (= up once
+  // orthogonalized). The rect spans position +- (w/2) right +- (h/2) up.
+  glm::vec3 right() const { return glm::normalize(glm::cross(direction, up)); }
+  glm::vec3 upOrtho() const { return glm::cross(right(), direction); }
+  // Area in m^2 (0 for a point light).
+  float area() const;
+  // Half-extent of the light's footprint in its plane: largest distance of a light point
+  // from the centre (0 for a point light).
+  float extentRadius() const;
+  // Point on the light for u in [0, 1)^2: the rect is mapped affinely (u = (0.5, 0.5) is the
+  // centre), the disk concentrically. A point light returns its position.
+  glm::vec3 pointAt(const glm::vec2& u) const;
+  // The light's outline, counter-clockwise seen from the emitting side (4 vertices for a
+  // rect, `segments` for a disk, inscribed), world space.
+  std::vector<glm::vec3> outline(int segments = 64) const;
+  // Makes direction unit length and up orthogonal to it; false if either is degenerate.
+  bool orthonormalize();
+};
+
+// N points on the light, stratified (correlated multi-jitter; N = 1 is the centre exactly),
+// deterministic for (N, seed). World space.
+std::vector<glm::vec3> lightSamples(const Light& light, int n, uint32_t seed = 1);
+
+// Unoccluded irradiance factor at p with unit normal n: for area lights the integral of
+// cos_i cos_l / r^2 dA over the part of the light above p's tangent plane, computed exactly
+// for the polygon by Lambert's formula (disk: its 64-gon outline); for a point light
+// max(cos_i, 0) / r^2. Multiply by color * intensity for irradiance.
+float unoccludedIrradianceFactor(const Light& light, const glm::vec3& p, const glm::vec3& n);
+
+}  // namespace penumbra::scene
