@@ -12,3 +12,6 @@ function(penumbra_add_test name)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(scene)
+add_subdirectory(shadow)
+add_subdirectory(raytrace)

@@ -1,1 +1,8 @@
-# app
+# app: main, the command line, the modes (view, render, plan, bench). Builds build/penumbra.
+add_executable(penumbra main.cpp options.cpp render_command.cpp view_command.cpp
+  camera_control.cpp stats_json.cpp cpu_shadow.cpp)
+target_link_libraries(penumbra PRIVATE
+  penumbra_render penumbra_platform penumbra_ui penumbra_raytrace
+  CLI11::CLI11 nlohmann_json::nlohmann_json penumbra_warnings)
+set_target_properties(penumbra PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+add_dependencies(penumbra penumbra_shaders)

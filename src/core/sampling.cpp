@@ -56,9 +56,11 @@ std::vector<glm::vec2> multiJitteredSamples(int n, uint32_t seed, bool jitter) {
                          : glm::vec2(0.5f));
     return out;
   }
-  // Grid of m columns x k rows with m*k >= n, as square as possible (Kensler's cmj).
+  // Grid of m columns x k rows with m*k == n exactly, as square as n's divisors allow (a
+  // partly filled grid would leave part of the square unsampled and bias every estimate).
   auto m = static_cast<uint32_t>(std::ceil(std::sqrt(static_cast<double>(n))));
-  uint32_t k = (static_cast<uint32_t>(n) + m - 1) / m;
+  while (n % m != 0) ++m;
+  uint32_t k = static_cast<uint32_t>(n) / m;
   out.reserve(n);
   for (uint32_t s = 0; s < static_cast<uint32_t>(n); ++s) {
     uint32_t sx = permute(s % m, m, seed * 0xa511e9b3);

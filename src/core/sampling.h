@@ -21,7 +21,8 @@ class Rng {
 };
 
 // n points in [0, 1)^2, correlated multi-jittered (Kensler 2013): stratified in a near-square
-// grid of cells and in both 1-D projections, for any n >= 1. Deterministic for (n, seed).
+// grid of m x k = n cells (m the smallest divisor of n >= sqrt(n); a prime n gives n x 1)
+// and in both 1-D projections, for any n >= 1. Deterministic for (n, seed).
 // jitter = false puts each point at its cell's centre (n = 1 gives (0.5, 0.5)).
 std::vector<glm::vec2> multiJitteredSamples(int n, uint32_t seed, bool jitter = true);
 

@@ -1,3 +1,7 @@
 # raytrace: Embree and image-based shadow-ray tracers, the coherence sampler, offline integrators.
-add_library(penumbra_raytrace INTERFACE)
-target_link_libraries(penumbra_raytrace INTERFACE penumbra_shadow)
+add_library(penumbra_raytrace STATIC
+  receivers.cpp embree_scene.cpp primary_hits.cpp shadow_tracer.cpp light_cells.cpp progress.cpp
+  depth_image.cpp image_tracer.cpp coherence_sampler.cpp reference.cpp cbrt.cpp)
+target_link_libraries(penumbra_raytrace
+  PUBLIC penumbra_scene
+  PRIVATE embree penumbra_warnings)

@@ -1,3 +1,10 @@
-# shadow: the CPU side of the shadow algorithms (bias policy, frusta, the render plan). No GL.
-add_library(penumbra_shadow INTERFACE)
-target_link_libraries(penumbra_shadow INTERFACE penumbra_scene)
+# shadow: the CPU side of the shadow algorithms (light views, bias policy, exact references,
+# the render plan). No GL.
+add_library(penumbra_shadow STATIC
+  light_view.cpp
+  settings.cpp
+  bias.cpp
+  exact_attenuation.cpp)
+target_link_libraries(penumbra_shadow
+  PUBLIC penumbra_scene
+  PRIVATE penumbra_warnings)

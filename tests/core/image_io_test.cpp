@@ -52,7 +52,7 @@ TEST(ImageIo, GreyPng16IsLinearAndExact) {
 
 TEST(ImageIo, ColourPngIsSrgbEncoded) {
   Image img(1, 1, {"R", "G", "B"});
-  img.data() = {0.0f, 0.2140411f, 1.0f};  // linear 0.214 is sRGB 0.5
+  img.data() = {0.0f, 0.21586f, 1.0f};  // linear 0.21586 is sRGB 128/255
   fs::path p = tempDir() / "c.png";
   writePng(p.string(), img, PngEncoding::kSrgbColor);
   Image back = readPng(p.string());

@@ -26,12 +26,9 @@ TEST(MultiJittered, StratifiedInBothProjectionsForAnyN) {
       xs.insert(static_cast<int>(p.x * n));
       ys.insert(static_cast<int>(p.y * n));
     }
-    // For a full grid (n = m*k) each of the n 1-D strata holds exactly one point.
-    int m = static_cast<int>(std::ceil(std::sqrt(double(n))));
-    if (n % m == 0) {
-      EXPECT_EQ(static_cast<int>(xs.size()), n) << n;
-      EXPECT_EQ(static_cast<int>(ys.size()), n) << n;
-    }
+    // Each of the n 1-D strata holds exactly one point, in x and in y.
+    EXPECT_EQ(static_cast<int>(xs.size()), n) << n;
+    EXPECT_EQ(static_cast<int>(ys.size()), n) << n;
     // The mean converges to the centre far faster than for independent samples.
     glm::dvec2 mean(0.0);
     for (auto& p : s) mean += glm::dvec2(p);

@@ -1,0 +1,38 @@
+// Shared GLSL: light views, reversed-Z depth, the light list, Lambert's polygon irradiance.
+// World space is metres, y up. Depth views use reversed Z with clip z in [0, 1].
+
+// A view from a point on a light (shadow/light_view.h). params = (near, far, texelAngle,
+// resolution); eye = the view's position (world).
+struct LightViewGpu {
+  mat4 viewProj;
+  mat4 view;
+  vec4 params;
+  vec4 eye;
+};
+
+// Light (scene/light.h). position.w = type (0 point, 1 rect, 2 disk); direction.w = shadowed;
+// radiance = colour * intensity; outline = (first vertex, vertex count) in the outline buffer.
+struct LightGpu {
+  vec4 position;
+  vec4 direction;
+  vec4 radiance;
+  ivec4 outline;
+};
+
+// View-space distance (metres) from a reversed-Z depth-buffer value.
+float linearDepthRz(float z, float n, float f) { return n * f / (z * (f - n) + n); }
+
+// Distance along a view's axis (metres) of the world point p.
+float viewDepth(LightViewGpu v, vec3 p) { return -(v.view * vec4(p, 1.0)).z; }
+
+// Texel footprint (metres) of view v at view depth d.
+float texelFootprint(LightViewGpu v, float d) { return max(d, v.params.x) * v.params.z; }
+
+// Accumulates one edge (a, b) of a polygon around the shading point into Lambert's sum:
+// theta * (n . normalize(cross(a, b))), with a and b unit vectors from the point.
+float lambertEdge(vec3 a, vec3 b, vec3 n) {
+  vec3 c = cross(a, b);
+  float s = length(c);
+  if (s < 1e-9) return 0.0;
+  return atan(s, dot(a, b)) * dot(n, c / s);
+}

@@ -1,0 +1,3 @@
+#version 450
+// Depth-only: the depth buffer is the output.
+void main() {}

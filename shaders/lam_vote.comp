@@ -1,0 +1,55 @@
+#version 450
+// LAM precompute, step 2: every LAM entry (a peeled surface point) gets one vote from each
+// light-sample view that sees it, weighted by 1 (the paper's attenuation) or by the sample's
+// cos_i cos_l / r^2 at the entry (irradiance weighting). Runs per batch of views so memory
+// stays bounded and the previewer can rebuild progressively; (sum w V, sum w) accumulate.
+#include "common.glsl"
+#include "light_views.glsl"
+layout(local_size_x = 8, local_size_y = 8) in;
+
+layout(binding = 0) uniform sampler2DArray uPeel;      // (depth, normal) per layer
+layout(binding = 3) uniform sampler2DArray uViewMaps;  // the batch's depth views
+layout(std430, binding = 0) readonly buffer Views { LightViewGpu views[]; };
+layout(rgba32f, binding = 0) uniform image2DArray uLamImage;
+
+uniform mat4 uCentreInvView;
+uniform vec4 uCentreProj;  // P00, P11, P20, P21 of the centre view's projection
+uniform int uResolution;
+uniform int uLayers;
+uniform int uViewFirst;    // index of the batch's first view in `views`
+uniform int uViewCount;
+uniform float uBiasRel;
+uniform int uWeighted;     // 1: irradiance weighting
+uniform vec3 uLightDir;
+
+void main() {
+  ivec2 t = ivec2(gl_GlobalInvocationID.xy);
+  if (t.x >= uResolution || t.y >= uResolution) return;
+  vec2 ndc = (vec2(t) + 0.5) / float(uResolution) * 2.0 - 1.0;
+  for (int k = 0; k < uLayers; ++k) {
+    vec4 e = texelFetch(uPeel, ivec3(t, k), 0);
+    if (e.x == 0.0) break;
+    // Reconstruct the entry's world point from the centre view's texel centre and depth.
+    float d = e.x;
+    vec3 pv = vec3(d * (ndc.x + uCentreProj.z) / uCentreProj.x,
+                   d * (ndc.y + uCentreProj.w) / uCentreProj.y, -d);
+    vec3 p = (uCentreInvView * vec4(pv, 1.0)).xyz;
+    vec3 n = e.yzw;
+    vec3 q = offsetReceiver(views[uViewFirst], p, n);
+    vec4 acc = imageLoad(uLamImage, ivec3(t, k));
+    acc.x = d;
+    for (int i = 0; i < uViewCount; ++i) {
+      LightViewGpu v = views[uViewFirst + i];
+      float w = 1.0;
+      if (uWeighted != 0) {
+        vec3 toL = v.eye.xyz - p;
+        float r2 = max(dot(toL, toL), 1e-30);
+        vec3 l = toL * inversesqrt(r2);
+        w = max(dot(n, l), 0.0) * max(-dot(l, uLightDir), 0.0) / r2;
+      }
+      acc.y += w * litFromView(v, uViewMaps, i, q, uBiasRel);
+      acc.z += w;
+    }
+    imageStore(uLamImage, ivec3(t, k), acc);
+  }
+}

@@ -1,0 +1,90 @@
+#version 450
+// Deferred shading: Lambertian diffuse under every light with its exact unoccluded
+// irradiance (Lambert's polygon formula), times the light's shadow factor, plus ambient.
+// One SHADOW_* define picks how light 0's shadow factor is found; lights 1.. with shadows
+// use hard shadow maps.
+#include "common.glsl"
+#include "shadow_lookup.glsl"
+
+in vec2 vUv;
+layout(binding = 0) uniform sampler2D gPosition;  // xyz world, w = coverage
+layout(binding = 1) uniform sampler2D gNormal;
+layout(binding = 2) uniform sampler2D gAlbedo;
+
+layout(std430, binding = 1) readonly buffer Lights { LightGpu lights[]; };
+layout(std430, binding = 2) readonly buffer Outlines { vec4 outlineVertices[]; };
+uniform int uLightCount;
+uniform vec3 uAmbient;
+
+layout(location = 0) out vec4 outColor;   // linear RGB, A = coverage
+layout(location = 1) out vec4 outShadow;  // R = light 0's shadow factor, G = coverage
+
+const float kPi = 3.14159265358979;
+
+// Streaming Lambert sum over the clipped polygon's vertices (no local arrays: llvmpipe
+// spills those to memory).
+struct LambertState {
+  float sum;
+  vec3 first;
+  vec3 last;
+  bool any;
+};
+
+void lambertEmit(inout LambertState st, vec3 v, vec3 n) {
+  v = normalize(v);
+  if (st.any) st.sum += lambertEdge(st.last, v, n);
+  else st.first = v;
+  st.last = v;
+  st.any = true;
+}
+
+// Integral of cos_i cos_l / r^2 over the part of light l above p's horizon (scene/light.h).
+float irradianceFactor(int l, vec3 p, vec3 n) {
+  LightGpu L = lights[l];
+  vec3 toLight = L.position.xyz - p;
+  if (L.position.w == 0.0) {
+    float r2 = dot(toLight, toLight);
+    return r2 > 0.0 ? max(dot(n, toLight), 0.0) / (r2 * sqrt(r2)) : 0.0;
+  }
+  if (dot(p - L.position.xyz, L.direction.xyz) <= 0.0) return 0.0;  // behind a one-sided light
+  int first = L.outline.x, count = L.outline.y;
+  // Stream the outline through a horizon clip (Sutherland-Hodgman against dot(n, v) >= 0),
+  // summing Lambert's edge terms over the clipped polygon's consecutive vertices.
+  LambertState st = LambertState(0.0, vec3(0.0), vec3(0.0), false);
+  vec3 prev = outlineVertices[first + count - 1].xyz - p;
+  float sPrev = dot(n, prev);
+  for (int i = 0; i < count; ++i) {
+    vec3 cur = outlineVertices[first + i].xyz - p;
+    float sCur = dot(n, cur);
+    if ((sPrev >= 0.0) != (sCur >= 0.0)) lambertEmit(st, prev + (cur - prev) * (sPrev / (sPrev - sCur)), n);
+    if (sCur >= 0.0) lambertEmit(st, cur, n);
+    prev = cur;
+    sPrev = sCur;
+  }
+  if (st.any) st.sum += lambertEdge(st.last, st.first, n);
+  return abs(0.5 * st.sum);
+}
+
+void main() {
+  ivec2 px = ivec2(gl_FragCoord.xy);
+  vec4 pos = texelFetch(gPosition, px, 0);
+  if (pos.w == 0.0) {
+    outColor = vec4(0.0);
+    outShadow = vec4(0.0);
+    return;
+  }
+  vec3 p = pos.xyz;
+  vec3 n = texelFetch(gNormal, px, 0).xyz;
+  vec3 albedo = texelFetch(gAlbedo, px, 0).rgb;
+
+  vec3 color = albedo * uAmbient;
+  float shadow0 = 0.0;
+  for (int l = 0; l < uLightCount; ++l) {
+    float s = shadowFactor(l, p, n, lights[l], px);
+    if (l == 0) shadow0 = s;
+    if (s <= 0.0) continue;
+    color += albedo / kPi * lights[l].radiance.rgb * irradianceFactor(l, p, n) * s;
+  }
+  outColor = vec4(color, 1.0);
+  outShadow = vec4(shadow0, 1.0, 0.0, 0.0);
+}

@@ -1,0 +1,40 @@
+// Light shadow factors for shade.frag. Light 0 uses the method picked by a SHADOW_* define;
+// other lights use hard shadow maps (slot in lights[l].outline.z, -1 for none).
+#include "light_views.glsl"
+
+layout(binding = 3) uniform sampler2DArray uHardMaps;
+layout(std430, binding = 3) readonly buffer HardViews { LightViewGpu hardViews[]; };
+uniform float uBiasRel;  // shadow-test depth tolerance, fraction of view depth
+
+#if defined(SHADOW_TEXTURE)
+// Precomputed per pixel (accumulated shadow maps, or a CPU tracer): RG = (sum, weight).
+layout(binding = 4) uniform sampler2D uShadowTexture;
+#elif defined(SHADOW_LAM)
+#include "lam_lookup.glsl"
+#elif defined(SHADOW_PCSS)
+#include "pcss.glsl"
+#endif
+
+float hardShadow(int slot, vec3 p, vec3 n, vec3 eye) {
+  LightViewGpu v = hardViews[slot];
+  return litFromView(v, uHardMaps, slot, offsetReceiver(v, p, facing(n, p, eye)), uBiasRel);
+}
+
+float shadowFactor(int l, vec3 p, vec3 n, LightGpu L, ivec2 px) {
+  if (L.position.w != 0.0 && dot(p - L.position.xyz, L.direction.xyz) <= 0.0) return 0.0;
+  if (L.direction.w == 0.0) return 1.0;  // "shadows": false
+  if (l == 0) {
+#if defined(SHADOW_NONE)
+    return 1.0;
+#elif defined(SHADOW_TEXTURE)
+    vec2 s = texelFetch(uShadowTexture, px, 0).rg;
+    return s.g > 0.0 ? s.r / s.g : 0.0;
+#elif defined(SHADOW_LAM)
+    return lamShadow(p, facing(n, p, L.position.xyz));
+#elif defined(SHADOW_PCSS)
+    return pcssShadow(p, facing(n, p, L.position.xyz), L);
+#endif
+  }
+  int slot = L.outline.z;
+  return slot >= 0 ? hardShadow(slot, p, n, L.position.xyz) : 1.0;
+}

@@ -1,0 +1,22 @@
+// The modes of the penumbra binary: each registers its CLI11 subcommand and runs it.
+#pragma once
+#include <CLI/CLI.hpp>
+
+#include "app/options.h"
+
+namespace penumbra::app {
+
+struct ViewOptions {
+  std::string scene;
+  RenderOptions render;  // initial shadow settings, window size
+  std::vector<std::string> sets;  // --set key=value
+  int quitAfterFrames = 0;        // testing: close after this many frames (0: never)
+  std::string screenshot;         // testing: write a screenshot before closing
+};
+
+CLI::App* addRenderCommand(CLI::App& cli, RenderOptions& o);
+int runRender(RenderOptions& o);
+CLI::App* addViewCommand(CLI::App& cli, ViewOptions& o);
+int runView(ViewOptions& o);
+
+}  // namespace penumbra::app

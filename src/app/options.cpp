@@ -1,0 +1,51 @@
+// Shadow-method flags.
+#include "app/options.h"
+
+#include "core/error.h"
+
+namespace penumbra::app {
+
+OutputKind RenderOptions::output() const {
+  if (outputName == "attenuation") return OutputKind::kAttenuation;
+  if (outputName == "irradiance-ratio") return OutputKind::kIrradianceRatio;
+  return OutputKind::kColor;
+}
+
+void addShadowOptions(CLI::App& cmd, RenderOptions& o) {
+  cmd.add_option("--method", o.methodName, "none|hard|pcss|lam|accum|raytrace|cbrt")
+      ->check(CLI::IsMember({"none", "hard", "pcss", "lam", "accum", "raytrace", "cbrt"}))
+      ->capture_default_str();
+  cmd.add_option("--light-samples", o.shadow.lightSamples, "N light samples (lam, accum), 1..1024")
+      ->check(CLI::Range(1, 1024))->capture_default_str();
+  cmd.add_option("--lam-size", o.shadow.lamSize, "resolution of light views: LAM, shadow maps (texels)")
+      ->check(CLI::Range(16, 8192))->capture_default_str();
+  cmd.add_option("--bias", o.shadow.bias, "epsilon in metres (default: derived from scene scale and texel size)")
+      ->check(CLI::Range(0.0f, 1e9f));
+  cmd.add_option("--max-layers", o.shadow.maxLayers, "LAM layers per texel, 1..16")
+      ->check(CLI::Range(1, 16))->capture_default_str();
+  cmd.add_option("--lam-weighting", o.weightingName, "uniform (the paper's ATT) | irradiance")
+      ->check(CLI::IsMember({"uniform", "irradiance"}))->capture_default_str();
+  cmd.add_option("--light-cells", o.shadow.lightCells, "K: K x K light cells (raytrace, cbrt)")
+      ->check(CLI::Range(1, 64))->capture_default_str();
+  cmd.add_option("--depth-images", o.shadow.depthImages, "cbrt depth images")
+      ->check(CLI::Range(1, 16))->capture_default_str();
+  cmd.add_option("--depth-image-size", o.shadow.depthImageSize, "cbrt depth image resolution")
+      ->check(CLI::Range(16, 8192))->capture_default_str();
+  cmd.add_option("--tracer", o.tracerName, "cbrt tracer: image|embree")
+      ->check(CLI::IsMember({"image", "embree"}))->capture_default_str();
+  cmd.add_option("--coherence", o.coherenceName, "cbrt coherence sampler: on|off")
+      ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
+  cmd.add_option("--seed", o.shadow.seed, "sample pattern seed")->capture_default_str();
+}
+
+void finishShadowOptions(RenderOptions& o) {
+  auto m = shadow::parseMethod(o.methodName);
+  if (!m) throw InputError("--method: unknown method '" + o.methodName + "'");
+  o.shadow.method = *m;
+  o.shadow.weighting = o.weightingName == "irradiance" ? shadow::LamWeighting::kIrradiance
+                                                       : shadow::LamWeighting::kUniform;
+  o.shadow.embreeTracer = o.tracerName == "embree";
+  o.shadow.coherence = o.coherenceName == "on";
+}
+
+}  // namespace penumbra::app

@@ -1,0 +1,37 @@
+// Command-line options shared by the modes, and their registration with CLI11.
+#pragma once
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "shadow/settings.h"
+
+namespace penumbra::app {
+
+enum class OutputKind { kColor, kAttenuation, kIrradianceRatio };
+
+struct RenderOptions {
+  std::string scene;
+  std::string out;
+  std::string methodName = "lam";
+  std::string outputName = "color";
+  int width = 1280;
+  int height = 720;
+  int frames = 1;
+  std::string statsPath;
+  shadow::ShadowSettings shadow;
+  std::string weightingName = "uniform";
+  std::string tracerName = "image";
+  std::string coherenceName = "on";
+
+  OutputKind output() const;
+};
+
+// Adds the shadow-method flags (--method, --light-samples, --lam-size, --bias, --max-layers,
+// --lam-weighting, --light-cells, --depth-images, --depth-image-size, --tracer, --coherence,
+// --seed) to `cmd`, writing into `o`.
+void addShadowOptions(CLI::App& cmd, RenderOptions& o);
+// Checks ranges and converts the names into o.shadow; throws InputError naming the flag.
+void finishShadowOptions(RenderOptions& o);
+
+}  // namespace penumbra::app

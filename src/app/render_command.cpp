@@ -1,0 +1,113 @@
+// `penumbra render`: a still, headless, to EXR or PNG, with optional timing statistics.
+#include <cstdio>
+#include <filesystem>
+
+#include "app/commands.h"
+#include "app/cpu_shadow.h"
+#include "app/stats_json.h"
+#include "core/error.h"
+#include "core/image_io.h"
+#include "core/timer.h"
+#include "gpu/debug.h"
+#include "gpu/timing.h"
+#include "platform/context.h"
+#include "render/renderer.h"
+#include "scene/load.h"
+
+namespace penumbra::app {
+
+CLI::App* addRenderCommand(CLI::App& cli, RenderOptions& o) {
+  CLI::App* c = cli.add_subcommand("render", "render a still headless (EGL) to an EXR or PNG file");
+  c->add_option("scene", o.scene, "scene file (.json, .gltf, .glb)")->required();
+  c->add_option("--out", o.out, "output image: FILE.exr or FILE.png")->required();
+  c->add_option("--output", o.outputName, "color | attenuation (ATT of light 0) | irradiance-ratio")
+      ->check(CLI::IsMember({"color", "attenuation", "irradiance-ratio"}))->capture_default_str();
+  c->add_option("--width", o.width, "image width (pixels)")->check(CLI::Range(1, 16384))->capture_default_str();
+  c->add_option("--height", o.height, "image height (pixels)")->check(CLI::Range(1, 16384))->capture_default_str();
+  c->add_option("--frames", o.frames, "frames to render; timings report their median")
+      ->check(CLI::Range(1, 10000))->capture_default_str();
+  c->add_option("--stats", o.statsPath, "write timings and passes as JSON");
+  addShadowOptions(*c, o);
+  return c;
+}
+
+namespace {
+
+void writeImage(const std::string& path, const Image& img, OutputKind kind) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  if (ext == ".exr") {
+    writeExr(path, img);
+  } else {
+    writePng(path, img, kind == OutputKind::kColor ? PngEncoding::kSrgbColor : PngEncoding::kLinearGrey);
+  }
+}
+
+}  // namespace
+
+int runRender(RenderOptions& o) {
+  finishShadowOptions(o);
+  std::string ext = std::filesystem::path(o.out).extension().string();
+  if (ext != ".exr" && ext != ".png") throw InputError(o.out + ": --out must end in .exr or .png");
+  Stopwatch total;
+  RunStats stats;
+  stats.method = o.methodName;
+  stats.width = o.width;
+  stats.height = o.height;
+  stats.scenePath = o.scene;
+
+  Stopwatch load;
+  scene::Scene scene = scene::loadScene(o.scene);
+  stats.loadMs = load.elapsedMs();
+  stats.triangles = scene.triangleCount();
+  stats.lights = scene.lights.size();
+
+  auto context = platform::createHeadlessContext();
+  if (std::getenv("PENUMBRA_GL_DEBUG")) gpu::enableDebugOutput(true);
+  stats.device = gpu::contextDescription();
+  stats.clock = gpu::gpuClockName();
+  render::Renderer renderer(scene);
+  renderer.setSettings(o.shadow);
+
+  const OutputKind kind = o.output();
+  Image shadowImage;
+  if (shadow::isCpuMethod(o.shadow.method)) {
+    CpuShadowResult cpu = computeCpuShadow(scene, renderer, o.shadow, scene.camera, o.width, o.height,
+                                           kind == OutputKind::kIrradianceRatio);
+    stats.precomputeMs = cpu.precomputeMs;
+    stats.frameMs.push_back(cpu.traceMs);
+    stats.extra = cpu.stats;
+    shadowImage = cpu.factor;
+    renderer.setShadowImage(cpu.factor.channel(0));
+    renderer.renderFrame(scene.camera, o.width, o.height);
+  } else {
+    stats.precomputeMs = gpu::timeGpuMs([&] { renderer.precompute(); });
+    renderer.renderFrame(scene.camera, o.width, o.height);  // warm-up: shader compile, allocation
+    for (int k = 0; k < o.frames; ++k)
+      stats.frameMs.push_back(gpu::timeGpuMs([&] { renderer.renderFrame(scene.camera, o.width, o.height); }));
+    stats.precomputeViewsMs = renderer.precomputeTimings().viewsMs;
+    stats.precomputeMergeMs = renderer.precomputeTimings().mergeMs;
+    if (const render::Lam* lam = renderer.lam()) {
+      const render::LamStats& ls = lam->stats();
+      stats.extra["lam"] = {{"views", ls.viewsTotal},    {"resolution", lam->config().resolution},
+                            {"layers_mean", ls.layersMean}, {"layers_max", ls.layersMax},
+                            {"layers_used", ls.layersUsed}, {"bytes", ls.bytes},
+                            {"scratch_bytes", ls.scratchBytes}, {"views_ms", ls.viewsMs},
+                            {"merge_ms", ls.mergeMs}};
+    }
+    stats.extra["epsilon_m"] = renderer.epsilonMetres();
+  }
+  stats.frameMedianMs = median(stats.frameMs);
+  stats.passes = renderer.passLog();
+
+  Image out = kind == OutputKind::kColor ? renderer.readColor()
+              : shadowImage.width() > 0   ? shadowImage
+                                          : renderer.readShadow();
+  if (!out.allFinite()) throw InternalError("the rendered image holds a non-finite value");
+  writeImage(o.out, out, kind);
+  stats.totalMs = total.elapsedMs();
+  if (!o.statsPath.empty()) writeStats(o.statsPath, stats);
+  std::printf("%s\n", o.out.c_str());
+  return 0;
+}
+
+}  // namespace penumbra::app

@@ -1,0 +1,48 @@
+// RunStats to JSON.
+#include "app/stats_json.h"
+
+#include <algorithm>
+#include <fstream>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+
+namespace penumbra::app {
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+nlohmann::json toJson(const RunStats& s) {
+  nlohmann::json j;
+  j["method"] = s.method;
+  j["width"] = s.width;
+  j["height"] = s.height;
+  j["scene"] = {{"path", s.scenePath}, {"triangles", s.triangles}, {"lights", s.lights}};
+  j["timings_ms"] = {{"load", s.loadMs},
+                     {"precompute", s.precomputeMs},
+                     {"precompute_views", s.precomputeViewsMs},
+                     {"precompute_merge", s.precomputeMergeMs},
+                     {"frame_median", s.frameMedianMs},
+                     {"frames", s.frameMs},
+                     {"total", s.totalMs}};
+  j["passes"] = s.passes;
+  j["device"] = s.device;
+  j["clock"] = s.clock;
+  for (auto& [k, v] : s.extra.items()) j[k] = v;
+  return j;
+}
+
+void writeStats(const std::string& path, const RunStats& s) {
+  std::string text = toJson(s).dump(2) + "\n";
+  writeAtomically(path, [&](const std::string& tmp) {
+    std::ofstream out(tmp);
+    out << text;
+    if (!out) throw InputError(path + ": cannot write");
+  });
+}
+
+}  // namespace penumbra::app

@@ -1,0 +1,49 @@
+// traceCbrt: depth images, then the coherence sampler over the chosen tracer.
+#include "raytrace/cbrt.h"
+
+#include <memory>
+
+#include "core/error.h"
+#include "core/timer.h"
+
+namespace penumbra::raytrace {
+
+VisibilityResult traceCbrt(const EmbreeScene& embree, const scene::Scene& scene, const scene::Light& light,
+                           const Receivers& receivers, const CbrtSettings& settings,
+                           const ProgressCallback& progress) {
+  receivers.validate();
+  if (settings.depthImages < 1 || settings.depthImages > 64) throw InputError("depth images must be in [1, 64]");
+  LightCells cells(light, settings.cells, settings.seed);
+  VisibilityResult out;
+  Stopwatch clock;
+
+  std::unique_ptr<ShadowTracer> tracer;
+  float split = 0.0f;  // progress fraction given to the depth images
+  if (settings.tracer == TracerKind::kImage) {
+    split = 0.2f;
+    DepthImageSettings ds;
+    ds.count = settings.depthImages;
+    ds.resolution = settings.depthResolution;
+    ds.cells = settings.cells;
+    ds.nearFraction = settings.depthNearFraction;
+    ds.continuityTolerance = settings.continuityTolerance;
+    ds.seed = settings.seed;
+    tracer = std::make_unique<ImageTracer>(
+        buildDepthImages(embree, scene, light, receivers, ds, {&progress, 0.0f, split}), settings.image);
+  } else {
+    tracer = std::make_unique<EmbreeTracer>(embree);
+  }
+  out.stats.depthImagesMs = clock.elapsedMs();
+
+  CoherenceSettings cs;
+  cs.enabled = settings.coherence;
+  cs.borderRule = settings.borderRule;
+  cs.borderStride = settings.borderStride;
+  cs.tileSize = settings.tileSize;
+  clock.reset();
+  sampleLight(*tracer, cells, receivers, embree.epsilon(), cs, out, {&progress, split, 1.0f});
+  out.stats.tracingMs = clock.elapsedMs();
+  return out;
+}
+
+}  // namespace penumbra::raytrace

@@ -1,0 +1,48 @@
+// The coherence-based light sampler (the paper's contribution) and its brute-force mode.
+#pragma once
+#include "raytrace/light_cells.h"
+#include "raytrace/progress.h"
+#include "raytrace/receivers.h"
+#include "raytrace/shadow_tracer.h"
+#include "raytrace/visibility.h"
+
+namespace penumbra::raytrace {
+
+// Which border cells of the light a coherent pixel re-traces. A shadow boundary can only enter
+// the light across its border, where the prediction has no boundary to flag it.
+enum class BorderRule {
+  kAll,      // the paper: every border cell (4C - 4: 60 of 256), every pixel
+  kStrided,  // every borderStride-th border cell, the phase advancing by one per pixel, so each
+             // border cell is re-checked every borderStride pixels; a contradiction still
+             // propagates to its neighbours, so an entering shadow is caught within a few pixels
+};
+
+struct CoherenceSettings {
+  bool enabled = true;       // false: brute force, every cell of every pixel
+  BorderRule borderRule = BorderRule::kStrided;
+  int borderStride = 4;
+  int tileSize = 16;         // pixels per side of a scan tile; each tile starts from scratch
+  // Coherence breaks (full recompute) where the receiver jumps: the step to this pixel is
+  // longer than jumpFactor times the neighbouring steps along the same direction (the local
+  // pixel footprint), or the normals differ by more than maxNormalAngle (radians).
+  float jumpFactor = 3.0f;
+  float maxNormalAngle = 0.4363323f;  // 25 degrees
+};
+
+// Samples every covered receiver's visibility of `cells` with `tracer`, writing attenuation,
+// irradiance ratio, rays per pixel and the ray statistics into `out` (which it allocates).
+// Shadow rays start at shadowRayOrigin(p, n, light centre, epsilon). Points on or behind the
+// light's plane get 0 and no rays; uncovered pixels get Y = A = 0.
+//
+// Brute force runs parallel over rows. Coherent sampling runs parallel over tiles, each
+// scanned in serpentine order (left to right, then back) so that consecutive pixels touch:
+//  1. The first pixel of a tile, and any pixel where coherence breaks, traces every cell.
+//  2. Otherwise predict the previous pixel's visibility image; trace the low-confidence cells:
+//     the border cells the rule picks and every cell with a 4-neighbour of the other value.
+//  3. Where a traced cell contradicts the prediction, trace its 4-neighbours too, and so on
+//     until no new contradiction appears (a flood fill of the moved region).
+// Each tile depends only on its pixels, so output is identical for any thread count.
+void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Receivers& receivers, float epsilon,
+                 const CoherenceSettings& settings, VisibilityResult& out, const ProgressSpan& progress);
+
+}  // namespace penumbra::raytrace

@@ -1,0 +1,245 @@
+// DepthImage rendering, continuity flags and pyramid; viewpoints and frusta for a light.
+#include "raytrace/depth_image.h"
+
+#include <mutex>
+
+#include "core/error.h"
+#include "core/parallel.h"
+#include "core/polygon.h"
+#include "core/sampling.h"
+#include "raytrace/light_cells.h"
+#include "raytrace/shadow_tracer.h"
+
+namespace penumbra::raytrace {
+
+DepthImage::Range DepthImage::range(int level, int i, int j) const {
+  if (level > 0) return pyramid_[level - 1][static_cast<size_t>(j) * levelSize_[level] + i];
+  const Texel& t = texel(i, j);
+  // The plane over the texel's square: centre value +- half a step in each axis.
+  float half = 0.5f * (std::abs(t.gx) + std::abs(t.gy));
+  return {t.w - half, t.w + half};
+}
+
+void DepthImage::render(const EmbreeScene& scene, float continuityTolerance, const ProgressSpan& progress) {
+  const int r = resolution;
+  texels_.assign(static_cast<size_t>(r) * r, Texel{});
+  const float sx = (tanHi.x - tanLo.x) / r, sy = (tanHi.y - tanLo.y) / r;
+  parallelForWithProgress(r, [&](int j) {
+    const float ty = tanLo.y + (j + 0.5f) * sy;
+    for (int i = 0; i < r; ++i) {
+      const float tx = tanLo.x + (i + 0.5f) * sx;
+      // Unnormalized so that the ray parameter is the view depth z (dot(dir, forward) = 1).
+      glm::vec3 dir = forward + tx * right + ty * up;
+      EmbreeScene::Hit hit;
+      if (!scene.intersect(viewpoint, dir, zNear, zFar, hit)) continue;
+      // Plane n . q = dd in view space through q = z (tx, ty, 1): w(x', y') = n . (x', y', 1) / dd.
+      glm::dvec3 n(glm::dot(hit.geometricNormal, right), glm::dot(hit.geometricNormal, up),
+                   glm::dot(hit.geometricNormal, forward));
+      double z = hit.t;
+      double dd = z * (n.x * tx + n.y * ty + n.z);
+      Texel& t = texel(i, j);
+      t.w = static_cast<float>(1.0 / z);
+      t.flags = kSurface;
+      // Seen edge-on the gradient is unbounded: cap it at a 100% change of w per texel.
+      double gx = n.x * sx / dd, gy = n.y * sy / dd;
+      double cap = t.w;
+      t.gx = std::isfinite(gx) ? static_cast<float>(std::clamp(gx, -cap, cap)) : 0.0f;
+      t.gy = std::isfinite(gy) ? static_cast<float>(std::clamp(gy, -cap, cap)) : 0.0f;
+    }
+  }, progress);
+  buildFlags(continuityTolerance);
+  buildPyramid();
+}
+
+void DepthImage::buildFlags(float tolerance) {
+  const int r = resolution;
+  // Planes of a and b (b one texel along +X or +Y) agree at their shared edge's midpoint.
+  auto continuous = [&](const Texel& a, const Texel& b, bool alongX) {
+    if (!(a.flags & kSurface) || !(b.flags & kSurface)) return false;
+    float wa = a.w + 0.5f * (alongX ? a.gx : a.gy);
+    float wb = b.w - 0.5f * (alongX ? b.gx : b.gy);
+    return std::abs(wa - wb) <= tolerance * std::max(std::abs(wa), std::abs(wb));
+  };
+  parallelFor(0, r, [&](int j) {
+    for (int i = 0; i < r; ++i) {
+      Texel& t = texel(i, j);
+      if (!(t.flags & kSurface) || i == 0 || j == 0 || i == r - 1 || j == r - 1) continue;
+      if (continuous(texel(i - 1, j), t, true) && continuous(t, texel(i + 1, j), true) &&
+          continuous(texel(i, j - 1), t, false) && continuous(t, texel(i, j + 1), false))
+        t.flags |= kInterior;
+    }
+  });
+}
+
+void DepthImage::buildPyramid() {
+  levelSize_.assign(1, resolution);
+  pyramid_.clear();
+  while (levelSize_.back() > 1) {
+    int level = static_cast<int>(levelSize_.size());
+    int below = levelSize_.back();
+    int size = (below + 1) / 2;
+    levelSize_.push_back(size);
+    pyramid_.emplace_back(static_cast<size_t>(size) * size);
+    std::vector<Range>& out = pyramid_.back();
+    parallelFor(0, size, [&](int j) {
+      for (int i = 0; i < size; ++i) {
+        Range n{kInfinity, -kInfinity};
+        for (int c = 0; c < 4; ++c) {
+          int ci = 2 * i + (c & 1), cj = 2 * j + (c >> 1);
+          if (ci >= below || cj >= below) continue;
+          Range child = range(level - 1, ci, cj);
+          n.minW = std::min(n.minW, child.minW);
+          n.maxW = std::max(n.maxW, child.maxW);
+        }
+        out[static_cast<size_t>(j) * size + i] = n;
+      }
+    });
+  }
+}
+
+std::vector<glm::vec2> depthViewpoints(int count, int cells, uint32_t seed) {
+  if (count < 1) throw InputError("depth images: need at least one");
+  if (count == 1) return {glm::vec2(0.5f)};
+  float a = 0.5f / static_cast<float>(std::max(cells, 1));
+  std::vector<glm::vec2> out = {{a, a}, {1 - a, 1 - a}, {1 - a, a}, {a, 1 - a}};
+  out.resize(std::min(count, 4));
+  if (count > 4)
+    for (const glm::vec2& u : multiJitteredSamples(count - 4, seed, false)) out.push_back(a + (1 - 2 * a) * u);
+  return out;
+}
+
+namespace {
+
+// Tangent-space bounds (x/z, y/z) in one view.
+struct Rect {
+  glm::vec2 lo{kInfinity}, hi{-kInfinity};
+  void extend(const glm::vec2& p) { lo = glm::min(lo, p); hi = glm::max(hi, p); }
+  void extend(const Rect& r) { lo = glm::min(lo, r.lo); hi = glm::max(hi, r.hi); }
+  bool empty() const { return !(lo.x <= hi.x && lo.y <= hi.y); }
+};
+
+// Bounds of the scene's triangles clipped to `box` and to z >= zNear (z from the light's
+// plane, the same for every viewpoint since they all lie in it), projected into each view.
+std::vector<Rect> geometryBounds(const scene::Scene& scene, const Bounds3& box, const scene::Light& light,
+                                 float zNear, const std::vector<DepthImage>& views) {
+  std::vector<Rect> total(views.size());
+  std::mutex mutex;
+  const float nearPlane = zNear + glm::dot(light.direction, light.position);
+  for (const scene::Mesh& mesh : scene.meshes) {
+    const int tris = static_cast<int>(mesh.triangleCount());
+    const int chunk = 4096;
+    parallelFor(0, (tris + chunk - 1) / chunk, [&](int c) {
+      std::vector<Rect> local(views.size());
+      for (int t = c * chunk; t < std::min(tris, (c + 1) * chunk); ++t) {
+        Polygon3 poly = {mesh.positions[mesh.indices[3 * t]], mesh.positions[mesh.indices[3 * t + 1]],
+                         mesh.positions[mesh.indices[3 * t + 2]]};
+        for (int axis = 0; axis < 3 && poly.size() >= 3; ++axis) {
+          glm::vec3 n(0.0f);
+          n[axis] = 1.0f;
+          poly = clipToHalfSpace(poly, n, box.lo[axis]);
+          if (poly.size() >= 3) poly = clipToHalfSpace(poly, -n, -box.hi[axis]);
+        }
+        if (poly.size() >= 3) poly = clipToHalfSpace(poly, light.direction, nearPlane);
+        if (poly.size() < 3) continue;
+        for (size_t v = 0; v < views.size(); ++v)
+          for (const glm::vec3& q : poly) {
+            glm::vec3 p = views[v].toView(q);
+            if (p.z > 0.0f) local[v].extend(glm::vec2(p.x, p.y) / p.z);
+          }
+      }
+      std::lock_guard<std::mutex> lock(mutex);  // min/max merges: order-independent
+      for (size_t v = 0; v < views.size(); ++v) total[v].extend(local[v]);
+    });
+  }
+  return total;
+}
+
+}  // namespace
+
+std::vector<DepthImage> buildDepthImages(const EmbreeScene& embree, const scene::Scene& scene,
+                                         const scene::Light& light, const Receivers& receivers,
+                                         const DepthImageSettings& settings, const ProgressSpan& progress) {
+  receivers.validate();
+  if (settings.resolution < 2 || settings.resolution > 16384)
+    throw InputError("depth-image resolution must be in [2, 16384]");
+  if (!(settings.nearFraction > 0.0f && settings.nearFraction < 1.0f))
+    throw InputError("depth-image near fraction must be in (0, 1)");
+  const std::vector<glm::vec2> params = depthViewpoints(settings.count, settings.cells, settings.seed);
+  std::vector<DepthImage> views(params.size());
+  for (size_t v = 0; v < views.size(); ++v) {
+    DepthImage& d = views[v];
+    d.viewpoint = light.pointAt(params[v]);
+    d.forward = light.direction;
+    d.right = light.right();
+    d.up = light.upOrtho();
+    d.resolution = settings.resolution;
+  }
+
+  // 1. Ray origins exactly as the tracers offset them, and their depth range.
+  std::vector<glm::vec3> origins;
+  float zMax = 0.0f;
+  for (size_t k = 0; k < receivers.pixelCount(); ++k) {
+    if (!receivers.covered[k] || !inFrontOfLight(light, receivers.position[k])) continue;
+    glm::vec3 o = shadowRayOrigin(receivers.position[k], receivers.normal[k], light.position, embree.epsilon());
+    origins.push_back(o);
+    zMax = std::max(zMax, glm::dot(o - light.position, light.direction));
+  }
+  if (origins.empty() || !(zMax > 0.0f)) return views;  // all empty: nothing is lit anyway
+  const float zNear = settings.nearFraction * zMax;
+  const float zFar = zMax * (1.0f + 1e-3f) + embree.epsilon();
+
+  // 2. H's bounding box: receivers and the light (its lateral extent, as a box), padded.
+  Bounds3 box;
+  for (const glm::vec3& o : origins) box.extend(o);
+  const float lr = light.type == scene::LightType::kRect ? 0.5f * light.size.x : light.extentRadius();
+  const float lu = light.type == scene::LightType::kRect ? 0.5f * light.size.y : light.extentRadius();
+  for (int c = 0; c < 4; ++c)
+    box.extend(light.position + ((c & 1) ? lr : -lr) * light.right() + ((c & 2) ? lu : -lu) * light.upOrtho());
+  box.lo -= glm::vec3(2.0f * embree.epsilon());
+  box.hi += glm::vec3(2.0f * embree.epsilon());
+  std::vector<Rect> geometry = geometryBounds(scene, box, light, zNear, views);
+
+  // 3. Per view: receivers' projections, H's projection (segments from each origin o to the
+  // light, cut at zNear: tangent (L - v)/zNear + (o - L)/z_o, extreme at the light's lateral
+  // extremes since 1/zNear > 1/z_o), and the clipped geometry.
+  for (size_t v = 0; v < views.size(); ++v) {
+    DepthImage& d = views[v];
+    Rect recv, hull;
+    glm::vec2 vl(glm::dot(d.viewpoint - light.position, light.right()),
+                 glm::dot(d.viewpoint - light.position, light.upOrtho()));
+    for (const glm::vec3& o : origins) {
+      glm::vec3 q = d.toView(o);
+      if (q.z <= zNear) continue;
+      glm::vec2 ol = glm::vec2(q.x, q.y) + vl;  // o's lateral position in the light's frame
+      recv.extend(glm::vec2(q.x, q.y) / q.z);
+      hull.extend(glm::vec2(q.x, q.y) / q.z);
+      float k = 1.0f / zNear - 1.0f / q.z;
+      hull.extend(glm::vec2(lr, lu) * k + ol / q.z - vl / zNear);
+      hull.extend(-glm::vec2(lr, lu) * k + ol / q.z - vl / zNear);
+    }
+    Rect seen = recv;
+    seen.extend(geometry[v]);
+    seen.lo = glm::max(seen.lo, hull.lo);
+    seen.hi = glm::min(seen.hi, hull.hi);
+    if (seen.empty() || recv.empty()) continue;
+    // Pad by two texels (plus a floor for a degenerate extent) so edges are sampled inside.
+    glm::vec2 ext = glm::max(seen.hi - seen.lo, glm::vec2(1e-6f * (1.0f + glm::length(seen.hi))));
+    glm::vec2 pad = ext * (2.0f / static_cast<float>(settings.resolution - 4));
+    d.tanLo = seen.lo - pad;
+    d.tanHi = seen.lo + ext + pad;
+    d.zNear = zNear;
+    d.zFar = zFar;
+    d.empty = false;
+  }
+
+  // 4. Render.
+  const float span = (progress.end - progress.begin) / static_cast<float>(views.size());
+  for (size_t v = 0; v < views.size(); ++v) {
+    if (views[v].empty) continue;
+    ProgressSpan part{progress.callback, progress.begin + span * v, progress.begin + span * (v + 1)};
+    views[v].render(embree, settings.continuityTolerance, part);
+  }
+  return views;
+}
+
+}  // namespace penumbra::raytrace

@@ -1,0 +1,102 @@
+// DepthImage: a depth map from a point on the light, as per-texel surface planes, with a min/max
+// pyramid; and building the set of them for a light and its receivers (CPU, Embree rays).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "raytrace/embree_scene.h"
+#include "raytrace/progress.h"
+#include "raytrace/receivers.h"
+
+namespace penumbra::raytrace {
+
+struct DepthImageSettings {
+  int count = 4;             // M images
+  int resolution = 1024;     // R x R texels each
+  int cells = 16;            // light cells per side: the viewpoints sit at corner-cell centres
+  float nearFraction = 0.02f;  // near plane = this * the farthest receiver's depth (see below)
+  // Two neighbouring texels belong to one continuous surface when their planes, evaluated at
+  // the shared edge's midpoint, agree to this fraction of inverse depth.
+  float continuityTolerance = 5e-3f;
+  uint32_t seed = 1;         // places viewpoints beyond the first four
+};
+
+// Perspective view from `viewpoint` (on the light) along the light's direction. View space:
+// x along light.right(), y along light.upOrtho(), z along light.direction (metres); a point's
+// tangent coordinates are (x / z, y / z), and the image covers the tangent rectangle
+// [tanLo, tanHi] with R x R texels; texel (i, j) spans image coordinates [i, i + 1) x [j, j + 1)
+// with X = R (x/z - tanLo.x) / (tanHi.x - tanLo.x), likewise Y (j grows along y; no flip).
+//
+// Each texel stores what the view ray through its centre hit as a plane: inverse linear depth
+// w = 1 / z (1/metres; z = distance along the view axis, not along the ray) at the centre and
+// its gradient per texel step, from the hit's geometric normal. 1/z is affine in image space
+// on a plane, so the plane is exact across the texel for planar geometry at any slope, which
+// removes the usual shadow-map acne at grazing angles. Background texels store w = 0
+// (infinitely far; nothing beyond the farthest receiver is kept either, it can hide no ray).
+class DepthImage {
+ public:
+  struct Texel {
+    float w = 0.0f;   // 1/z at the texel centre; 0 = background
+    float gx = 0.0f;  // dw per unit of X (one texel)
+    float gy = 0.0f;  // dw per unit of Y
+    uint32_t flags = 0;
+  };
+  static constexpr uint32_t kSurface = 1;   // something was hit
+  static constexpr uint32_t kInterior = 2;  // continuous with all four neighbours
+  struct Range {
+    float minW = 0.0f;  // the farthest surface in the node (1/z)
+    float maxW = 0.0f;  // the nearest
+  };
+
+  glm::vec3 viewpoint{0.0f}, forward{0.0f, -1.0f, 0.0f}, right{1.0f, 0.0f, 0.0f}, up{0.0f, 0.0f, -1.0f};
+  glm::vec2 tanLo{-1.0f}, tanHi{1.0f};
+  float zNear = 0.0f;  // metres: the image (and the ray test) covers z >= zNear only
+  float zFar = 0.0f;   // metres: the farthest receiver (plus a margin)
+  int resolution = 0;
+  bool empty = true;   // nothing to see: every ray is unblocked in this image
+
+  glm::vec3 toView(const glm::vec3& world) const {
+    glm::vec3 d = world - viewpoint;
+    return {glm::dot(d, right), glm::dot(d, up), glm::dot(d, forward)};
+  }
+  const Texel& texel(int i, int j) const { return texels_[static_cast<size_t>(j) * resolution + i]; }
+  Texel& texel(int i, int j) { return texels_[static_cast<size_t>(j) * resolution + i]; }
+  // Linear depth at a texel centre (metres), infinity for background.
+  float depth(int i, int j) const { float w = texel(i, j).w; return w > 0.0f ? 1.0f / w : kInfinity; }
+
+  // Pyramid: level 0 is the texels (a texel's range covers its plane over its square), level
+  // L node (i, j) covers texels [i 2^L, (i + 1) 2^L) in both axes; the top level is 1 x 1.
+  int levelCount() const { return static_cast<int>(levelSize_.size()); }
+  int levelSize(int level) const { return levelSize_[level]; }
+  Range range(int level, int i, int j) const;
+
+  // Fills the texels from Embree (parallel over rows) and builds the flags and pyramid.
+  void render(const EmbreeScene& scene, float continuityTolerance, const ProgressSpan& progress);
+
+ private:
+  void buildFlags(float continuityTolerance);
+  void buildPyramid();
+  std::vector<Texel> texels_;
+  std::vector<int> levelSize_;
+  std::vector<std::vector<Range>> pyramid_;  // levels 1 .. top (level 0 comes from the texels)
+};
+
+// Viewpoints in the light's parameter square: M = 1 is the centre; otherwise the centres of
+// the four corner cells first (opposite corners for M = 2), so that every ray's light point is
+// within the convex hull of the viewpoints' positions (up to half a cell), then M - 4
+// stratified points (cell centres of a correlated multi-jittered set) inside them.
+std::vector<glm::vec2> depthViewpoints(int count, int cells, uint32_t seed);
+
+// Builds the M images for shadow rays from these receivers to this light.
+//
+// Frustum: every shadow segment lies in H = hull(receivers' ray origins, light). Each image
+// covers the projection of the scene's triangles clipped to H's bounding box and to z >= zNear,
+// plus the receivers, intersected with the projection of H itself: outside it, a ray meets no
+// geometry, so the tracer counts such stretches as unblocked. zNear = nearFraction * the
+// farthest receiver's depth: closer to the light, segments fan out without bound in the image;
+// occluders nearer to the light than zNear are ignored (documented limitation).
+std::vector<DepthImage> buildDepthImages(const EmbreeScene& embree, const scene::Scene& scene,
+                                         const scene::Light& light, const Receivers& receivers,
+                                         const DepthImageSettings& settings, const ProgressSpan& progress);
+
+}  // namespace penumbra::raytrace

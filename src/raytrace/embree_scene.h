@@ -1,0 +1,59 @@
+// EmbreeScene: the scene's triangles in an Embree BVH, for camera, depth-image and shadow rays.
+#pragma once
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "scene/scene.h"
+
+namespace penumbra::raytrace {
+
+// RAII over an RTCDevice and a committed RTCScene with one triangle geometry per Mesh (meshes
+// without triangles are skipped), built with RTC_SCENE_FLAG_ROBUST. Every query is const and
+// thread-safe. Units: metres, world space. Triangles are two-sided for every query.
+class EmbreeScene {
+ public:
+  explicit EmbreeScene(const scene::Scene& scene);
+  explicit EmbreeScene(const std::vector<scene::Mesh>& meshes);
+  ~EmbreeScene();
+  EmbreeScene(EmbreeScene&&) noexcept;
+  EmbreeScene& operator=(EmbreeScene&&) noexcept;
+  EmbreeScene(const EmbreeScene&) = delete;
+  EmbreeScene& operator=(const EmbreeScene&) = delete;
+
+  // Bounds of every vertex.
+  const Bounds3& bounds() const;
+  // Shadow-ray origin offset in metres: 1e-4 * bounds diagonal, so that the bias is the same
+  // fraction of the scene at any scale (float positions carry ~1e-7 relative error, Embree's
+  // robust triangle test a little more; 1e-4 is three orders of magnitude above both).
+  float epsilon() const;
+  size_t triangleCount() const;
+
+  struct Hit {
+    float t = 0.0f;              // in units of |direction|
+    glm::vec3 geometricNormal;   // unit, world space, the triangle's (winding: right-hand)
+    glm::vec2 barycentric;       // Embree's (u, v): weights of vertices 1 and 2
+    int mesh = -1;               // index into the meshes given to the constructor
+    int triangle = -1;
+  };
+  // Nearest hit on origin + t * direction, t in (tnear, tfar); false if none.
+  bool intersect(const glm::vec3& origin, const glm::vec3& direction, float tnear, float tfar, Hit& hit) const;
+  // Interpolated vertex normal at a hit (the geometric normal when the mesh has none).
+  glm::vec3 shadingNormal(const Hit& hit) const;
+
+  // Is anything hit on the segment from origin towards target? The segment ends just short of
+  // the target (at (1 - 1e-4) of the distance) so geometry at the target itself, such as a
+  // light's own quad, does not count. The caller offsets the origin (see shadowRayOrigin()).
+  bool occluded(const glm::vec3& origin, const glm::vec3& target) const;
+  // occluded(origin, targets[i]) for every i into out[i] (1 = occluded), traced as packets.
+  void occluded(const glm::vec3& origin, std::span<const glm::vec3> targets, std::span<uint8_t> out) const;
+
+  // Fraction of the segment kept by occluded().
+  static constexpr float kSegmentEnd = 1.0f - 1e-4f;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace penumbra::raytrace

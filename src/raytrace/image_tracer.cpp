@@ -1,0 +1,203 @@
+// ImageTracer: hierarchical marching of a segment through each depth image and their union.
+#include "raytrace/image_tracer.h"
+
+#include <algorithm>
+#include <array>
+
+#include "core/error.h"
+
+namespace penumbra::raytrace {
+
+namespace {
+
+struct Interval {
+  float t0, t1;
+};
+
+// Sorted, disjoint parameter intervals with a fixed capacity: on overflow the last two merge,
+// which only grows the hidden set (the conservative direction: towards "blocked").
+class IntervalList {
+ public:
+  bool empty() const { return size_ == 0; }
+  int size() const { return size_; }
+  const Interval& operator[](int i) const { return items_[i]; }
+  void clear() { size_ = 0; }
+  // Appends [t0, t1] (t0 >= every earlier t0), merging with the last interval if they touch.
+  void append(float t0, float t1) {
+    if (size_ > 0 && t0 <= items_[size_ - 1].t1 + 1e-6f) {
+      items_[size_ - 1].t1 = std::max(items_[size_ - 1].t1, t1);
+      return;
+    }
+    if (size_ == kCapacity) {
+      items_[size_ - 1].t1 = std::max(items_[size_ - 1].t1, t1);
+      return;
+    }
+    items_[size_++] = {t0, t1};
+  }
+
+ private:
+  static constexpr int kCapacity = 48;
+  std::array<Interval, kCapacity> items_;
+  int size_ = 0;
+};
+
+// Clips [t0, t1] to a + b t >= 0.
+inline bool clipLinear(float a, float b, float& t0, float& t1) {
+  if (b == 0.0f) return a >= 0.0f;
+  float t = -a / b;
+  if (b > 0.0f) t0 = std::max(t0, t);
+  else t1 = std::min(t1, t);
+  return t0 <= t1;
+}
+
+enum class March { kDone, kBlocked };
+
+// Marches [ta, tb] of the view-space segment q0 -> q1 through one image; appends the hidden
+// stretches to `hidden` (in t) or returns kBlocked at a sure crossing.
+March march(const DepthImage& img, const glm::vec3& q0, const glm::vec3& q1, float ta, float tb, float bias,
+            IntervalList& hidden) {
+  // 1. Frustum clip (each constraint is linear in t since view space is affine in t).
+  const glm::vec3 d = q1 - q0;
+  const glm::vec2 lo = img.tanLo, hi = img.tanHi;
+  if (!clipLinear(q0.z - img.zNear, d.z, ta, tb)) return March::kDone;
+  if (!clipLinear(q0.x - lo.x * q0.z, d.x - lo.x * d.z, ta, tb)) return March::kDone;
+  if (!clipLinear(hi.x * q0.z - q0.x, hi.x * d.z - d.x, ta, tb)) return March::kDone;
+  if (!clipLinear(q0.y - lo.y * q0.z, d.y - lo.y * d.z, ta, tb)) return March::kDone;
+  if (!clipLinear(hi.y * q0.z - q0.y, hi.y * d.z - d.y, ta, tb)) return March::kDone;
+
+  // 2. Image-space segment A -> B, s in [0, 1], along which 1/z is affine.
+  const float r = static_cast<float>(img.resolution);
+  const glm::vec2 scale = r / (hi - lo);
+  const glm::vec3 pa = q0 + ta * d, pb = q0 + tb * d;
+  const glm::vec2 a = (glm::vec2(pa) / pa.z - lo) * scale, b = (glm::vec2(pb) / pb.z - lo) * scale;
+  const glm::vec2 ab = b - a;
+  const float wa = 1.0f / pa.z, wb = 1.0f / pb.z, dw = wb - wa;
+  const float k = 1.0f + bias;
+  auto toT = [&](float s) {  // perspective-correct: screen-linear s to world-linear t
+    float den = (1.0f - s) * wa + s * wb;
+    return ta + (tb - ta) * (den > 0.0f ? s * wb / den : s);
+  };
+  auto hide = [&](float s0, float s1) { hidden.append(toT(s0), toT(s1)); };
+
+  // The part of [s0, s1] inside the node's box [x0, x1] x [y0, y1] (image coordinates).
+  auto clipBox = [&](float x0, float x1, float y0, float y1, float& s0, float& s1) {
+    for (int axis = 0; axis < 2; ++axis) {
+      float lo0 = axis == 0 ? x0 : y0, hi0 = axis == 0 ? x1 : y1;
+      float o = a[axis], dir = ab[axis];
+      if (std::abs(dir) < 1e-12f) {
+        if (o < lo0 || o > hi0) return false;
+        continue;
+      }
+      float e0 = (lo0 - o) / dir, e1 = (hi0 - o) / dir;
+      if (e0 > e1) std::swap(e0, e1);
+      s0 = std::max(s0, e0);
+      s1 = std::min(s1, e1);
+      if (s0 > s1) return false;
+    }
+    return true;
+  };
+
+  struct Node {
+    int level, i, j;
+    float s0, s1;
+  };
+  std::array<Node, 96> stack;
+  int top = 0;
+  const int topLevel = img.levelCount() - 1;
+  {
+    float s0 = 0.0f, s1 = 1.0f;
+    if (!clipBox(0.0f, r, 0.0f, r, s0, s1)) return March::kDone;
+    stack[top++] = {topLevel, 0, 0, s0, s1};
+  }
+  while (top > 0) {
+    const Node n = stack[--top];
+    const float w0 = wa + n.s0 * dw, w1 = wa + n.s1 * dw;
+    const DepthImage::Range range = img.range(n.level, n.i, n.j);
+    // 2a. Wholly in front of everything in the node: nothing here can block or hide it.
+    if (std::min(w0, w1) >= range.maxW) continue;
+    // 2b. Wholly behind everything: hidden, and no crossing can happen inside.
+    if (k * std::max(w0, w1) < range.minW) {
+      hide(n.s0, n.s1);
+      continue;
+    }
+    if (n.level == 0) {
+      // 3. The texel's plane along the segment: g = k w_ray - w_surface, affine in s.
+      const DepthImage::Texel& t = img.texel(n.i, n.j);
+      if (!(t.flags & DepthImage::kSurface)) continue;
+      auto g = [&](float s) {
+        glm::vec2 p = a + s * ab;
+        float ws = t.w + t.gx * (p.x - (n.i + 0.5f)) + t.gy * (p.y - (n.j + 0.5f));
+        return k * (wa + s * dw) - ws;
+      };
+      const float g0 = g(n.s0), g1 = g(n.s1);
+      if (g0 >= 0.0f && g1 >= 0.0f) continue;
+      if (g0 < 0.0f && g1 < 0.0f) {
+        hide(n.s0, n.s1);
+        continue;
+      }
+      const float sc = n.s0 + (n.s1 - n.s0) * (g0 / (g0 - g1));
+      if ((t.flags & DepthImage::kInterior) && sc > n.s0 && sc < n.s1) return March::kBlocked;
+      if (g0 < 0.0f) hide(n.s0, sc);
+      else hide(sc, n.s1);
+      continue;
+    }
+    // 2c. Children, nearest to A first (pushed in reverse).
+    const int cl = n.level - 1;
+    const float size = static_cast<float>(1 << cl);
+    const int csize = img.levelSize(cl);
+    std::array<Node, 4> kids;
+    int count = 0;
+    for (int c = 0; c < 4; ++c) {
+      int ci = 2 * n.i + (c & 1), cj = 2 * n.j + (c >> 1);
+      if (ci >= csize || cj >= csize) continue;
+      float s0 = n.s0, s1 = n.s1;
+      float x0 = ci * size, y0 = cj * size;
+      if (!clipBox(x0, std::min(x0 + size, r), y0, std::min(y0 + size, r), s0, s1)) continue;
+      kids[count++] = {cl, ci, cj, s0, s1};
+    }
+    for (int c = 1; c < count; ++c)  // insertion sort, descending s0
+      for (int e = c; e > 0 && kids[e - 1].s0 < kids[e].s0; --e) std::swap(kids[e - 1], kids[e]);
+    PENUMBRA_CHECK(top + count <= static_cast<int>(stack.size()), "image tracer: stack overflow");
+    for (int c = 0; c < count; ++c) stack[top++] = kids[c];
+  }
+  return March::kDone;
+}
+
+}  // namespace
+
+ImageTracer::ImageTracer(std::vector<DepthImage> images, ImageTracerSettings settings)
+    : images_(std::move(images)), settings_(settings) {
+  PENUMBRA_CHECK(!images_.empty() && images_.size() <= 64, "image tracer: need 1 to 64 depth images");
+}
+
+bool ImageTracer::occluded(const glm::vec3& origin, const glm::vec3& lightPoint) const {
+  const glm::vec3 end = origin + EmbreeScene::kSegmentEnd * (lightPoint - origin);
+  // Nearest viewpoint first: it sees the segment almost end-on (few texels) and almost as the
+  // light point does, so it usually settles the ray alone.
+  std::array<int, 64> order;
+  std::array<float, 64> dist;
+  const int m = static_cast<int>(images_.size());
+  for (int i = 0; i < m; ++i) {
+    order[i] = i;
+    glm::vec3 d = images_[i].viewpoint - lightPoint;
+    dist[i] = glm::dot(d, d);
+  }
+  std::sort(order.begin(), order.begin() + m, [&](int x, int y) { return dist[x] < dist[y] || (dist[x] == dist[y] && x < y); });
+
+  IntervalList unresolved, next;
+  unresolved.append(0.0f, 1.0f);
+  for (int oi = 0; oi < m; ++oi) {
+    const DepthImage& img = images_[order[oi]];
+    if (img.empty) return false;  // sees nothing anywhere: every stretch is unblocked
+    const glm::vec3 q0 = img.toView(origin), q1 = img.toView(end);
+    next.clear();
+    for (int u = 0; u < unresolved.size(); ++u)
+      if (march(img, q0, q1, unresolved[u].t0, unresolved[u].t1, settings_.relativeBias, next) == March::kBlocked)
+        return true;
+    if (next.empty()) return false;
+    unresolved = next;
+  }
+  return true;
+}
+
+}  // namespace penumbra::raytrace

@@ -1,0 +1,47 @@
+// ImageTracer: shadow rays traced through depth images instead of the scene's geometry.
+#pragma once
+#include <vector>
+
+#include "raytrace/depth_image.h"
+#include "raytrace/shadow_tracer.h"
+
+namespace penumbra::raytrace {
+
+struct ImageTracerSettings {
+  // A ray point is behind a texel's surface when its depth exceeds the surface's by this
+  // fraction (compared as (1 + bias) / z_ray < 1 / z_surface). The planes are exact for planar
+  // geometry, so this only absorbs float error and the curvature within a texel.
+  float relativeBias = 2e-4f;
+};
+
+// Tests a segment against the depth images (see occluded()). Holds the images; thread-safe.
+class ImageTracer final : public ShadowTracer {
+ public:
+  ImageTracer(std::vector<DepthImage> images, ImageTracerSettings settings = {});
+
+  // The segment from origin to just short of lightPoint, parameter t in [0, 1], in each image:
+  //  1. Clip it to the image's frustum (z >= zNear, the tangent rectangle); what lies outside
+  //     meets no geometry (see buildDepthImages) and is unblocked.
+  //  2. March its projection top-down through the min/max pyramid: skip nodes the ray passes
+  //     wholly in front of (its 1/z above the node's max), mark wholly hidden those it passes
+  //     wholly behind, and at texels compare with the texel's plane (1/z is affine along the
+  //     projected ray and on the plane, so the crossing point is exact).
+  //  3. A stretch behind a texel's surface is only *hidden*: this image cannot say whether the
+  //     ray passes through that surface or behind a silhouette. It is *blocked* for sure where
+  //     the ray crosses the surface inside an interior texel (continuous with its four
+  //     neighbours, so the surface really spans the crossing point, no silhouette near).
+  // Combining: images are taken nearest viewpoint to lightPoint first; each one marches only
+  // the stretches all earlier images found hidden. Result: blocked at the first sure crossing,
+  // unblocked as soon as every stretch has been seen in front of the surfaces by some image,
+  // blocked if a stretch stays hidden from every image (it lies inside or behind geometry that
+  // every point on the light sees first: a genuine blocker unless a gap hides from them all).
+  bool occluded(const glm::vec3& origin, const glm::vec3& lightPoint) const override;
+
+  const std::vector<DepthImage>& images() const { return images_; }
+
+ private:
+  std::vector<DepthImage> images_;
+  ImageTracerSettings settings_;
+};
+
+}  // namespace penumbra::raytrace

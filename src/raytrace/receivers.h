@@ -1,0 +1,28 @@
+// Receivers: the surface point and normal seen through each pixel, input of every integrator.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "core/math.h"
+
+namespace penumbra::raytrace {
+
+// Per pixel, row-major, row 0 at the top: the world-space surface point (metres) and unit
+// shading normal seen through the pixel centre. covered[i] = 0 where no surface is seen (the
+// other two entries are then ignored). The GPU renderer fills this from its G-buffer;
+// primaryHits() fills it from Embree camera rays.
+struct Receivers {
+  int width = 0;
+  int height = 0;
+  std::vector<glm::vec3> position;
+  std::vector<glm::vec3> normal;
+  std::vector<uint8_t> covered;
+
+  size_t pixelCount() const { return static_cast<size_t>(width) * static_cast<size_t>(height); }
+  size_t index(int x, int y) const { return static_cast<size_t>(y) * width + x; }
+  // Throws InputError unless the three arrays hold width * height entries (width, height > 0).
+  void validate() const;
+};
+
+}  // namespace penumbra::raytrace

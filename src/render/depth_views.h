@@ -1,0 +1,46 @@
+// Depth views from light samples rendered into a DEPTH32F 2-D array, a batch at a time,
+// and the views' parameters in an SSBO (shaders/common.glsl LightViewGpu).
+#pragma once
+#include <vector>
+
+#include "gpu/program.h"
+#include "gpu/resources.h"
+#include "render/gpu_scene.h"
+#include "shadow/light_view.h"
+
+namespace penumbra::render {
+
+// std430 image of shadow::LightView (shaders/common.glsl).
+struct LightViewGpu {
+  glm::mat4 viewProj;
+  glm::mat4 view;
+  glm::vec4 params;  // near, far, texelAngle, resolution
+  glm::vec4 eye;
+};
+static_assert(sizeof(LightViewGpu) == 160);
+LightViewGpu toGpu(const shadow::LightView& v);
+
+class DepthViews {
+ public:
+  // Room for `capacity` views of resolution x resolution texels.
+  DepthViews(int resolution, int capacity);
+
+  // Renders views[first .. first+count) into slots 0 .. count-1 (count <= capacity).
+  void render(const GpuScene& scene, const std::vector<shadow::LightView>& views, int first, int count);
+  // Uploads every view's parameters to the SSBO at binding `binding` (shader index = view index).
+  static void uploadViews(gpu::Buffer& ssbo, const std::vector<shadow::LightView>& views);
+
+  GLuint texture() const { return maps_.id(); }
+  int resolution() const { return resolution_; }
+  int capacity() const { return capacity_; }
+  size_t bytes() const { return static_cast<size_t>(resolution_) * resolution_ * capacity_ * 4; }
+
+ private:
+  int resolution_;
+  int capacity_;
+  gpu::Texture maps_;
+  gpu::Framebuffer fbo_;
+  gpu::Program program_;
+};
+
+}  // namespace penumbra::render

@@ -1,0 +1,19 @@
+// Draws a linear image texture into the current framebuffer's viewport (sRGB encoded).
+#pragma once
+#include "gpu/program.h"
+#include "gpu/resources.h"
+
+namespace penumbra::render {
+
+class Presenter {
+ public:
+  Presenter();
+  // grey: show channel R unencoded (attenuation); otherwise RGB * exposure, sRGB encoded.
+  void draw(GLuint texture, int x, int y, int width, int height, float exposure = 1.0f, bool grey = false) const;
+
+ private:
+  gpu::Program program_;
+  gpu::VertexArray vao_;
+};
+
+}  // namespace penumbra::render

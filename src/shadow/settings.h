@@ -1,0 +1,34 @@
+// Shadow methods and their parameters: the same names on the command line and in the UI.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace penumbra::shadow {
+
+enum class Method { kNone, kHard, kPcss, kLam, kAccum, kRaytrace, kCbrt };
+
+// "none", "hard", ... ; parseMethod returns nullopt for an unknown name.
+const char* methodName(Method m);
+std::optional<Method> parseMethod(const std::string& name);
+// GPU methods run in the renderer per frame; CPU methods (raytrace, cbrt) trace offline.
+inline bool isCpuMethod(Method m) { return m == Method::kRaytrace || m == Method::kCbrt; }
+
+enum class LamWeighting { kUniform, kIrradiance };
+
+struct ShadowSettings {
+  Method method = Method::kLam;
+  int lightSamples = 64;   // N, 1..1024 (lam, accum); N = 1 is the light's centre
+  int lamSize = 512;       // resolution of light views: LAM, shadow maps, accum (texels)
+  float bias = -1.0f;      // epsilon in metres at the reference depth; < 0: derived (bias.h)
+  int maxLayers = 4;       // LAM layers per texel, 1..16
+  LamWeighting weighting = LamWeighting::kUniform;
+  int lightCells = 16;     // K: K x K light cells (raytrace, cbrt)
+  int depthImages = 4;     // cbrt
+  int depthImageSize = 1024;
+  bool coherence = true;   // cbrt
+  bool embreeTracer = false;  // cbrt: trace through Embree instead of the depth images
+  uint32_t seed = 1;
+};
+
+}  // namespace penumbra::shadow

@@ -1,0 +1,75 @@
+// traceCbrt: coherence sampling against brute force on the same cells and samples, both tracers.
+#include "raytrace/cbrt.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "raytrace/embree_scene.h"
+#include "test_scenes.h"
+
+namespace penumbra::raytrace {
+namespace {
+
+using testing::TestScene;
+
+const char* tracerName(TracerKind k) { return k == TracerKind::kImage ? "image" : "embree"; }
+
+struct Case {
+  const char* name;
+  TestScene (*make)(int);
+};
+
+class CbrtScenes : public ::testing::TestWithParam<Case> {};
+
+TEST_P(CbrtScenes, CoherenceMatchesBruteForceOnBothTracers) {
+  TestScene t = GetParam().make(64);
+  EmbreeScene embree(t.scene);
+  for (TracerKind tracer : {TracerKind::kImage, TracerKind::kEmbree}) {
+    CbrtSettings s;
+    s.tracer = tracer;
+    s.coherence = false;
+    VisibilityResult brute = traceCbrt(embree, t.scene, t.light, t.receivers, s);
+    for (BorderRule rule : {BorderRule::kAll, BorderRule::kStrided}) {
+      s.coherence = true;
+      s.borderRule = rule;
+      VisibilityResult cbrt = traceCbrt(embree, t.scene, t.light, t.receivers, s);
+      testing::ImageError e = testing::compareY(cbrt.attenuation, brute.attenuation);
+      std::printf("[%s %s %s] rays/pixel %.1f of %d (brute %.1f, ratio %.3f), |ATT err| mean %.5f p99 %.4f max %.3f\n",
+                  t.name.c_str(), tracerName(tracer), rule == BorderRule::kAll ? "paper-border" : "strided-border",
+                  cbrt.stats.raysPerPixelMean, s.cells * s.cells, brute.stats.raysPerPixelMean,
+                  cbrt.stats.raysPerPixelMean / brute.stats.raysPerPixelMean, e.mean, e.p99, e.max);
+      bool ok = e.mean <= 0.005 && e.p99 <= 0.05;
+      EXPECT_TRUE(ok) << t.name << " " << tracerName(tracer) << ": mean " << e.mean << " p99 " << e.p99 << "\n"
+                      << testing::writeDiagnostic(t.name + "_" + tracerName(tracer) + "_cbrt", cbrt.attenuation,
+                                                  brute.attenuation);
+      EXPECT_LT(cbrt.stats.raysPerPixelMean, brute.stats.raysPerPixelMean);
+    }
+  }
+}
+
+TEST_P(CbrtScenes, ImageTracerMatchesEmbree) {
+  TestScene t = GetParam().make(64);
+  EmbreeScene embree(t.scene);
+  CbrtSettings s;
+  s.coherence = false;
+  s.tracer = TracerKind::kEmbree;
+  VisibilityResult exact = traceCbrt(embree, t.scene, t.light, t.receivers, s);
+  s.tracer = TracerKind::kImage;
+  VisibilityResult image = traceCbrt(embree, t.scene, t.light, t.receivers, s);
+  testing::ImageError e = testing::compareY(image.attenuation, exact.attenuation);
+  std::printf("[%s] image vs embree, coherence off: |ATT err| mean %.5f (signed %+.5f: + = leaks) p99 %.4f max %.3f\n",
+              t.name.c_str(), e.mean, e.meanSigned, e.p99, e.max);
+  EXPECT_LE(e.mean, 0.01) << testing::writeDiagnostic(t.name + "_image_vs_embree", image.attenuation,
+                                                       exact.attenuation);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, CbrtScenes,
+                         ::testing::Values(Case{"square", testing::squareOccluderScene}, Case{"wire", testing::wireScene},
+                                           Case{"leaf", testing::leafScene},
+                                           Case{"box_on_plane", testing::boxOnPlaneScene},
+                                           Case{"wide_penumbra", testing::widePenumbraScene}),
+                         [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
+
+}  // namespace
+}  // namespace penumbra::raytrace

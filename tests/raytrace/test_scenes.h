@@ -1,0 +1,54 @@
+// Scenes, receivers and image comparisons shared by the raytrace tests and the bench.
+#pragma once
+#include <string>
+
+#include "core/image.h"
+#include "raytrace/receivers.h"
+#include "scene/scene.h"
+
+namespace penumbra::raytrace::testing {
+
+// A rect light of the given size (metres) at pos, emitting along dir.
+scene::Light rectLight(const glm::vec3& pos, const glm::vec2& size, const glm::vec3& dir = {0, -1, 0},
+                       const glm::vec3& up = {0, 0, -1});
+// w x h receivers on the plane y = height over x in [x0, x1], z in [z0, z1] (row 0 at z0),
+// at pixel centres, normal +y.
+Receivers gridReceivers(float x0, float x1, float z0, float z1, float height, int w, int h);
+
+struct TestScene {
+  std::string name;
+  scene::Scene scene;
+  scene::Light light;
+  Receivers receivers;
+};
+
+// 1 x 1 m square occluder at y = 1 under a 1 x 1 m light at y = 3, over a plane at y = 0;
+// receivers: a res x res grid over x, z in [-2, 2] on the plane.
+TestScene squareOccluderScene(int res);
+// The same quad's corners (for exactAttenuationParallel).
+std::vector<glm::vec3> squareOccluderQuad();
+// A 1 cm x 1 cm x 3 m wire (a box) at y = 1 along z; grid over [-0.8, 0.8]^2.
+TestScene wireScene(int res);
+// A tilted 0.3 x 0.15 m leaf (two triangles) and a small triangle at y ~ 1.3; grid [-0.8, 0.8]^2.
+TestScene leafScene(int res);
+// A 1 m box resting on the plane, the light offset to one side; receivers from a camera (the
+// box's faces and the plane, including the contact line).
+TestScene boxOnPlaneScene(int res);
+// A 2 x 2 m light at y = 2.5 over boxes of several heights (a floating one too): penumbrae
+// up to a metre wide; receivers from a camera.
+TestScene widePenumbraScene(int res);
+
+// Per-pixel |a - b| of channel "Y" over pixels with A > 0 in both.
+struct ImageError {
+  double mean = 0.0;
+  double p99 = 0.0;
+  double max = 0.0;
+  double meanSigned = 0.0;  // mean of a - b
+  int pixels = 0;
+};
+ImageError compareY(const Image& a, const Image& b);
+// Writes a, b and a - b as one EXR (channels a, b, diff) under the test temp dir and returns
+// the path; also lists the worst pixels in the returned string after the path.
+std::string writeDiagnostic(const std::string& name, const Image& a, const Image& b);
+
+}  // namespace penumbra::raytrace::testing
