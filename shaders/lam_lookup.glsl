@@ -51,5 +51,5 @@ float lamShadow(vec3 p, vec3 n) {
       wsum += w;
     }
   }
-  return wsum > 0.0 ? sum / wsum : 0.0;
+  return wsum > 0.0 ? clamp(sum / wsum, 0.0, 1.0) : 0.0;  // clamp: float rounding of the weights
 }

@@ -23,18 +23,18 @@ float hardShadow(int slot, vec3 p, vec3 n, vec3 eye) {
 float shadowFactor(int l, vec3 p, vec3 n, LightGpu L, ivec2 px) {
   if (L.position.w != 0.0 && dot(p - L.position.xyz, L.direction.xyz) <= 0.0) return 0.0;
   if (L.direction.w == 0.0) return 1.0;  // "shadows": false
-  if (l == 0) {
+  int slot = L.outline.z;
+  if (l == 0 && slot < 0) {  // light 0's soft method (a point light 0 has a hard slot)
 #if defined(SHADOW_NONE)
     return 1.0;
 #elif defined(SHADOW_TEXTURE)
     vec2 s = texelFetch(uShadowTexture, px, 0).rg;
-    return s.g > 0.0 ? s.r / s.g : 0.0;
+    return s.g > 0.0 ? clamp(s.r / s.g, 0.0, 1.0) : 0.0;
 #elif defined(SHADOW_LAM)
     return lamShadow(p, facing(n, p, L.position.xyz));
 #elif defined(SHADOW_PCSS)
     return pcssShadow(p, facing(n, p, L.position.xyz), L);
 #endif
   }
-  int slot = L.outline.z;
   return slot >= 0 ? hardShadow(slot, p, n, L.position.xyz) : 1.0;
 }

@@ -39,6 +39,8 @@ VisibilityResult traceCbrt(const EmbreeScene& embree, const scene::Scene& scene,
   cs.enabled = settings.coherence;
   cs.borderRule = settings.borderRule;
   cs.borderStride = settings.borderStride;
+  cs.twoNeighbourPrediction = settings.twoNeighbourPrediction;
+  cs.boundaryStride = settings.boundaryStride;
   cs.tileSize = settings.tileSize;
   clock.reset();
   sampleLight(*tracer, cells, receivers, embree.epsilon(), cs, out, {&progress, split, 1.0f});

@@ -22,7 +22,9 @@ struct CbrtSettings {
   BorderRule borderRule = BorderRule::kStrided;
   uint32_t seed = 1;             // cell jitter (and extra depth viewpoints)
   // Finer controls; the defaults are the tested ones.
-  int borderStride = 4;
+  int borderStride = 6;              // see BorderRule::kStrided
+  bool twoNeighbourPrediction = true;  // false: the paper's previous-pixel prediction
+  int boundaryStride = 1;              // see CoherenceSettings
   int tileSize = 16;
   float depthNearFraction = 0.02f;
   float continuityTolerance = 5e-3f;

@@ -23,7 +23,7 @@ class PixelSampler {
       for (int x = c_ - 2; x >= 0; --x) ring_.push_back(x + c_ * (c_ - 1));
       for (int y = c_ - 2; y >= 1; --y) ring_.push_back(c_ * y);
     }
-    queue_.reserve(4 * n_);
+    queue_.reserve(8 * n_);
   }
 
   // Every cell; returns the rays traced.
@@ -33,26 +33,39 @@ class PixelSampler {
     return n_;
   }
 
-  // Predicts from the current visibility image (the previous pixel's); returns rays traced.
-  int coherent(const glm::vec3& origin, int step) {
-    pred_ = vis_;
+  // Predicts from visibility image a (required), b (optional second neighbour) and d (the
+  // pixel diagonally between them, optional); returns the rays traced. `step` rotates the
+  // strided subsets from pixel to pixel.
+  int coherent(const glm::vec3& origin, int step, const uint8_t* a, const uint8_t* b, const uint8_t* d) {
     ++generation_;
     rays_ = 0;
     queue_.clear();
+    disagree_.clear();
+    for (int c = 0; c < n_; ++c) {
+      pred_[c] = a[c];
+      if (b && a[c] != b[c]) {
+        if (d) pred_[c] = a[c] != d[c] ? a[c] : b[c];
+        disagree_.push_back(c);
+      }
+    }
+    vis_ = pred_;
     // Border cells by rule.
     int stride = settings_.borderRule == BorderRule::kAll ? 1 : std::max(1, settings_.borderStride);
     int phase = step % stride;
     for (size_t k = 0; k < ring_.size(); ++k)
       if (static_cast<int>(k % stride) == phase) trace(origin, ring_[k]);
-    // Cells on a blocked/unblocked boundary of the prediction, both sides.
+    // Cells on a blocked/unblocked boundary of the prediction (both sides), by stride.
+    int bs = std::max(1, settings_.boundaryStride);
     for (int y = 0; y < c_; ++y)
       for (int x = 0; x < c_; ++x) {
+        if ((x + y + step) % bs != 0) continue;
         int c = x + c_ * y;
         uint8_t v = pred_[c];
         if ((x > 0 && pred_[c - 1] != v) || (x + 1 < c_ && pred_[c + 1] != v) ||
             (y > 0 && pred_[c - c_] != v) || (y + 1 < c_ && pred_[c + c_] != v))
           trace(origin, c);
       }
+    for (int c : disagree_) trace(origin, c);
     // Propagate contradictions.
     while (!queue_.empty()) {
       int c = queue_.back();
@@ -73,10 +86,14 @@ class PixelSampler {
     if (v == pred_[c]) return;
     vis_[c] = v;
     int x = c % c_, y = c / c_;
-    if (x > 0) queue_.push_back(c - 1);
-    if (x + 1 < c_) queue_.push_back(c + 1);
-    if (y > 0) queue_.push_back(c - c_);
-    if (y + 1 < c_) queue_.push_back(c + c_);
+    // All 8 neighbours: a thin occluder's shadow is a broken line of single blocked cells
+    // that moves diagonally as often as not; 4-neighbour propagation loses it.
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        int xx = x + dx, yy = y + dy;
+        if ((dx == 0 && dy == 0) || xx < 0 || yy < 0 || xx >= c_ || yy >= c_) continue;
+        queue_.push_back(xx + c_ * yy);
+      }
   }
 
   const ShadowTracer& tracer_;
@@ -87,7 +104,7 @@ class PixelSampler {
   std::vector<uint32_t> stamp_;
   uint32_t generation_ = 0;
   int rays_ = 0;
-  std::vector<int> ring_, queue_;
+  std::vector<int> ring_, queue_, disagree_;
 };
 
 }  // namespace
@@ -162,21 +179,45 @@ void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Rece
     parallelForWithProgress(tilesX * tilesY, [&](int tile) {
       const int x0 = (tile % tilesX) * t, y0 = (tile / tilesX) * t;
       const int x1 = std::min(x0 + t, w), y1 = std::min(y0 + t, h);
+      const int tw = x1 - x0;
+      const size_t n = static_cast<size_t>(cells.count());
       PixelSampler sampler(tracer, cells, settings);
-      int px = -1, py = -1;  // previous valid pixel in scan order, or -1
+      // Visibility images of this tile's previous and current rows, and which are computed.
+      std::vector<uint8_t> rowAbove(tw * n), rowHere(tw * n), doneAbove(tw, 0), doneHere(tw, 0);
+      int px = -1, py = -1;              // previous pixel in scan order, if computed
+      const uint8_t* prevVis = nullptr;  // its visibility image
       int step = 0;
       for (int y = y0; y < y1; ++y) {
         const bool forward = ((y - y0) % 2) == 0;
-        for (int i = 0; i < x1 - x0; ++i, ++step) {
+        std::fill(doneHere.begin(), doneHere.end(), 0);
+        for (int i = 0; i < tw; ++i, ++step) {
           const int x = forward ? x0 + i : x1 - 1 - i;
+          const int xi = x - x0;
           if (!shadeable(x, y)) { px = -1; continue; }
           if (!valid(x, y)) { writeDark(x, y); px = -1; continue; }
           const glm::vec3 origin = originOf(receivers.index(x, y));
-          int n = px >= 0 && coherentStep(px, py, x, y) ? sampler.coherent(origin, step) : sampler.full(origin);
-          write(x, y, sampler.visibility(), n);
+          // Predictors: the previous pixel in scan order (beside, or above at a row turn) and,
+          // with two-neighbour prediction, the one above when that is a different pixel.
+          const uint8_t* a = px >= 0 && coherentStep(px, py, x, y) ? prevVis : nullptr;
+          const uint8_t* b = nullptr;
+          const bool aboveIsPrev = px == x && py == y - 1;
+          if (settings.twoNeighbourPrediction && y > y0 && !aboveIsPrev && doneAbove[xi] && coherentStep(x, y - 1, x, y))
+            b = &rowAbove[xi * n];
+          const uint8_t* d = nullptr;
+          if (a && b && doneAbove[px - x0] && coherentStep(px, y - 1, px, y) && coherentStep(px, y - 1, x, y - 1))
+            d = &rowAbove[(px - x0) * n];
+          if (!a) std::swap(a, b);
+          int rays = a ? sampler.coherent(origin, step, a, b, d) : sampler.full(origin);
+          write(x, y, sampler.visibility(), rays);
+          std::copy(sampler.visibility(), sampler.visibility() + n, &rowHere[xi * n]);
+          doneHere[xi] = 1;
           px = x;
           py = y;
+          prevVis = &rowHere[xi * n];
         }
+        // Swapping the vectors keeps prevVis valid: it now points into rowAbove.
+        std::swap(rowAbove, rowHere);
+        std::swap(doneAbove, doneHere);
       }
     }, progress);
   }

@@ -12,15 +12,24 @@ namespace penumbra::raytrace {
 // the light across its border, where the prediction has no boundary to flag it.
 enum class BorderRule {
   kAll,      // the paper: every border cell (4C - 4: 60 of 256), every pixel
-  kStrided,  // every borderStride-th border cell, the phase advancing by one per pixel, so each
-             // border cell is re-checked every borderStride pixels; a contradiction still
-             // propagates to its neighbours, so an entering shadow is caught within a few pixels
+  kStrided,  // every borderStride-th border cell (10 of 60 at the default 6), the phase
+             // advancing by one per pixel, so each border cell is re-checked every borderStride
+             // pixels; a contradiction propagates to its neighbours, so an entering shadow is
+             // caught within a few pixels, and the pixel above has often seen it already
 };
 
 struct CoherenceSettings {
   bool enabled = true;       // false: brute force, every cell of every pixel
   BorderRule borderRule = BorderRule::kStrided;
-  int borderStride = 4;
+  int borderStride = 6;
+  // false: the paper's prediction, the previous pixel in scan order. true: also the pixel above
+  // (the previous row of the tile); cells where the two disagree are traced, and cells
+  // they agree on are predicted with that value (see sampleLight).
+  bool twoNeighbourPrediction = true;
+  // Boundary cells traced: 1 = all of them (the paper); k > 1 = those with (x + y + pixel) % k
+  // == 0, a rotating checkerboard: a boundary that moved flips a connected strip of cells
+  // along it, one traced cell of which floods the rest through propagation.
+  int boundaryStride = 1;
   int tileSize = 16;         // pixels per side of a scan tile; each tile starts from scratch
   // Coherence breaks (full recompute) where the receiver jumps: the step to this pixel is
   // longer than jumpFactor times the neighbouring steps along the same direction (the local
@@ -37,10 +46,16 @@ struct CoherenceSettings {
 // Brute force runs parallel over rows. Coherent sampling runs parallel over tiles, each
 // scanned in serpentine order (left to right, then back) so that consecutive pixels touch:
 //  1. The first pixel of a tile, and any pixel where coherence breaks, traces every cell.
-//  2. Otherwise predict the previous pixel's visibility image; trace the low-confidence cells:
-//     the border cells the rule picks and every cell with a 4-neighbour of the other value.
-//  3. Where a traced cell contradicts the prediction, trace its 4-neighbours too, and so on
+//  2. Otherwise predict from the previous pixel's visibility image (and, with two-neighbour
+//     prediction, the one above: agreeing cells take the shared value, disagreeing ones the
+//     value that differs from the pixel diagonally between them, which extrapolates a moving
+//     boundary, and are traced); trace the low-confidence cells: the border cells the rule
+//     picks, the boundary cells (a 4-neighbour predicted the other way) the stride picks, and
+//     the disagreeing cells.
+//  3. Where a traced cell contradicts the prediction, trace its 8 neighbours too, and so on
 //     until no new contradiction appears (a flood fill of the moved region).
+// A neighbour serves as a predictor only if coherent with the pixel (no position jump, normal
+// within maxNormalAngle, both covered and lit); with none, the pixel is traced in full.
 // Each tile depends only on its pixels, so output is identical for any thread count.
 void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Receivers& receivers, float epsilon,
                  const CoherenceSettings& settings, VisibilityResult& out, const ProgressSpan& progress);

@@ -258,7 +258,7 @@ void Renderer::uploadLights() {
 }
 
 void Renderer::renderFrame(const scene::Camera& camera, int width, int height) {
-  if (!precomputeComplete()) precompute();
+  if (!precomputeValid_) precompute();  // a progressive caller has already started it
   ensureTargets(width, height);
   eye_ = camera.position;
 

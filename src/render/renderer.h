@@ -44,7 +44,8 @@ class Renderer {
   const PrecomputeTimings& precomputeTimings() const { return precomputeTimings_; }
 
   // Renders one frame (G-buffer, the per-frame shadow passes, shading) at width x height.
-  // Runs precompute() first if it is out of date.
+  // Runs precompute() in full first if it was invalidated and not restarted since; a LAM
+  // still being built progressively is used as it is (normalized by the views so far).
   void renderFrame(const scene::Camera& camera, int width, int height);
 
   // For CPU methods (raytrace, cbrt): light 0's shadow factor per pixel (row 0 at the top),

@@ -1,6 +1,7 @@
 // appendGltf and loadGltfScene: tinygltf reads the file, then a validated walk of its nodes.
 #include "scene/gltf_loader.h"
 
+#include <cfloat>
 #include <climits>
 #include <filesystem>
 
@@ -36,6 +37,11 @@ bool isFinite(const glm::dmat4& m) {
     for (int r = 0; r < 4; ++r)
       if (!std::isfinite(m[c][r])) return false;
   return true;
+}
+
+// Finite and representable as float (a double -> float cast out of range is undefined).
+bool fitsFloat(const glm::dvec3& v) {
+  return std::abs(v.x) <= FLT_MAX && std::abs(v.y) <= FLT_MAX && std::abs(v.z) <= FLT_MAX;
 }
 
 // det(m) * inverse-transpose(m): transforms normals, and stays defined when m is singular.
@@ -260,19 +266,22 @@ class Flattener {
     mesh.name = (name.empty() ? at("meshes", meshIndex) : name) + "/" + std::to_string(p);
     glm::dmat3 linear(world);
     double det = glm::determinant(linear);
+    // Every element must be finite, used or not: a NaN anywhere means a broken file.
+    for (size_t v = 0; v < pos.count; ++v) {
+      if (!penumbra::isFinite(glm::vec3(pos.get(v, 0), pos.get(v, 1), pos.get(v, 2))))
+        fail(where + ".POSITION: vertex " + std::to_string(v) + " is not finite");
+      if (hasNormals && !penumbra::isFinite(glm::vec3(nrm.get(v, 0), nrm.get(v, 1), nrm.get(v, 2))))
+        fail(where + ".NORMAL: vertex " + std::to_string(v) + " is not finite");
+      if (hasUvs && !penumbra::isFinite(glm::vec2(uv.get(v, 0), uv.get(v, 1))))
+        fail(where + ".TEXCOORD_0: vertex " + std::to_string(v) + " is not finite");
+    }
     for (uint32_t v : used) {
-      glm::vec3 q(pos.get(v, 0), pos.get(v, 1), pos.get(v, 2));
-      if (!penumbra::isFinite(q)) fail(where + ".POSITION: vertex " + std::to_string(v) + " is not finite");
-      glm::vec3 w(world * glm::dvec4(q, 1.0));
-      if (!penumbra::isFinite(w)) fail(where + ": vertex " + std::to_string(v) + " is not finite once transformed");
-      mesh.positions.push_back(w);
+      glm::dvec3 w(world * glm::dvec4(pos.get(v, 0), pos.get(v, 1), pos.get(v, 2), 1.0));
+      if (!fitsFloat(w)) fail(where + ": vertex " + std::to_string(v) + " is not finite once transformed");
+      mesh.positions.push_back(glm::vec3(w));
     }
     if (hasUvs)
-      for (uint32_t v : used) {
-        glm::vec2 t(uv.get(v, 0), uv.get(v, 1));
-        if (!penumbra::isFinite(t)) fail(where + ".TEXCOORD_0: vertex " + std::to_string(v) + " is not finite");
-        mesh.uvs.push_back(t);
-      }
+      for (uint32_t v : used) mesh.uvs.push_back(glm::vec2(uv.get(v, 0), uv.get(v, 1)));
     mesh.indices = std::move(corners);
     if (det < 0.0)  // a mirroring transform flips winding; keep counter-clockwise from outside
       for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3) std::swap(mesh.indices[i + 1], mesh.indices[i + 2]);
@@ -282,7 +291,6 @@ class Flattener {
       bool anyBad = false;
       for (size_t i = 0; i < used.size(); ++i) {
         glm::vec3 q(nrm.get(used[i], 0), nrm.get(used[i], 1), nrm.get(used[i], 2));
-        if (!penumbra::isFinite(q)) fail(where + ".NORMAL: vertex " + std::to_string(used[i]) + " is not finite");
         glm::dvec3 w = normalMatrix * glm::dvec3(q);
         double len = glm::length(w);
         bad[i] = !(glm::length(q) > 1e-6f) || !(len > 1e-30) || !std::isfinite(len);
@@ -385,6 +393,7 @@ class Flattener {
     up /= glm::length(up);
     if (!penumbra::isFinite(glm::vec3(fwd)) || !penumbra::isFinite(glm::vec3(up)))
       fail(at("nodes", node) + ": camera transform is degenerate");
+    if (!fitsFloat(glm::dvec3(world[3]))) fail(at("nodes", node) + ": camera position is not finite");
     extras_.hasCamera = true;
     extras_.cameraPosition = glm::vec3(world[3]);
     extras_.cameraForward = glm::vec3(fwd);
@@ -414,6 +423,7 @@ class Flattener {
     if (!penumbra::isFinite(g.color) || glm::any(glm::lessThan(g.color, glm::vec3(0.0f))))
       fail(lat + ".color: must be finite and >= 0");
     if (!std::isfinite(g.intensity) || g.intensity < 0.0f) fail(lat + ".intensity: must be finite and >= 0");
+    if (!fitsFloat(glm::dvec3(world[3]))) fail(where + ": light position is not finite");
     g.position = glm::vec3(world[3]);
     glm::dvec3 d = glm::dmat3(world) * glm::dvec3(0, 0, -1);  // lights shine down their -Z
     g.direction = glm::vec3(d / glm::length(d));

@@ -100,6 +100,13 @@ class Schema {
 
 void checkRoot(const Schema& s, const json& root) {
   if (!root.is_object()) s.fail("top level", "expected a JSON object");
+  // glTF 1.0 files fail many checks below; say what they are instead.
+  if (auto a = root.find("asset"); a != root.end() && a->is_object() && a->contains("version")) {
+    const json& v = (*a)["version"];
+    if (v.is_number() || (v.is_string() && !v.get<std::string>().starts_with("2")))
+      s.fail("asset.version", "is " + (v.is_string() ? v.get<std::string>() : v.dump()) +
+                                  ": penumbra reads glTF 2.0 only");
+  }
   s.object(root, "glTF");
   s.field(root, "asset", Kind::kObject, "glTF", true);
   s.field(root["asset"], "version", Kind::kString, "asset", true);
@@ -124,6 +131,8 @@ void checkRoot(const Schema& s, const json& root) {
     s.field(o, "scale", Kind::kNumbers, at, false, 3);
     s.field(o, "translation", Kind::kNumbers, at, false, 3);
     s.field(o, "weights", Kind::kNumbers, at);
+    if (o.contains("matrix") && (o.contains("translation") || o.contains("rotation") || o.contains("scale")))
+      s.fail(at, "has both matrix and translation/rotation/scale");
     if (o.contains("extensions") && o["extensions"].contains("KHR_lights_punctual"))
       s.field(o["extensions"]["KHR_lights_punctual"], "light", Kind::kIndex,
               at + ".extensions.KHR_lights_punctual", true);
@@ -233,7 +242,7 @@ std::string glbJson(const Schema& s, const std::string& bytes) {
     return v;
   };
   if (bytes.size() < 20 || bytes.compare(0, 4, "glTF") != 0) s.fail("GLB header", "not a binary glTF file");
-  if (u32(4) != 2) s.fail("GLB header", "version " + std::to_string(u32(4)) + " is not 2");
+  if (u32(4) != 2) s.fail("GLB header", "version " + std::to_string(u32(4)) + ": penumbra reads glTF 2.0 only");
   uint32_t length = u32(12);
   if (u32(16) != 0x4E4F534Au) s.fail("GLB header", "first chunk is not JSON");
   if (length > bytes.size() - 20) s.fail("GLB header", "JSON chunk runs past the end of the file");

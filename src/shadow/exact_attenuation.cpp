@@ -1,6 +1,8 @@
 // Exact attenuation past a parallel planar occluder by polygon clipping in the light's plane.
 #include "shadow/exact_attenuation.h"
 
+#include <algorithm>
+
 #include "core/error.h"
 #include "core/polygon.h"
 
@@ -26,7 +28,7 @@ float exactAttenuationParallel(const scene::Light& light, const std::vector<glm:
     glm::dvec3 x = glm::dvec3(p) + s * glm::dvec3(q - p) - glm::dvec3(light.position);
     shadow.emplace_back(static_cast<float>(glm::dot(x, glm::dvec3(r))), static_cast<float>(glm::dot(x, glm::dvec3(u))));
   }
-  if (signedArea(shadow) < 0.0f) shadow.assign(shadow.rbegin(), shadow.rend());
+  if (signedArea(shadow) < 0.0f) std::reverse(shadow.begin(), shadow.end());
   const float hw = 0.5f * light.size.x, hh = 0.5f * light.size.y;
   const Polygon2 rect = {{-hw, -hh}, {hw, -hh}, {hw, hh}, {-hw, hh}};  // CCW
   float covered = std::abs(signedArea(clipConvex(shadow, rect)));

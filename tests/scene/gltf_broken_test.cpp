@@ -1,9 +1,11 @@
 // Tests for the glTF loader on assimp's broken files: each loads repaired or fails cleanly.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "core/error.h"
 #include "scene/load.h"
-#include "test_paths.h"
+#include "test_util.h"
 
 namespace penumbra::scene {
 namespace {
@@ -25,8 +27,6 @@ std::string loadError(const std::string& rel) {
   }
   return "";
 }
-
-#define EXPECT_CONTAINS(haystack, needle) EXPECT_NE((haystack).find(needle), std::string::npos) << (haystack)
 
 TEST(GltfBroken, BoxWithInfinitesIsRejected) {
   std::string e = loadError("BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb");
@@ -128,6 +128,36 @@ TEST(GltfBroken, NotAFileAndWrongExtension) {
   EXPECT_THROW(loadScene(assimpModel("BoxTextured-glTF")), InputError);                      // a folder
   EXPECT_THROW(loadScene(assimpModel("BoxTextured-glTF/CesiumLogoFlat.png")), InputError);  // not a scene
   EXPECT_CONTAINS(loadError("BoxTextured-glTF/BoxTextured0.bin"), "unknown file type");
+}
+
+TEST(GltfBroken, GltfOneFilesAreNamedAsSuch) {
+  EXPECT_CONTAINS(loadError("../glTF/TwoBoxes/TwoBoxes.gltf"), "penumbra reads glTF 2.0 only");
+  EXPECT_CONTAINS(loadError("../glTF/BoxTextured-glTF-Binary/BoxTextured.glb"), "GLB header: version 1");
+}
+
+TEST(GltfBroken, EveryAssimpGltfFileLoadsOrFailsCleanly) {
+  int loaded = 0, rejected = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator("/usr/share/assimp/models")) {
+    std::string ext = e.path().extension().string();
+    if (ext != ".gltf" && ext != ".glb") continue;
+    std::string path = e.path().string();
+    try {
+      Scene s = loadScene(path);
+      EXPECT_GT(s.triangleCount(), 0u) << path;
+      EXPECT_FALSE(s.lights.empty()) << path;
+      for (const Mesh& m : s.meshes)
+        for (size_t i = 0; i < m.positions.size(); ++i) {
+          ASSERT_TRUE(isFinite(m.positions[i])) << path;
+          ASSERT_NEAR(glm::length(m.normals.at(i)), 1.0f, 1e-4f) << path;
+        }
+      ++loaded;
+    } catch (const InputError& err) {
+      EXPECT_EQ(std::string(err.what()).rfind(path + ": ", 0), 0u) << err.what();
+      ++rejected;
+    }
+  }
+  EXPECT_GE(loaded, 20);  // 25 on Debian bookworm's assimp-testmodels
+  EXPECT_GE(rejected, 20);
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 #include "core/image_io.h"
 #include "scene/gltf_loader.h"
 #include "scene/load.h"
-#include "test_paths.h"
+#include "test_util.h"
 
 namespace penumbra::scene {
 namespace {

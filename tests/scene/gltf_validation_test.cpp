@@ -9,15 +9,13 @@
 
 #include "core/error.h"
 #include "scene/load.h"
-#include "test_paths.h"
+#include "test_util.h"
 
 namespace penumbra::scene {
 namespace {
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
-
-#define EXPECT_CONTAINS(haystack, needle) EXPECT_NE((haystack).find(needle), std::string::npos) << (haystack)
 
 class GltfValidation : public ::testing::Test {
  protected:
@@ -61,8 +59,9 @@ class GltfValidation : public ::testing::Test {
 TEST_F(GltfValidation, AccessorBufferViewAndBufferRanges) {
   EXPECT_CONTAINS(errorAfter([](json& d) { d["accessors"][2]["count"] = 1000000000; }), "runs past the end of bufferViews[1]");
   EXPECT_CONTAINS(errorAfter([](json& d) { d["accessors"][2]["count"] = 25; }), "runs past the end of bufferViews[1]");
-  EXPECT_CONTAINS(errorAfter([](json& d) { d["accessors"][2]["byteOffset"] = 1e12; }), "runs past the end");
-  EXPECT_CONTAINS(errorAfter([](json& d) { d["bufferViews"][1]["byteStride"] = 2; }), "byteStride 2 does not fit");
+  EXPECT_CONTAINS(errorAfter([](json& d) { d["accessors"][2]["byteOffset"] = 1000000000000LL; }), "runs past the end");
+  EXPECT_CONTAINS(errorAfter([](json& d) { d["bufferViews"][1]["byteStride"] = 8; }), "byteStride 8 does not fit 12-byte");
+  EXPECT_CONTAINS(errorAfter([](json& d) { d["bufferViews"][1]["byteStride"] = 2; }), "byteStride");  // tinygltf
   EXPECT_CONTAINS(errorAfter([](json& d) { d["bufferViews"][1]["byteLength"] = 100000; }), "runs past the end of buffer 0");
   EXPECT_CONTAINS(errorAfter([](json& d) { d["bufferViews"][2]["byteOffset"] = 700; }), "runs past the end of buffer 0");
   EXPECT_CONTAINS(errorAfter([](json& d) { d["accessors"][2]["bufferView"] = 9; }), "bufferView 9 does not exist");
@@ -70,7 +69,7 @@ TEST_F(GltfValidation, AccessorBufferViewAndBufferRanges) {
   EXPECT_CONTAINS(errorAfter([](json& d) { d["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = 8; }),
                   "accessor 8 does not exist");
   EXPECT_CONTAINS(errorAfter([](json& d) { d["accessors"][2].erase("bufferView"); }), "has no bufferView");
-  EXPECT_CONTAINS(errorAfter([](json& d) { d["accessors"][2]["sparse"] = json::object({{"count", 1}}); }), "is sparse");
+  EXPECT_CONTAINS(errorAfter([](json& d) { d["accessors"][2]["sparse"] = json::object({{"count", 1}}); }), "sparse");
 }
 
 TEST_F(GltfValidation, AccessorTypes) {
@@ -170,29 +169,14 @@ TEST_F(GltfValidation, HierarchiesThatWouldHangOrOverflowTheStack) {
   }
 }
 
-// Little-endian bytes of floats then uint16 indices, as a base64 data URI.
-std::string dataUri(const std::vector<float>& floats, const std::vector<uint16_t>& shorts) {
-  std::string bytes(reinterpret_cast<const char*>(floats.data()), floats.size() * 4);
-  bytes.append(reinterpret_cast<const char*>(shorts.data()), shorts.size() * 2);
-  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out = "data:application/octet-stream;base64,";
-  for (size_t i = 0; i < bytes.size(); i += 3) {
-    uint32_t v = uint8_t(bytes[i]) << 16;
-    if (i + 1 < bytes.size()) v |= uint8_t(bytes[i + 1]) << 8;
-    if (i + 2 < bytes.size()) v |= uint8_t(bytes[i + 2]);
-    for (size_t j = 0; j < 4; ++j) out += i + j <= bytes.size() ? k[(v >> (18 - 6 * j)) & 63] : '=';
-  }
-  return out;
-}
-
-// One primitive over 4 positions of a unit square in xz (normal +y, counter-clockwise from
-// above) with the given mode and uint16 indices (none: unindexed).
+// One primitive over the 4 corners of a unit square in xz, vertex 3 raised by `extra`, with
+// the given mode and uint16 indices (none: unindexed).
 Scene square(const fs::path& dir, int mode, const std::vector<uint16_t>& indices, float extra = 0.0f) {
-  std::vector<float> pos = {0, 0, 0, 0, 0, -1, 1, 0, 0, 1, extra, -1};
+  std::vector<float> pos = {0, 0, 0, 1, 0, 0, 0, 0, -1, 1, extra, -1};
   json d = {{"asset", {{"version", "2.0"}}},
             {"scenes", {{{"nodes", {0}}}}},
             {"nodes", {{{"mesh", 0}}}},
-            {"buffers", {{{"byteLength", 48 + 2 * indices.size()}, {"uri", dataUri(pos, indices)}}}},
+            {"buffers", {{{"byteLength", 48 + 2 * indices.size()}, {"uri", test::dataUri(pos, indices)}}}},
             {"bufferViews", {{{"buffer", 0}, {"byteLength", 48}}}},
             {"accessors", {{{"bufferView", 0}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"}}}}};
   json prim = {{"attributes", {{"POSITION", 0}}}, {"mode", mode}};
@@ -208,9 +192,9 @@ Scene square(const fs::path& dir, int mode, const std::vector<uint16_t>& indices
 }
 
 TEST_F(GltfValidation, StripsAndFansBecomeTriangles) {
-  // Vertices 0 (0,0,0), 1 (0,0,-1), 2 (1,0,0), 3 (1,0,-1): the strip 0 1 2 3 and the fan
-  // 0 2 3 1 both cover the square; every triangle must face +y.
-  for (auto [mode, idx] : {std::pair<int, std::vector<uint16_t>>{5, {2, 3, 0, 1}}, {5, {}}, {6, {0, 2, 3, 1}}}) {
+  // Vertices 0 (0,0,0), 1 (1,0,0), 2 (0,0,-1), 3 (1,0,-1): the strips 0 1 2 3 and 1 3 0 2 and
+  // the fan 0 1 3 2 cover the square; every triangle must face +y.
+  for (auto [mode, idx] : {std::pair<int, std::vector<uint16_t>>{5, {1, 3, 0, 2}}, {5, {}}, {6, {0, 1, 3, 2}}}) {
     Scene s = square(dir_, mode, idx);
     const Mesh& m = s.meshes.at(0);
     ASSERT_EQ(m.triangleCount(), 2u) << "mode " << mode;

@@ -7,7 +7,7 @@
 #include "core/error.h"
 #include "scene/load.h"
 #include "scene/scene_file.h"
-#include "test_paths.h"
+#include "test_util.h"
 
 namespace penumbra::scene {
 namespace {
@@ -40,8 +40,6 @@ std::string errorOf(const std::string& text, const std::string& prefix = kPath) 
 }
 
 std::string lightError(const std::string& light) { return errorOf(sceneText(std::string("[") + kBox + "]", "[" + light + "]")); }
-
-#define EXPECT_CONTAINS(haystack, needle) EXPECT_NE((haystack).find(needle), std::string::npos) << (haystack)
 
 TEST(SceneFileBad, MissingModels) {
   EXPECT_EQ(errorOf(std::string("{\"lights\": [") + kLight + "]}"), kPath + ": missing required key \"models\"");

@@ -1,0 +1,74 @@
+// An unoccluded plane lit at any angle and any scale gives ATT = 1 exactly (no acne), and
+// ATT = 0 behind the light's plane, for every GPU method.
+#include <gtest/gtest.h>
+
+#include "render_fixture.h"
+
+namespace penumbra::test {
+
+struct UnoccludedCase {
+  shadow::Method method;
+  float elevationDeg;
+  float scale;
+};
+
+class Unoccluded : public ::testing::TestWithParam<UnoccludedCase> {};
+
+TEST_P(Unoccluded, PlaneIsExactlyOne) {
+  const UnoccludedCase c = GetParam();
+  const float s = c.scale;
+  scene::Scene sc;
+  sc.meshes.push_back(groundPlane(4.0f, s));
+  scene::Light l = downRectLight(0.8f, 0.0f, s);
+  float e = radians(c.elevationDeg);
+  l.position = s * glm::vec3(3.0f * std::cos(e), 3.0f * std::sin(e), 0.5f);
+  l.direction = glm::normalize(-l.position);
+  l.up = glm::vec3(0.0f, 1.0f, 0.0f);
+  ASSERT_TRUE(l.orthonormalize());
+  sc.lights.push_back(l);
+  sc.camera = topDownCamera(6.0f, 2.2f, s);
+  shadow::ShadowSettings st;
+  st.method = c.method;
+  st.lightSamples = 16;
+  st.lamSize = 256;
+  RenderResult r = renderMethod(sc, st, 96, 96);
+  int front = 0, behind = 0, bad = 0;
+  for (int y = 0; y < 96; ++y)
+    for (int x = 0; x < 96; ++x) {
+      if (r.positions.at(x, y, 3) == 0.0f) continue;
+      glm::vec3 p(r.positions.at(x, y, 0), r.positions.at(x, y, 1), r.positions.at(x, y, 2));
+      float side = glm::dot(p - l.position, l.direction) / s;
+      float v = r.shadow.at(x, y, 0);
+      ASSERT_TRUE(std::isfinite(v));
+      if (side > 1e-3f) {
+        ++front;
+        bad += v != 1.0f;
+      } else if (side < -1e-3f) {
+        ++behind;
+        bad += v != 0.0f;
+      }
+    }
+  EXPECT_GT(front, 1000);
+  EXPECT_EQ(bad, 0) << writeDiagnostic(std::string("unoccluded_") + shadow::methodName(c.method), r.shadow);
+}
+
+std::vector<UnoccludedCase> unoccludedCases() {
+  std::vector<UnoccludedCase> out;
+  for (shadow::Method m : {shadow::Method::kHard, shadow::Method::kPcss, shadow::Method::kLam, shadow::Method::kAccum})
+    for (float elev : {8.0f, 30.0f, 75.0f})
+      for (float scale : {1e-3f, 1.0f, 1e3f, 1e4f}) out.push_back({m, elev, scale});
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllMethods, Unoccluded, ::testing::ValuesIn(unoccludedCases()),
+                         [](const ::testing::TestParamInfo<UnoccludedCase>& i) {
+                           char buf[96];
+                           std::snprintf(buf, sizeof buf, "%s_elev%d_scale%g", shadow::methodName(i.param.method),
+                                         static_cast<int>(i.param.elevationDeg), i.param.scale);
+                           std::string n(buf);
+                           for (char& ch : n)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return n;
+                         });
+
+}  // namespace penumbra::test
