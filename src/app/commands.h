@@ -17,6 +17,8 @@ struct ViewOptions {
 CLI::App* addRenderCommand(CLI::App& cli, RenderOptions& o);
 int runRender(RenderOptions& o);
 CLI::App* addViewCommand(CLI::App& cli, ViewOptions& o);
+CLI::App* addPlanCommand(CLI::App& cli, RenderOptions& o);
+int runPlan(RenderOptions& o);
 int runView(ViewOptions& o);
 
 }  // namespace penumbra::app

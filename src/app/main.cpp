@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   app::RenderOptions render;
   CLI::App* viewCmd = app::addViewCommand(cli, view);
   CLI::App* renderCmd = app::addRenderCommand(cli, render);
+  app::RenderOptions plan;
+  CLI::App* planCmd = app::addPlanCommand(cli, plan);
   // `penumbra SCENE` is `penumbra view SCENE`.
   std::string bareScene;
   cli.add_option("scene", bareScene, "scene file (.json, .gltf, .glb): opens the previewer");
@@ -32,6 +34,7 @@ int main(int argc, char** argv) {
   try {
     if (renderCmd->parsed()) return app::runRender(render);
     if (viewCmd->parsed()) return app::runView(view);
+    if (planCmd->parsed()) return app::runPlan(plan);
     if (!bareScene.empty()) {
       view.scene = bareScene;
       return app::runView(view);

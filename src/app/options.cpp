@@ -36,6 +36,8 @@ void addShadowOptions(CLI::App& cmd, RenderOptions& o) {
   cmd.add_option("--coherence", o.coherenceName, "cbrt coherence sampler: on|off")
       ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
   cmd.add_option("--seed", o.shadow.seed, "sample pattern seed")->capture_default_str();
+  cmd.add_flag("--keep-samples", o.shadow.keepSamples,
+               "keep N light samples even where the plan finds fewer resolve the penumbrae");
 }
 
 void finishShadowOptions(RenderOptions& o) {

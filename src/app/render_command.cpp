@@ -48,6 +48,10 @@ int runRender(RenderOptions& o) {
   finishShadowOptions(o);
   std::string ext = std::filesystem::path(o.out).extension().string();
   if (ext != ".exr" && ext != ".png") throw InputError(o.out + ": --out must end in .exr or .png");
+  // Fail before rendering, not after: the output's folder must exist.
+  std::filesystem::path outDir = std::filesystem::path(o.out).parent_path();
+  if (!outDir.empty() && !std::filesystem::is_directory(outDir))
+    throw InputError(o.out + ": no such directory " + outDir.string());
   Stopwatch total;
   RunStats stats;
   stats.method = o.methodName;

@@ -25,8 +25,8 @@ namespace penumbra::app {
 CLI::App* addViewCommand(CLI::App& cli, ViewOptions& o) {
   CLI::App* c = cli.add_subcommand("view", "the previewer: a window with the scene lit, orbit camera");
   c->add_option("scene", o.scene, "scene file (.json, .gltf, .glb)")->required();
-  c->add_option("--width", o.render.width, "window width")->check(CLI::Range(64, 16384));
-  c->add_option("--height", o.render.height, "window height")->check(CLI::Range(64, 16384));
+  c->add_option("--width", o.render.width, "window width (pixels)")->check(CLI::Range(16, 16384));
+  c->add_option("--height", o.render.height, "window height (pixels)")->check(CLI::Range(16, 16384));
   c->add_option("--quit-after-frames", o.quitAfterFrames, "close after this many frames (testing)");
   c->add_option("--screenshot", o.screenshot, "write the last frame to this PNG on closing");
   addShadowOptions(*c, o.render);

@@ -20,6 +20,12 @@ DepthImage::Range DepthImage::range(int level, int i, int j) const {
   return {t.w - half, t.w + half};
 }
 
+DepthImage::NodePlane DepthImage::plane(int level, int i, int j) const {
+  if (level > 0) return planes_[level - 1][static_cast<size_t>(j) * levelSize_[level] + i];
+  const Texel& t = texel(i, j);
+  return {t.w, t.gx, t.gy, 0.0f};
+}
+
 void DepthImage::render(const EmbreeScene& scene, float continuityTolerance, const ProgressSpan& progress) {
   const int r = resolution;
   texels_.assign(static_cast<size_t>(r) * r, Texel{});
@@ -72,26 +78,54 @@ void DepthImage::buildFlags(float tolerance) {
 }
 
 void DepthImage::buildPyramid() {
+  // Planes merge while they deviate less than this fraction of the node's inverse depth: a
+  // performance knob only, the tracer accounts for the deviation exactly.
+  constexpr float kPlanarTolerance = 1e-3f;
   levelSize_.assign(1, resolution);
   pyramid_.clear();
+  planes_.clear();
   while (levelSize_.back() > 1) {
-    int level = static_cast<int>(levelSize_.size());
-    int below = levelSize_.back();
-    int size = (below + 1) / 2;
+    const int level = static_cast<int>(levelSize_.size());
+    const int below = levelSize_.back();
+    const int size = (below + 1) / 2;
+    const float childSize = static_cast<float>(1 << (level - 1));
     levelSize_.push_back(size);
     pyramid_.emplace_back(static_cast<size_t>(size) * size);
+    planes_.emplace_back(static_cast<size_t>(size) * size);
     std::vector<Range>& out = pyramid_.back();
+    std::vector<NodePlane>& outPlanes = planes_.back();
     parallelFor(0, size, [&](int j) {
       for (int i = 0; i < size; ++i) {
         Range n{kInfinity, -kInfinity};
+        NodePlane p;
+        bool planar = true;
+        const float xc = (i + 0.5f) * 2.0f * childSize, yc = (j + 0.5f) * 2.0f * childSize;
+        float dev = 0.0f;
         for (int c = 0; c < 4; ++c) {
           int ci = 2 * i + (c & 1), cj = 2 * j + (c >> 1);
           if (ci >= below || cj >= below) continue;
           Range child = range(level - 1, ci, cj);
           n.minW = std::min(n.minW, child.minW);
           n.maxW = std::max(n.maxW, child.maxW);
+          if (!planar) continue;
+          NodePlane cp = plane(level - 1, ci, cj);
+          if (cp.deviation < 0.0f) { planar = false; continue; }
+          const float cx = (ci + 0.5f) * childSize, cy = (cj + 0.5f) * childSize;
+          if (c == 0) p = {cp.w + cp.gx * (xc - cx) + cp.gy * (yc - cy), cp.gx, cp.gy, 0.0f};
+          // The difference of two affine functions peaks at a corner of the child's square.
+          float worst = 0.0f;
+          for (int k = 0; k < 4; ++k) {
+            float x = cx + ((k & 1) ? 0.5f : -0.5f) * childSize, y = cy + ((k & 2) ? 0.5f : -0.5f) * childSize;
+            float mine = p.w + p.gx * (x - xc) + p.gy * (y - yc);
+            float theirs = cp.w + cp.gx * (x - cx) + cp.gy * (y - cy);
+            worst = std::max(worst, std::abs(mine - theirs));
+          }
+          dev = std::max(dev, worst + cp.deviation);
         }
+        if (planar && dev <= kPlanarTolerance * std::abs(p.w)) p.deviation = dev;
+        else p.deviation = -1.0f;
         out[static_cast<size_t>(j) * size + i] = n;
+        outPlanes[static_cast<size_t>(j) * size + i] = p;
       }
     });
   }

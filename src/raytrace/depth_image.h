@@ -47,6 +47,13 @@ class DepthImage {
     float minW = 0.0f;  // the farthest surface in the node (1/z)
     float maxW = 0.0f;  // the nearest
   };
+  // A node whose texels all lie on one plane (a floor, a box face, background): w = w0 +
+  // gx (X - Xc) + gy (Y - Yc) about the node's centre (Xc, Yc), and no texel's plane deviates
+  // from it by more than `deviation` (1/metres) anywhere in the node. deviation < 0: not planar.
+  struct NodePlane {
+    float w = 0.0f, gx = 0.0f, gy = 0.0f;
+    float deviation = -1.0f;
+  };
 
   glm::vec3 viewpoint{0.0f}, forward{0.0f, -1.0f, 0.0f}, right{1.0f, 0.0f, 0.0f}, up{0.0f, 0.0f, -1.0f};
   glm::vec2 tanLo{-1.0f}, tanHi{1.0f};
@@ -66,9 +73,12 @@ class DepthImage {
 
   // Pyramid: level 0 is the texels (a texel's range covers its plane over its square), level
   // L node (i, j) covers texels [i 2^L, (i + 1) 2^L) in both axes; the top level is 1 x 1.
+  // Besides the min/max range each node may carry a plane (NodePlane) so that rays over large
+  // flat regions are settled without descending to the texels.
   int levelCount() const { return static_cast<int>(levelSize_.size()); }
   int levelSize(int level) const { return levelSize_[level]; }
   Range range(int level, int i, int j) const;
+  NodePlane plane(int level, int i, int j) const;
 
   // Fills the texels from Embree (parallel over rows) and builds the flags and pyramid.
   void render(const EmbreeScene& scene, float continuityTolerance, const ProgressSpan& progress);
@@ -79,6 +89,7 @@ class DepthImage {
   std::vector<Texel> texels_;
   std::vector<int> levelSize_;
   std::vector<std::vector<Range>> pyramid_;  // levels 1 .. top (level 0 comes from the texels)
+  std::vector<std::vector<NodePlane>> planes_;  // likewise
 };
 
 // Viewpoints in the light's parameter square: M = 1 is the centre; otherwise the centres of

@@ -14,29 +14,44 @@ struct Interval {
   float t0, t1;
 };
 
-// Sorted, disjoint parameter intervals with a fixed capacity: on overflow the last two merge,
-// which only grows the hidden set (the conservative direction: towards "blocked").
+// Sorted, disjoint parameter intervals with a fixed capacity: on overflow the two closest
+// merge, which only grows the hidden set (the conservative direction: towards "blocked").
 class IntervalList {
  public:
   bool empty() const { return size_ == 0; }
   int size() const { return size_; }
   const Interval& operator[](int i) const { return items_[i]; }
   void clear() { size_ = 0; }
-  // Appends [t0, t1] (t0 >= every earlier t0), merging with the last interval if they touch.
-  void append(float t0, float t1) {
-    if (size_ > 0 && t0 <= items_[size_ - 1].t1 + 1e-6f) {
-      items_[size_ - 1].t1 = std::max(items_[size_ - 1].t1, t1);
+  // Adds [t0, t1], merging with whatever it touches (within kTouch).
+  void add(float t0, float t1) {
+    int i = 0;
+    while (i < size_ && items_[i].t1 + kTouch < t0) ++i;  // first interval not wholly before
+    int j = i;
+    while (j < size_ && items_[j].t0 <= t1 + kTouch) {    // merge every one it overlaps
+      t0 = std::min(t0, items_[j].t0);
+      t1 = std::max(t1, items_[j].t1);
+      ++j;
+    }
+    if (j > i) {  // replace items [i, j) by the union
+      items_[i] = {t0, t1};
+      std::copy(items_.begin() + j, items_.begin() + size_, items_.begin() + i + 1);
+      size_ -= j - i - 1;
       return;
     }
-    if (size_ == kCapacity) {
-      items_[size_ - 1].t1 = std::max(items_[size_ - 1].t1, t1);
+    if (size_ == kCapacity) {  // full: widen the nearest neighbour instead of inserting
+      int k = i == size_ ? size_ - 1 : i;
+      if (i > 0 && i < size_ && t0 - items_[i - 1].t1 < items_[i].t0 - t1) k = i - 1;
+      items_[k] = {std::min(t0, items_[k].t0), std::max(t1, items_[k].t1)};
       return;
     }
-    items_[size_++] = {t0, t1};
+    std::copy_backward(items_.begin() + i, items_.begin() + size_, items_.begin() + size_ + 1);
+    items_[i] = {t0, t1};
+    ++size_;
   }
 
  private:
   static constexpr int kCapacity = 48;
+  static constexpr float kTouch = 1e-6f;
   std::array<Interval, kCapacity> items_;
   int size_ = 0;
 };
@@ -77,7 +92,7 @@ March march(const DepthImage& img, const glm::vec3& q0, const glm::vec3& q1, flo
     float den = (1.0f - s) * wa + s * wb;
     return ta + (tb - ta) * (den > 0.0f ? s * wb / den : s);
   };
-  auto hide = [&](float s0, float s1) { hidden.append(toT(s0), toT(s1)); };
+  auto hide = [&](float s0, float s1) { hidden.add(toT(s0), toT(s1)); };
 
   // The part of [s0, s1] inside the node's box [x0, x1] x [y0, y1] (image coordinates).
   auto clipBox = [&](float x0, float x1, float y0, float y1, float& s0, float& s1) {
@@ -103,14 +118,32 @@ March march(const DepthImage& img, const glm::vec3& q0, const glm::vec3& q1, flo
   };
   std::array<Node, 96> stack;
   int top = 0;
-  const int topLevel = img.levelCount() - 1;
   {
+    // Start at the coarsest level where the segment's box spans at most 2 x 2 nodes.
     float s0 = 0.0f, s1 = 1.0f;
     if (!clipBox(0.0f, r, 0.0f, r, s0, s1)) return March::kDone;
-    stack[top++] = {topLevel, 0, 0, s0, s1};
+    glm::vec2 p0 = a + s0 * ab, p1 = a + s1 * ab;
+    glm::vec2 lo2 = glm::clamp(glm::min(p0, p1), glm::vec2(0.0f), glm::vec2(r - 1e-3f));
+    glm::vec2 hi2 = glm::clamp(glm::max(p0, p1), glm::vec2(0.0f), glm::vec2(r - 1e-3f));
+    float extent = std::max(hi2.x - lo2.x, hi2.y - lo2.y);
+    int level = 0;
+    while (level + 1 < img.levelCount() && static_cast<float>(1 << level) < extent) ++level;
+    const int size = 1 << level;
+    const int i0 = static_cast<int>(lo2.x) >> level, i1 = static_cast<int>(hi2.x) >> level;
+    const int j0 = static_cast<int>(lo2.y) >> level, j1 = static_cast<int>(hi2.y) >> level;
+    for (int j = j1; j >= j0; --j)
+      for (int i = i1; i >= i0; --i) {
+        float c0 = s0, c1 = s1;
+        float x0 = static_cast<float>(i * size), y0 = static_cast<float>(j * size);
+        if (!clipBox(x0, std::min(x0 + size, r), y0, std::min(y0 + size, r), c0, c1)) continue;
+        stack[top++] = {level, i, j, c0, c1};
+      }
+    // Nearest to A on top of the stack.
+    for (int c = 1; c < top; ++c)
+      for (int e = c; e > 0 && stack[e - 1].s0 < stack[e].s0; --e) std::swap(stack[e - 1], stack[e]);
   }
   while (top > 0) {
-    const Node n = stack[--top];
+    Node n = stack[--top];
     const float w0 = wa + n.s0 * dw, w1 = wa + n.s1 * dw;
     const DepthImage::Range range = img.range(n.level, n.i, n.j);
     // 2a. Wholly in front of everything in the node: nothing here can block or hide it.
@@ -119,6 +152,36 @@ March march(const DepthImage& img, const glm::vec3& q0, const glm::vec3& q1, flo
     if (k * std::max(w0, w1) < range.minW) {
       hide(n.s0, n.s1);
       continue;
+    }
+    if (n.level > 0) {
+      // 2c. A planar node: g = k w_ray - w_plane is affine in s; beyond +-deviation the answer
+      // is certain for every texel, only the band around the crossing needs the children.
+      const DepthImage::NodePlane pl = img.plane(n.level, n.i, n.j);
+      if (pl.deviation >= 0.0f) {
+        const float half = 0.5f * static_cast<float>(1 << n.level);
+        const float xc = n.i * 2.0f * half + half, yc = n.j * 2.0f * half + half;
+        auto g = [&](float s) {
+          glm::vec2 p = a + s * ab;
+          return k * (wa + s * dw) - (pl.w + pl.gx * (p.x - xc) + pl.gy * (p.y - yc));
+        };
+        const float g0 = g(n.s0), g1 = g(n.s1), dev = pl.deviation;
+        if (std::min(g0, g1) >= dev) continue;
+        if (std::max(g0, g1) < -dev) {
+          hide(n.s0, n.s1);
+          continue;
+        }
+        // Narrow to the band |g| <= dev (g is monotone in s); hide the certain part behind.
+        if (g0 != g1) {
+          const float sHi = n.s0 + (n.s1 - n.s0) * ((g0 - dev) / (g0 - g1));   // g = dev
+          const float sLo = n.s0 + (n.s1 - n.s0) * ((g0 + dev) / (g0 - g1));   // g = -dev
+          float b0 = std::max(n.s0, std::min(sHi, sLo)), b1 = std::min(n.s1, std::max(sHi, sLo));
+          if (g0 < -dev && b0 > n.s0) hide(n.s0, b0);
+          if (g1 < -dev && b1 < n.s1) hide(b1, n.s1);
+          n.s0 = b0;
+          n.s1 = b1;
+          if (n.s0 > n.s1) continue;
+        }
+      }
     }
     if (n.level == 0) {
       // 3. The texel's plane along the segment: g = k w_ray - w_surface, affine in s.
@@ -185,7 +248,7 @@ bool ImageTracer::occluded(const glm::vec3& origin, const glm::vec3& lightPoint)
   std::sort(order.begin(), order.begin() + m, [&](int x, int y) { return dist[x] < dist[y] || (dist[x] == dist[y] && x < y); });
 
   IntervalList unresolved, next;
-  unresolved.append(0.0f, 1.0f);
+  unresolved.add(0.0f, 1.0f);
   for (int oi = 0; oi < m; ++oi) {
     const DepthImage& img = images_[order[oi]];
     if (img.empty) return false;  // sees nothing anywhere: every stretch is unblocked

@@ -24,12 +24,6 @@ static_assert(sizeof(LightGpu) == 64);
 
 constexpr int kAccumBatch = 32;
 
-bool needsHardMap(int l, const scene::Light& light, Method m) {
-  if (!light.shadows || m == Method::kNone) return false;
-  if (!light.isArea() || l > 0) return true;
-  return m == Method::kHard || m == Method::kPcss;
-}
-
 const char* shadowDefine(Method m) {
   switch (m) {
     case Method::kNone: return "SHADOW_NONE";
@@ -91,7 +85,7 @@ void Renderer::setSettings(const shadow::ShadowSettings& s) {
   const shadow::ShadowSettings& o = settings_;
   bool changed = s.method != o.method || s.lightSamples != o.lightSamples || s.lamSize != o.lamSize ||
                  s.bias != o.bias || s.maxLayers != o.maxLayers || s.weighting != o.weighting ||
-                 s.seed != o.seed;
+                 s.seed != o.seed || s.keepSamples != o.keepSamples;
   settings_ = s;
   if (changed) invalidate();
 }
@@ -110,7 +104,8 @@ void Renderer::buildHardMaps() {
   hardViews_.clear();
   hardSlot_.assign(lights_.size(), -1);
   for (size_t l = 0; l < lights_.size(); ++l) {
-    if (!needsHardMap(static_cast<int>(l), lights_[l], settings_.method)) continue;
+    shadow::ShadowPass pass = plan_.lights[l].pass;
+    if (pass != shadow::ShadowPass::kHardMap && pass != shadow::ShadowPass::kPcss) continue;
     hardSlot_[l] = static_cast<int>(hardViews_.size());
     hardViews_.push_back(shadow::fitLightView(lights_[l], lights_[l].position, region_, settings_.lamSize));
   }
@@ -125,15 +120,15 @@ void Renderer::buildHardMaps() {
 bool Renderer::precompute(int maxLamViews) {
   if (!precomputeValid_) {
     PENUMBRA_CHECK(!lights_.empty(), "scene without lights");
+    plan_ = shadow::makePlan(lights_, region_, gpuScene_->hasTextures(), settings_);
     const scene::Light& light0 = lights_[0];
     shadow::LightView centre = shadow::fitLightView(light0, light0.position, region_, settings_.lamSize);
     epsilon_ = settings_.bias >= 0.0f ? settings_.bias : shadow::defaultEpsilon(centre, region_);
     epsilonRel_ = shadow::relativeEpsilon(epsilon_, centre, region_);
     buildHardMaps();
-    const bool soft = light0.isArea() && light0.shadows;
-    if (settings_.method == Method::kLam && soft) {
+    if (plan_.lights[0].pass == shadow::ShadowPass::kLam) {
       LamConfig c;
-      c.samples = settings_.lightSamples;
+      c.samples = plan_.samples;
       c.resolution = settings_.lamSize;
       c.maxLayers = settings_.maxLayers;
       c.epsilonRel = epsilonRel_;
@@ -142,11 +137,11 @@ bool Renderer::precompute(int maxLamViews) {
       c.seed = settings_.seed;
       lam_ = std::make_unique<Lam>(light0, region_, c);
     }
-    if (settings_.method == Method::kAccum && soft) {
-      accumViews_ = shadow::fitLightViews(light0, scene::lightSamples(light0, settings_.lightSamples, settings_.seed),
+    if (plan_.lights[0].pass == shadow::ShadowPass::kAccum) {
+      accumViews_ = shadow::fitLightViews(light0, scene::lightSamples(light0, plan_.samples, settings_.seed),
                                           region_, settings_.lamSize);
       DepthViews::uploadViews(accumViewsSsbo_, accumViews_);
-      accumBatch_ = std::make_unique<DepthViews>(settings_.lamSize, std::min(kAccumBatch, settings_.lightSamples));
+      accumBatch_ = std::make_unique<DepthViews>(settings_.lamSize, std::min(kAccumBatch, plan_.samples));
       if (!accumProgram_.id()) accumProgram_ = gpu::Program::compute("accum_vote.comp");
     }
     uploadLights();  // after the hard-map slots are known

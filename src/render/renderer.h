@@ -13,6 +13,7 @@
 #include "render/gpu_scene.h"
 #include "render/lam.h"
 #include "scene/scene.h"
+#include "shadow/plan.h"
 #include "shadow/settings.h"
 
 namespace penumbra::render {
@@ -40,6 +41,8 @@ class Renderer {
   // bounds the LAM views voted in this call (progressive rebuild). True when complete.
   bool precompute(int maxLamViews = INT_MAX);
   bool precomputeComplete() const;
+  // The plan in force: valid after precompute().
+  const shadow::RenderPlan& plan() const { return plan_; }
   // Accumulated precompute time since the last invalidation.
   const PrecomputeTimings& precomputeTimings() const { return precomputeTimings_; }
 
@@ -86,6 +89,7 @@ class Renderer {
 
   // Precompute state.
   bool precomputeValid_ = false;
+  shadow::RenderPlan plan_;
   PrecomputeTimings precomputeTimings_;
   float epsilon_ = 0.0f;
   float epsilonRel_ = 0.0f;

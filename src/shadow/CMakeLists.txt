@@ -4,6 +4,7 @@ add_library(penumbra_shadow STATIC
   light_view.cpp
   settings.cpp
   bias.cpp
+  plan.cpp
   exact_attenuation.cpp)
 target_link_libraries(penumbra_shadow
   PUBLIC penumbra_scene

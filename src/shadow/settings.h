@@ -29,6 +29,7 @@ struct ShadowSettings {
   bool coherence = true;   // cbrt
   bool embreeTracer = false;  // cbrt: trace through Embree instead of the depth images
   uint32_t seed = 1;
+  bool keepSamples = false;  // keep N even where the plan finds fewer samples resolve the penumbrae
 };
 
 }  // namespace penumbra::shadow

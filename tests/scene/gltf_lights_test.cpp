@@ -49,14 +49,14 @@ json lightNode(int light, const json& trs) {
 }
 
 TEST(GltfLights, PointSpotAndDirectional) {
-  json lights = {{{"type", "point"}, {"color", {1, 0.5, 0.25}}, {"intensity", 40}},
-                 {{"type", "spot"}, {"intensity", 5}},
-                 {{"type", "directional"}, {"intensity", 3}}};
+  json lights = json::array({json{{"type", "point"}, {"color", {1, 0.5, 0.25}}, {"intensity", 40}},
+                             json{{"type", "spot"}, {"intensity", 5}, {"spot", json::object()}},
+                             json{{"type", "directional"}, {"intensity", 3}}});
   // -90 degrees about x turns the light's -Z to -Y: straight down.
   json down = {{"rotation", {-std::sqrt(0.5), 0, 0, std::sqrt(0.5)}}};
-  json nodes = {lightNode(0, {{"translation", {1, 2, 3}}}),
-                lightNode(1, {{"translation", {0, 4, 0}}, {"rotation", down["rotation"]}}),
-                lightNode(2, down)};
+  json nodes = json::array({lightNode(0, {{"translation", {1, 2, 3}}}),
+                            lightNode(1, {{"translation", {0, 4, 0}}, {"rotation", down["rotation"]}}),
+                            lightNode(2, down)});
   Scene s = loadScene(writeGltf("lights.gltf", nodes, lights));
   ASSERT_EQ(s.lights.size(), 3u);
   EXPECT_EQ(s.lights[0].type, LightType::kPoint);
@@ -78,10 +78,13 @@ TEST(GltfLights, PointSpotAndDirectional) {
 }
 
 TEST(GltfLights, BadLightsAreRejected) {
-  EXPECT_THROW(loadScene(writeGltf("l1.gltf", {lightNode(3, json::object())}, {{{"type", "point"}}})), InputError);
-  EXPECT_THROW(loadScene(writeGltf("l2.gltf", {lightNode(0, json::object())}, {{{"type", "area"}}})), InputError);
-  EXPECT_THROW(loadScene(writeGltf("l3.gltf", {lightNode(0, json::object())}, {{{"type", "point"}, {"intensity", -1}}})),
-               InputError);
+  // nlohmann reads a one-element braced list of objects ambiguously: spell the arrays out.
+  auto one = [](const json& j) { return json::array({j}); };
+  json node = one(lightNode(0, json::object()));
+  EXPECT_THROW(loadScene(writeGltf("l1.gltf", one(lightNode(3, json::object())), one({{"type", "point"}}))), InputError);
+  EXPECT_THROW(loadScene(writeGltf("l2.gltf", node, one({{"type", "area"}}))), InputError);
+  EXPECT_THROW(loadScene(writeGltf("l3.gltf", node, one({{"type", "point"}, {"intensity", -1}}))), InputError);
+  EXPECT_THROW(loadScene(writeGltf("l4.gltf", node, one({{"type", "point"}, {"color", {1, 1}}}))), InputError);
 }
 
 TEST(GltfLights, NoLightGivesTheDefaultRectLight) {
@@ -97,13 +100,13 @@ TEST(GltfLights, NoLightGivesTheDefaultRectLight) {
 }
 
 TEST(GltfLights, CameraNodeWorldTransform) {
-  json cams = {{{"type", "orthographic"}, {"orthographic", {{"xmag", 1}, {"ymag", 1}, {"znear", 0.1}, {"zfar", 10}}}},
-               {{"type", "perspective"}, {"perspective", {{"yfov", 0.5}, {"znear", 0.1}}}}};
+  json cams = json::array({json{{"type", "orthographic"}, {"orthographic", {{"xmag", 1}, {"ymag", 1}, {"znear", 0.1}, {"zfar", 10}}}},
+                           json{{"type", "perspective"}, {"perspective", {{"yfov", 0.5}, {"znear", 0.1}}}}});
   // The orthographic camera comes first and is skipped; the perspective one hangs under a
   // parent translated by (0, 1, 0), itself at (0, 0, 5) turned 90 degrees about y: looking down -X.
   json child = {{"camera", 1}, {"translation", {0, 0, 5}}, {"rotation", {0, std::sqrt(0.5), 0, std::sqrt(0.5)}}};
-  std::string path = writeGltf("camera.gltf", {{{"camera", 0}}, {{"translation", {0, 1, 0}}, {"children", {3}}}, child},
-                               json::array(), cams);
+  json nodes = json::array({json{{"camera", 0}}, json{{"translation", {0, 1, 0}}, {"children", {3}}}, child});
+  std::string path = writeGltf("camera.gltf", nodes, json::array(), cams);
   // Node 3 is listed as a root too by writeGltf; drop that so it has one parent.
   std::ifstream in(path);
   json d = json::parse(in);

@@ -1,0 +1,191 @@
+// penumbra's command line, run as a user would: exit codes, one-line errors, output files.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "core/image_io.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliRun {
+  int code = -1;
+  std::string out, err;
+};
+
+fs::path tempDir() {
+  fs::path d = fs::temp_directory_path() / ("penumbra_cli_test_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Runs build/penumbra with `args` (shell words) from the temp dir, without a display.
+CliRun runPenumbra(const std::string& args) {
+  fs::path dir = tempDir();
+  std::string cmd = "cd '" + dir.string() + "' && env -u DISPLAY '" PENUMBRA_BINARY_DIR "/penumbra' " + args +
+                    " >'" + (dir / "stdout").string() + "' 2>'" + (dir / "stderr").string() + "'";
+  int status = std::system(cmd.c_str());
+  CliRun r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(dir / "stdout");
+  r.err = slurp(dir / "stderr");
+  return r;
+}
+
+std::string scenePath(const std::string& name) { return std::string(PENUMBRA_SOURCE_DIR) + "/scenes/" + name; }
+
+int lineCount(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+}  // namespace
+
+TEST(Cli, HelpExitsZero) {
+  CliRun r = runPenumbra("--help");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.out.find("render"), std::string::npos);
+  CliRun rr = runPenumbra("render --help");
+  EXPECT_EQ(rr.code, 0);
+  EXPECT_NE(rr.out.find("--light-samples"), std::string::npos);
+}
+
+TEST(Cli, MissingSceneIsExitTwoWithOneLineNamingIt) {
+  CliRun r = runPenumbra("render /nonexistent/scene.json --out x.png");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("/nonexistent/scene.json"), std::string::npos) << r.err;
+}
+
+TEST(Cli, MalformedSceneIsExitTwo) {
+  fs::path bad = tempDir() / "bad.json";
+  std::ofstream(bad) << "{\"models\": [ {\"path\": 3 ";
+  CliRun r = runPenumbra("render '" + bad.string() + "' --out x.png");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("bad.json"), std::string::npos) << r.err;
+}
+
+TEST(Cli, BrokenGltfIsExitTwo) {
+  CliRun r = runPenumbra("render /usr/share/assimp/models/glTF2/BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb --out x.png");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_FALSE(fs::exists(tempDir() / "x.png"));
+}
+
+TEST(Cli, BadFlagsAreExitTwo) {
+  EXPECT_EQ(runPenumbra("render " + scenePath("boxes.json") + " --out x.png --method bogus").code, 2);
+  EXPECT_EQ(runPenumbra("render " + scenePath("boxes.json") + " --out x.png --light-samples 0").code, 2);
+  EXPECT_EQ(runPenumbra("render " + scenePath("boxes.json") + " --out x.png --light-samples 2000").code, 2);
+  EXPECT_EQ(runPenumbra("render " + scenePath("boxes.json") + " --out x.txt").code, 2);
+  EXPECT_EQ(runPenumbra("render " + scenePath("boxes.json") + " --out x.png --width -4").code, 2);
+}
+
+TEST(Cli, UnwritableOutputLeavesNoFile) {
+  fs::path out = tempDir() / "missing_dir" / "x.exr";
+  CliRun r = runPenumbra("render " + scenePath("boxes.json") + " --width 32 --height 24 --out '" + out.string() + "'");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(out.parent_path()));
+}
+
+TEST(Cli, AttenuationExrHasYAndCoverage) {
+  fs::path out = tempDir() / "att.exr";
+  CliRun r = runPenumbra("render " + scenePath("boxes.json") + " --width 80 --height 60 --light-samples 16 --output attenuation --out '" +
+                   out.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find(out.string()), std::string::npos);  // prints the path
+  penumbra::Image img = penumbra::readExr(out.string());
+  int y = img.channelIndex("Y"), a = img.channelIndex("A");
+  ASSERT_GE(y, 0);
+  ASSERT_GE(a, 0);
+  int covered = 0, shadowed = 0;
+  for (int j = 0; j < img.height(); ++j)
+    for (int i = 0; i < img.width(); ++i) {
+      float v = img.at(i, j, y), c = img.at(i, j, a);
+      ASSERT_TRUE(c == 0.0f || c == 1.0f);
+      ASSERT_TRUE(std::isfinite(v) && v >= 0.0f && v <= 1.0f);
+      if (c == 0.0f) {
+        ASSERT_EQ(v, 0.0f);  // background
+      }
+      covered += c == 1.0f;
+      shadowed += c == 1.0f && v < 0.5f;
+    }
+  EXPECT_GT(covered, 1000);
+  EXPECT_GT(shadowed, 10);
+}
+
+TEST(Cli, AttenuationPngIsSixteenBitGrey) {
+  fs::path out = tempDir() / "att.png";
+  CliRun r = runPenumbra("render " + scenePath("boxes.json") + " --width 40 --height 30 --light-samples 4 --output attenuation --out '" +
+                   out.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream f(out, std::ios::binary);
+  unsigned char head[26];
+  f.read(reinterpret_cast<char*>(head), 26);
+  EXPECT_EQ(head[24], 16);  // IHDR bit depth
+  EXPECT_EQ(head[25], 0);   // colour type grey
+}
+
+TEST(Cli, StatsJsonNamesWhatRan) {
+  fs::path out = tempDir() / "c.exr", stats = tempDir() / "s.json";
+  CliRun r = runPenumbra("render " + scenePath("boxes.json") + " --width 64 --height 48 --light-samples 8 --frames 3 --out '" +
+                   out.string() + "' --stats '" + stats.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  nlohmann::json j = nlohmann::json::parse(slurp(stats));
+  EXPECT_EQ(j["method"], "lam");
+  EXPECT_EQ(j["width"], 64);
+  EXPECT_EQ(j["height"], 48);
+  EXPECT_GT(j["scene"]["triangles"].get<int>(), 0);
+  EXPECT_EQ(j["scene"]["lights"], 1);
+  for (const char* k : {"load", "precompute", "frame_median", "total"}) EXPECT_TRUE(j["timings_ms"].contains(k)) << k;
+  EXPECT_EQ(j["timings_ms"]["frames"].size(), 3u);
+  std::vector<std::string> passes = j["passes"];
+  EXPECT_NE(std::find(passes.begin(), passes.end(), "lam_precompute"), passes.end());
+  EXPECT_NE(std::find(passes.begin(), passes.end(), "shade"), passes.end());
+  EXPECT_EQ(j["lam"]["views"], 8);
+}
+
+TEST(Cli, ViewWithoutDisplayRendersHeadlessAndPrintsThePath) {
+  CliRun r = runPenumbra("view " + scenePath("boxes.json") + " --width 64 --height 48 --light-samples 4");
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::string path = r.out.substr(0, r.out.find('\n'));
+  EXPECT_TRUE(fs::exists(path)) << r.out;
+}
+
+TEST(Cli, PlanOfAPointLightSceneRunsNoLam) {
+  fs::path scene = tempDir() / "point.json";
+  std::ofstream(scene) << R"({"models": [{"shape": "plane", "size": [4, 4]},
+    {"shape": "box", "size": [1, 1, 1], "translation": [0, 0.5, 0]}],
+    "lights": [{"type": "point", "position": [0, 3, 0], "intensity": 5}]})";
+  CliRun r = runPenumbra("plan '" + scene.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("shadow map"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("no LAM precompute"), std::string::npos) << r.out;
+  fs::path stats = tempDir() / "p.json";
+  ASSERT_EQ(runPenumbra("render '" + scene.string() + "' --width 32 --height 24 --out p.png --stats '" + stats.string() + "'").code, 0);
+  std::vector<std::string> passes = nlohmann::json::parse(slurp(stats))["passes"];
+  EXPECT_EQ(std::find(passes.begin(), passes.end(), "lam_precompute"), passes.end());
+  EXPECT_NE(std::find(passes.begin(), passes.end(), "hard_maps"), passes.end());
+}
+
+TEST(Cli, ShadowsFalseRunsNoShadowPass) {
+  fs::path scene = tempDir() / "noshadow.json";
+  std::ofstream(scene) << R"({"models": [{"shape": "plane", "size": [4, 4]}],
+    "lights": [{"type": "rect", "position": [0, 3, 0], "direction": [0, -1, 0], "up": [0, 0, -1],
+                "size": [1, 1], "shadows": false}]})";
+  fs::path stats = tempDir() / "n.json";
+  ASSERT_EQ(runPenumbra("render '" + scene.string() + "' --width 32 --height 24 --out n.png --stats '" + stats.string() + "'").code, 0);
+  std::vector<std::string> passes = nlohmann::json::parse(slurp(stats))["passes"];
+  EXPECT_EQ(passes, (std::vector<std::string>{"gbuffer", "shade"}));
+}
