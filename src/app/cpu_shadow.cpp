@@ -1,13 +1,90 @@
 // computeCpuShadow: G-buffer receivers -> raytrace integrators -> light 0's shadow factor.
 #include "app/cpu_shadow.h"
 
+#include "app/progress_bar.h"
 #include "core/error.h"
+#include "core/timer.h"
+#include "raytrace/cbrt.h"
+#include "raytrace/embree_scene.h"
+#include "raytrace/reference.h"
 
 namespace penumbra::app {
 
-CpuShadowResult computeCpuShadow(const scene::Scene&, render::Renderer&, const shadow::ShadowSettings&,
-                                 const scene::Camera&, int, int, bool) {
-  throw InputError("--method: raytrace and cbrt are being integrated");
+namespace {
+
+// The renderer's G-buffer as receivers (row 0 at the top, as both read it).
+raytrace::Receivers receiversFromGBuffer(const render::Renderer& renderer) {
+  Image pos = renderer.readPositions(), nrm = renderer.readNormals();
+  raytrace::Receivers r;
+  r.width = pos.width();
+  r.height = pos.height();
+  r.position.resize(r.pixelCount());
+  r.normal.resize(r.pixelCount());
+  r.covered.resize(r.pixelCount());
+  for (int y = 0; y < r.height; ++y)
+    for (int x = 0; x < r.width; ++x) {
+      size_t i = r.index(x, y);
+      r.covered[i] = pos.at(x, y, 3) > 0.0f;
+      r.position[i] = {pos.at(x, y, 0), pos.at(x, y, 1), pos.at(x, y, 2)};
+      glm::vec3 n(nrm.at(x, y, 0), nrm.at(x, y, 1), nrm.at(x, y, 2));
+      float len = glm::length(n);
+      r.normal[i] = len > 0.0f ? n / len : glm::vec3(0, 1, 0);
+    }
+  return r;
+}
+
+}  // namespace
+
+CpuShadowResult computeCpuShadow(const scene::Scene& scene, render::Renderer& renderer,
+                                 const shadow::ShadowSettings& s, const scene::Camera& camera, int width,
+                                 int height, bool irradianceRatio) {
+  // Primary visibility from the rasterized G-buffer, so every method sees the same points.
+  renderer.renderFrame(camera, width, height);
+  raytrace::Receivers receivers = receiversFromGBuffer(renderer);
+  CpuShadowResult out;
+  Stopwatch bvh;
+  raytrace::EmbreeScene embree(scene);
+  double bvhMs = bvh.elapsedMs();
+
+  const scene::Light& light = scene.lights.at(0);
+  ProgressBar bar(s.method == shadow::Method::kRaytrace ? "raytrace" : "cbrt");
+  raytrace::ProgressCallback progress = [&](float f) { return bar.update(f); };
+  raytrace::VisibilityResult v;
+  try {
+    if (s.method == shadow::Method::kRaytrace) {
+      raytrace::ReferenceSettings rs;
+      rs.cells = s.lightCells;
+      rs.seed = s.seed;
+      v = raytrace::traceReference(embree, light, receivers, rs, progress);
+    } else {
+      raytrace::CbrtSettings cs;
+      cs.cells = s.lightCells;
+      cs.depthImages = s.depthImages;
+      cs.depthResolution = s.depthImageSize;
+      cs.tracer = s.embreeTracer ? raytrace::TracerKind::kEmbree : raytrace::TracerKind::kImage;
+      cs.coherence = s.coherence;
+      cs.seed = s.seed;
+      v = raytrace::traceCbrt(embree, scene, light, receivers, cs, progress);
+    }
+  } catch (const raytrace::Cancelled&) {
+    bar.finish();
+    throw InputError("interrupted: no file written");
+  }
+  bar.finish();
+  out.factor = irradianceRatio ? v.irradianceRatio : v.attenuation;
+  out.rays = v.raysPerPixel;
+  out.precomputeMs = bvhMs + v.stats.depthImagesMs;
+  out.traceMs = v.stats.tracingMs;
+  const int cells = s.lightCells * s.lightCells;
+  out.stats["rays"] = {{"total", v.stats.raysTotal},
+                       {"per_pixel_mean", v.stats.raysPerPixelMean},
+                       {"per_pixel_max", v.stats.raysPerPixelMax},
+                       {"cells", cells},
+                       {"shaded_pixels", v.stats.shadedPixels},
+                       {"ray_ratio_vs_brute_force",
+                        v.stats.raysPerPixelMean > 0 ? cells / v.stats.raysPerPixelMean : 0.0}};
+  out.stats["cpu_ms"] = {{"bvh", bvhMs}, {"depth_images", v.stats.depthImagesMs}, {"tracing", v.stats.tracingMs}};
+  return out;
 }
 
 }  // namespace penumbra::app

@@ -12,6 +12,7 @@ namespace penumbra::app {
 
 struct CpuShadowResult {
   Image factor;  // Y = ATT (or the irradiance ratio), A = coverage; row 0 at the top
+  Image rays;    // Y = shadow rays traced per pixel
   double precomputeMs = 0.0;  // BVH and depth images
   double traceMs = 0.0;
   nlohmann::json stats;

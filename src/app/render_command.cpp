@@ -73,7 +73,7 @@ int runRender(RenderOptions& o) {
   renderer.setSettings(o.shadow);
 
   const OutputKind kind = o.output();
-  Image shadowImage;
+  Image shadowImage, raysImage;
   if (shadow::isCpuMethod(o.shadow.method)) {
     CpuShadowResult cpu = computeCpuShadow(scene, renderer, o.shadow, scene.camera, o.width, o.height,
                                            kind == OutputKind::kIrradianceRatio);
@@ -81,6 +81,7 @@ int runRender(RenderOptions& o) {
     stats.frameMs.push_back(cpu.traceMs);
     stats.extra = cpu.stats;
     shadowImage = cpu.factor;
+    raysImage = cpu.rays;
     renderer.setShadowImage(cpu.factor.channel(0));
     renderer.renderFrame(scene.camera, o.width, o.height);
   } else {
@@ -106,6 +107,17 @@ int runRender(RenderOptions& o) {
   Image out = kind == OutputKind::kColor ? renderer.readColor()
               : shadowImage.width() > 0   ? shadowImage
                                           : renderer.readShadow();
+  if (kind == OutputKind::kColor && raysImage.width() > 0 && ext == ".exr") {
+    // Offline stills also carry the attenuation (Y) and the shadow rays per pixel.
+    Image full(out.width(), out.height(), {"R", "G", "B", "A", "Y", "rays"});
+    for (int y = 0; y < out.height(); ++y)
+      for (int x = 0; x < out.width(); ++x) {
+        for (int c = 0; c < 4; ++c) full.at(x, y, c) = out.at(x, y, c);
+        full.at(x, y, 4) = shadowImage.at(x, y, 0);
+        full.at(x, y, 5) = raysImage.at(x, y, 0);
+      }
+    out = std::move(full);
+  }
   if (!out.allFinite()) throw InternalError("the rendered image holds a non-finite value");
   writeImage(o.out, out, kind);
   stats.totalMs = total.elapsedMs();

@@ -12,20 +12,6 @@
 
 namespace penumbra::raytrace {
 
-DepthImage::Range DepthImage::range(int level, int i, int j) const {
-  if (level > 0) return pyramid_[level - 1][static_cast<size_t>(j) * levelSize_[level] + i];
-  const Texel& t = texel(i, j);
-  // The plane over the texel's square: centre value +- half a step in each axis.
-  float half = 0.5f * (std::abs(t.gx) + std::abs(t.gy));
-  return {t.w - half, t.w + half};
-}
-
-DepthImage::NodePlane DepthImage::plane(int level, int i, int j) const {
-  if (level > 0) return planes_[level - 1][static_cast<size_t>(j) * levelSize_[level] + i];
-  const Texel& t = texel(i, j);
-  return {t.w, t.gx, t.gy, 0.0f};
-}
-
 void DepthImage::render(const EmbreeScene& scene, float continuityTolerance, const ProgressSpan& progress) {
   const int r = resolution;
   texels_.assign(static_cast<size_t>(r) * r, Texel{});
@@ -82,18 +68,19 @@ void DepthImage::buildPyramid() {
   // performance knob only, the tracer accounts for the deviation exactly.
   constexpr float kPlanarTolerance = 1e-3f;
   levelSize_.assign(1, resolution);
-  pyramid_.clear();
-  planes_.clear();
+  levelOffset_.assign(1, 0);
+  size_t total = 0;
   while (levelSize_.back() > 1) {
-    const int level = static_cast<int>(levelSize_.size());
-    const int below = levelSize_.back();
-    const int size = (below + 1) / 2;
-    const float childSize = static_cast<float>(1 << (level - 1));
+    int size = (levelSize_.back() + 1) / 2;
+    levelOffset_.push_back(total);
     levelSize_.push_back(size);
-    pyramid_.emplace_back(static_cast<size_t>(size) * size);
-    planes_.emplace_back(static_cast<size_t>(size) * size);
-    std::vector<Range>& out = pyramid_.back();
-    std::vector<NodePlane>& outPlanes = planes_.back();
+    total += static_cast<size_t>(size) * size;
+  }
+  nodes_.assign(total, Node{});
+  for (int level = 1; level < levelCount(); ++level) {
+    const int below = levelSize_[level - 1];
+    const int size = levelSize_[level];
+    const float childSize = static_cast<float>(1 << (level - 1));
     parallelFor(0, size, [&](int j) {
       for (int i = 0; i < size; ++i) {
         Range n{kInfinity, -kInfinity};
@@ -104,11 +91,11 @@ void DepthImage::buildPyramid() {
         for (int c = 0; c < 4; ++c) {
           int ci = 2 * i + (c & 1), cj = 2 * j + (c >> 1);
           if (ci >= below || cj >= below) continue;
-          Range child = range(level - 1, ci, cj);
+          Range child = level == 1 ? texelRange(texel(ci, cj)) : node(level - 1, ci, cj).range;
           n.minW = std::min(n.minW, child.minW);
           n.maxW = std::max(n.maxW, child.maxW);
           if (!planar) continue;
-          NodePlane cp = plane(level - 1, ci, cj);
+          NodePlane cp = level == 1 ? texelPlane(texel(ci, cj)) : node(level - 1, ci, cj).plane;
           if (cp.deviation < 0.0f) { planar = false; continue; }
           const float cx = (ci + 0.5f) * childSize, cy = (cj + 0.5f) * childSize;
           if (c == 0) p = {cp.w + cp.gx * (xc - cx) + cp.gy * (yc - cy), cp.gx, cp.gy, 0.0f};
@@ -122,10 +109,8 @@ void DepthImage::buildPyramid() {
           }
           dev = std::max(dev, worst + cp.deviation);
         }
-        if (planar && dev <= kPlanarTolerance * std::abs(p.w)) p.deviation = dev;
-        else p.deviation = -1.0f;
-        out[static_cast<size_t>(j) * size + i] = n;
-        outPlanes[static_cast<size_t>(j) * size + i] = p;
+        p.deviation = planar && dev <= kPlanarTolerance * std::abs(p.w) ? dev : -1.0f;
+        nodes_[levelOffset_[level] + static_cast<size_t>(j) * size + i] = {n, p};
       }
     });
   }

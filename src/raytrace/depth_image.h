@@ -75,10 +75,22 @@ class DepthImage {
   // L node (i, j) covers texels [i 2^L, (i + 1) 2^L) in both axes; the top level is 1 x 1.
   // Besides the min/max range each node may carry a plane (NodePlane) so that rays over large
   // flat regions are settled without descending to the texels.
+  struct Node {
+    Range range;
+    NodePlane plane;
+  };
   int levelCount() const { return static_cast<int>(levelSize_.size()); }
   int levelSize(int level) const { return levelSize_[level]; }
-  Range range(int level, int i, int j) const;
-  NodePlane plane(int level, int i, int j) const;
+  // Level >= 1 only (level 0: texelRange / texelPlane).
+  const Node& node(int level, int i, int j) const {
+    return nodes_[levelOffset_[level] + static_cast<size_t>(j) * levelSize_[level] + i];
+  }
+  static Range texelRange(const Texel& t) {
+    // The plane over the texel's square: centre value +- half a step in each axis.
+    float half = 0.5f * (std::abs(t.gx) + std::abs(t.gy));
+    return {t.w - half, t.w + half};
+  }
+  static NodePlane texelPlane(const Texel& t) { return {t.w, t.gx, t.gy, 0.0f}; }
 
   // Fills the texels from Embree (parallel over rows) and builds the flags and pyramid.
   void render(const EmbreeScene& scene, float continuityTolerance, const ProgressSpan& progress);
@@ -88,8 +100,8 @@ class DepthImage {
   void buildPyramid();
   std::vector<Texel> texels_;
   std::vector<int> levelSize_;
-  std::vector<std::vector<Range>> pyramid_;  // levels 1 .. top (level 0 comes from the texels)
-  std::vector<std::vector<NodePlane>> planes_;  // likewise
+  std::vector<size_t> levelOffset_;  // into nodes_, per level (entry 0 unused)
+  std::vector<Node> nodes_;          // levels 1 .. top, one contiguous array
 };
 
 // Viewpoints in the light's parameter square: M = 1 is the centre; otherwise the centres of

@@ -95,15 +95,16 @@ March march(const DepthImage& img, const glm::vec3& q0, const glm::vec3& q1, flo
   auto hide = [&](float s0, float s1) { hidden.add(toT(s0), toT(s1)); };
 
   // The part of [s0, s1] inside the node's box [x0, x1] x [y0, y1] (image coordinates).
+  const glm::bvec2 flat(std::abs(ab.x) < 1e-12f, std::abs(ab.y) < 1e-12f);
+  const glm::vec2 inv(flat.x ? 0.0f : 1.0f / ab.x, flat.y ? 0.0f : 1.0f / ab.y);
   auto clipBox = [&](float x0, float x1, float y0, float y1, float& s0, float& s1) {
     for (int axis = 0; axis < 2; ++axis) {
-      float lo0 = axis == 0 ? x0 : y0, hi0 = axis == 0 ? x1 : y1;
-      float o = a[axis], dir = ab[axis];
-      if (std::abs(dir) < 1e-12f) {
-        if (o < lo0 || o > hi0) return false;
+      const float lo0 = axis == 0 ? x0 : y0, hi0 = axis == 0 ? x1 : y1;
+      if (flat[axis]) {
+        if (a[axis] < lo0 || a[axis] > hi0) return false;
         continue;
       }
-      float e0 = (lo0 - o) / dir, e1 = (hi0 - o) / dir;
+      float e0 = (lo0 - a[axis]) * inv[axis], e1 = (hi0 - a[axis]) * inv[axis];
       if (e0 > e1) std::swap(e0, e1);
       s0 = std::max(s0, e0);
       s1 = std::min(s1, e1);
@@ -145,7 +146,9 @@ March march(const DepthImage& img, const glm::vec3& q0, const glm::vec3& q1, flo
   while (top > 0) {
     Node n = stack[--top];
     const float w0 = wa + n.s0 * dw, w1 = wa + n.s1 * dw;
-    const DepthImage::Range range = img.range(n.level, n.i, n.j);
+    const DepthImage::Texel* texel = n.level == 0 ? &img.texel(n.i, n.j) : nullptr;
+    const DepthImage::Node* node = n.level > 0 ? &img.node(n.level, n.i, n.j) : nullptr;
+    const DepthImage::Range range = texel ? DepthImage::texelRange(*texel) : node->range;
     // 2a. Wholly in front of everything in the node: nothing here can block or hide it.
     if (std::min(w0, w1) >= range.maxW) continue;
     // 2b. Wholly behind everything: hidden, and no crossing can happen inside.
@@ -156,7 +159,7 @@ March march(const DepthImage& img, const glm::vec3& q0, const glm::vec3& q1, flo
     if (n.level > 0) {
       // 2c. A planar node: g = k w_ray - w_plane is affine in s; beyond +-deviation the answer
       // is certain for every texel, only the band around the crossing needs the children.
-      const DepthImage::NodePlane pl = img.plane(n.level, n.i, n.j);
+      const DepthImage::NodePlane& pl = node->plane;
       if (pl.deviation >= 0.0f) {
         const float half = 0.5f * static_cast<float>(1 << n.level);
         const float xc = n.i * 2.0f * half + half, yc = n.j * 2.0f * half + half;
@@ -185,7 +188,7 @@ March march(const DepthImage& img, const glm::vec3& q0, const glm::vec3& q1, flo
     }
     if (n.level == 0) {
       // 3. The texel's plane along the segment: g = k w_ray - w_surface, affine in s.
-      const DepthImage::Texel& t = img.texel(n.i, n.j);
+      const DepthImage::Texel& t = *texel;
       if (!(t.flags & DepthImage::kSurface)) continue;
       auto g = [&](float s) {
         glm::vec2 p = a + s * ab;

@@ -1,0 +1,51 @@
+// ProgressBar.
+#include "app/progress_bar.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+
+namespace penumbra::app {
+
+namespace {
+std::atomic<bool> gInterrupted{false};
+void onSigint(int) { gInterrupted = true; }
+using Handler = void (*)(int);
+Handler gPrevious = SIG_DFL;
+}  // namespace
+
+ProgressBar::ProgressBar(std::string label) : label_(std::move(label)) {
+  gInterrupted = false;
+  gPrevious = std::signal(SIGINT, onSigint);
+}
+
+ProgressBar::~ProgressBar() {
+  finish();
+  std::signal(SIGINT, gPrevious);
+}
+
+bool ProgressBar::interrupted() { return gInterrupted; }
+
+bool ProgressBar::update(float fraction) {
+  if (gInterrupted) return false;
+  const int width = 30;
+  int filled = static_cast<int>(fraction * width + 0.5f);
+  double elapsed = clock_.elapsedMs() / 1000.0;
+  double left = fraction > 0.01f ? elapsed * (1.0 - fraction) / fraction : 0.0;
+  std::string bar(static_cast<size_t>(filled), '#');
+  bar.resize(width, '.');
+  std::fprintf(stderr, "\r%s [%s] %3.0f%%  %.1fs elapsed, ~%.1fs left ", label_.c_str(), bar.c_str(),
+               100.0 * fraction, elapsed, left);
+  std::fflush(stderr);
+  drawn_ = true;
+  return true;
+}
+
+void ProgressBar::finish() {
+  if (drawn_) std::fprintf(stderr, "\n");
+  drawn_ = false;
+}
+
+}  // namespace penumbra::app
