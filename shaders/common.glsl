@@ -36,3 +36,23 @@ float lambertEdge(vec3 a, vec3 b, vec3 n) {
   if (s < 1e-9) return 0.0;
   return atan(s, dot(a, b)) * dot(n, c / s);
 }
+
+// Octahedral encoding of unit vectors (Cigolle et al. 2014): the G-buffer keeps two normals
+// in one RGBA16F texel.
+vec2 octEncode(vec3 n) {
+  n /= abs(n.x) + abs(n.y) + abs(n.z);
+  vec2 e = n.xy;
+  if (n.z < 0.0) e = (1.0 - abs(n.yx)) * vec2(n.x >= 0.0 ? 1.0 : -1.0, n.y >= 0.0 ? 1.0 : -1.0);
+  return e;
+}
+vec3 octDecode(vec2 e) {
+  vec3 n = vec3(e, 1.0 - abs(e.x) - abs(e.y));
+  if (n.z < 0.0) n.xy = (1.0 - abs(n.yx)) * vec2(n.x >= 0.0 ? 1.0 : -1.0, n.y >= 0.0 ? 1.0 : -1.0);
+  return normalize(n);
+}
+
+// G-buffer normals: xy = shading normal (interpolated, for irradiance), zw = geometric
+// normal (the triangle's, for shadow-test offsets and horizons: a ray leaving below the
+// true surface is blocked by it, whatever the interpolated normal says).
+vec3 shadingNormal(vec4 g) { return octDecode(g.xy); }
+vec3 geometricNormal(vec4 g) { return octDecode(g.zw); }

@@ -1,4 +1,5 @@
 #version 450
+#include "common.glsl"
 // G-buffer: world position (w = 1 where covered), shading normal facing the camera, albedo.
 in vec3 vPosition;
 in vec3 vNormal;
@@ -13,12 +14,16 @@ layout(location = 1) out vec4 outNormal;
 layout(location = 2) out vec4 outAlbedo;
 void main() {
   vec3 n = normalize(vNormal);
-  if (dot(n, uEye - vPosition) < 0.0) n = -n;  // two-sided: the normal faces the viewer
+  vec3 g = cross(dFdx(vPosition), dFdy(vPosition));
+  g = length(g) > 0.0 ? normalize(g) : n;
+  // Two-sided: both normals face the viewer.
+  if (dot(g, uEye - vPosition) < 0.0) g = -g;
+  if (dot(n, g) < 0.0) n = -n;
   vec4 albedo = uBaseColor;
 #ifdef HAS_TEXTURE
   albedo *= texture(uBaseColorTex, vUv);
 #endif
   outPosition = vec4(vPosition, 1.0);
-  outNormal = vec4(n, 0.0);
+  outNormal = vec4(octEncode(n), octEncode(g));
   outAlbedo = albedo;
 }

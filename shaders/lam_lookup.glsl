@@ -1,8 +1,14 @@
 // The LAM display lookup (paper section 1, display): project p into the light-centre view,
 // pick in each of the 4 nearest texels the layer whose depth is within tolerance of p's,
 // and filter their attenuations bilinearly over the texels that matched (so no blockiness at
-// the LAM's resolution and no leaks across layers). A point that matches no layer was seen
-// from no light sample: full shadow.
+// the LAM's resolution and no leaks across layers).
+// A point that matches no layer within tolerance is either seen edge-on from the light's
+// centre (a face parallel to the light's direction, which the centre view rasterizes to a
+// sliver or not at all) or one of the middle surfaces of a texel deeper than the LAM's
+// layers. Such points are tested directly against a stratified subset of the sample views
+// (up to 16) that the LAM keeps resident for this: the accumulation estimator with fewer
+// samples, only where the LAM cannot answer.
+#include "sample_views.glsl"
 
 // RGBA32F, one slice per layer, nearest first: (depth from the centre view in metres,
 // sum of weighted votes, sum of weights, 0); depth 0 marks an empty layer.
@@ -13,6 +19,30 @@ uniform vec4 uLamParams;   // near, far, texelAngle, resolution
 uniform vec4 uLamEye;      // light centre
 uniform int uLamLayers;
 uniform float uLamEpsRel;  // layer epsilon as a fraction of the centre-view depth
+layout(binding = 6) uniform sampler2DArray uLamFallback;  // the resident sample views
+uniform int uLamFallbackCount;
+uniform int uLamWeighted;  // 1: irradiance-weighted votes
+uniform vec3 uLamLightDir;
+
+float lamDirect(vec3 p, vec3 n, LightViewGpu v) {
+  if (uLamFallbackCount == 0) return 0.0;
+  SampleReceiver r = sampleReceiver(p, n, kNormalOffsetTexels * texelFootprint(v, viewDepth(v, p)), uLamEpsRel);
+  float sum = 0.0, wsum = 0.0;
+  for (int j = 0; j < uLamFallbackCount; ++j) {
+    float w = 1.0;
+    if (uLamWeighted != 0) {
+      vec3 toL = vec3(uSampleShear[j].xy, 0.0) - r.pc;  // centre frame: the eye at (o.xy, 0)
+      float r2 = max(dot(toL, toL), 1e-30);
+      vec3 l = toL * inversesqrt(r2);
+      w = max(dot(r.nc, l), 0.0) * max(-dot(l, mat3(uSampleFrame) * uLamLightDir), 0.0) / r2;
+    }
+    sum += w * sampleLit(j, r, uLamFallback, j);
+    wsum += w;
+  }
+  return wsum > 0.0 ? clamp(sum / wsum, 0.0, 1.0) : 0.0;
+}
+
+const float kLamMaxSlope = 3.0;  // tan(72 degrees)
 
 float lamShadow(vec3 p, vec3 n) {
   LightViewGpu v = LightViewGpu(uLamViewProj, uLamView, uLamParams, uLamEye);
@@ -22,9 +52,13 @@ float lamShadow(vec3 p, vec3 n) {
   if (any(greaterThan(abs(ndc), vec2(1.0)))) return 1.0;  // outside every view: unshadowed
   float d = c.w;
   // Tolerance: epsilon plus the depth change of p's surface across one texel (slope).
+  // Surfaces steeper than kLamMaxSlope to the centre's rays are slivers in the LAM, where a
+  // wide tolerance would match other surfaces: they are tested directly.
   vec3 toP = normalize(p - uLamEye.xyz);
-  float cosT = max(abs(dot(n, toP)), 0.12);
-  float tol = d * uLamEpsRel + texelFootprint(v, d) * (1.0 + sqrt(1.0 - cosT * cosT) / cosT);
+  float cosT = abs(dot(n, toP));
+  float tanT = sqrt(max(1.0 - cosT * cosT, 0.0)) / max(cosT, 1e-6);
+  if (tanT > kLamMaxSlope) return lamDirect(p, n, v);
+  float tol = d * uLamEpsRel + texelFootprint(v, d) * (1.0 + 1.5 * tanT);
 
   int res = int(uLamParams.w);
   vec2 st = (0.5 * ndc + 0.5) * float(res) - 0.5;
@@ -51,5 +85,6 @@ float lamShadow(vec3 p, vec3 n) {
       wsum += w;
     }
   }
-  return wsum > 0.0 ? clamp(sum / wsum, 0.0, 1.0) : 0.0;  // clamp: float rounding of the weights
+  if (wsum == 0.0) return lamDirect(p, n, v);
+  return clamp(sum / wsum, 0.0, 1.0);  // clamp: float rounding of the weights
 }

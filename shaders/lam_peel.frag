@@ -17,7 +17,9 @@ void main() {
     float prev = texelFetch(uPrevious, ivec2(gl_FragCoord.xy), 0).x;
     if (prev == 0.0 || d <= prev * (1.0 + uEpsRel)) discard;
   }
-  vec3 n = normalize(vNormal);
+  // The geometric normal (see common.glsl), facing the light's centre.
+  vec3 n = cross(dFdx(vPosition), dFdy(vPosition));
+  n = length(n) > 0.0 ? normalize(n) : normalize(vNormal);
   if (dot(n, uEye - vPosition) < 0.0) n = -n;
   outLayer = vec4(d, n);
 }

@@ -5,11 +5,12 @@
 // stays bounded and the previewer can rebuild progressively; (sum w V, sum w) accumulate.
 #include "common.glsl"
 #include "light_views.glsl"
+#include "sample_views.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 
 layout(binding = 0) uniform sampler2DArray uPeel;      // (depth, normal) per layer
 layout(binding = 3) uniform sampler2DArray uViewMaps;  // the batch's depth views
-layout(std430, binding = 0) readonly buffer Views { LightViewGpu views[]; };
+layout(std430, binding = 0) readonly buffer Views { LightViewGpu views[]; };  // for eyes and offsets
 layout(rgba32f, binding = 0) uniform image2DArray uLamImage;
 
 uniform mat4 uCentreInvView;
@@ -35,20 +36,24 @@ void main() {
                    d * (ndc.y + uCentreProj.w) / uCentreProj.y, -d);
     vec3 p = (uCentreInvView * vec4(pv, 1.0)).xyz;
     vec3 n = e.yzw;
-    vec3 q = offsetReceiver(views[uViewFirst], p, n);
+    LightViewGpu v0 = views[uViewFirst];
+    SampleReceiver r = sampleReceiver(p, n, kNormalOffsetTexels * texelFootprint(v0, viewDepth(v0, p)), uBiasRel);
     vec4 acc = imageLoad(uLamImage, ivec3(t, k));
     acc.x = d;
-    for (int i = 0; i < uViewCount; ++i) {
-      LightViewGpu v = views[uViewFirst + i];
-      float w = 1.0;
-      if (uWeighted != 0) {
-        vec3 toL = v.eye.xyz - p;
+    if (uWeighted == 0) {
+      float lit = 0.0;
+      for (int i = 0; i < uViewCount; ++i) lit += sampleLit(uViewFirst + i, r, uViewMaps, i);
+      acc.y += lit;
+      acc.z += float(uViewCount);
+    } else {
+      for (int i = 0; i < uViewCount; ++i) {
+        vec3 toL = views[uViewFirst + i].eye.xyz - p;
         float r2 = max(dot(toL, toL), 1e-30);
         vec3 l = toL * inversesqrt(r2);
-        w = max(dot(n, l), 0.0) * max(-dot(l, uLightDir), 0.0) / r2;
+        float w = max(dot(n, l), 0.0) * max(-dot(l, uLightDir), 0.0) / r2;
+        acc.y += w * sampleLit(uViewFirst + i, r, uViewMaps, i);
+        acc.z += w;
       }
-      acc.y += w * litFromView(v, uViewMaps, i, q, uBiasRel);
-      acc.z += w;
     }
     imageStore(uLamImage, ivec3(t, k), acc);
   }

@@ -74,13 +74,15 @@ void main() {
     return;
   }
   vec3 p = pos.xyz;
-  vec3 n = texelFetch(gNormal, px, 0).xyz;
+  vec4 normals = texelFetch(gNormal, px, 0);
+  vec3 n = shadingNormal(normals);
+  vec3 ng = geometricNormal(normals);
   vec3 albedo = texelFetch(gAlbedo, px, 0).rgb;
 
   vec3 color = albedo * uAmbient;
   float shadow0 = 0.0;
   for (int l = 0; l < uLightCount; ++l) {
-    float s = shadowFactor(l, p, n, lights[l], px);
+    float s = shadowFactor(l, p, ng, lights[l], px);
     if (l == 0) shadow0 = s;
     if (s <= 0.0) continue;
     color += albedo / kPi * lights[l].radiance.rgb * irradianceFactor(l, p, n) * s;

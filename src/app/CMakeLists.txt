@@ -1,6 +1,7 @@
 # app: main, the command line, the modes (view, render, plan, bench). Builds build/penumbra.
 add_executable(penumbra main.cpp options.cpp render_command.cpp view_command.cpp
-  camera_control.cpp stats_json.cpp cpu_shadow.cpp plan_command.cpp progress_bar.cpp)
+  camera_control.cpp stats_json.cpp cpu_shadow.cpp plan_command.cpp progress_bar.cpp
+  bench_command.cpp bench_metrics.cpp bench_report.cpp)
 target_link_libraries(penumbra PRIVATE
   penumbra_render penumbra_platform penumbra_ui penumbra_raytrace
   CLI11::CLI11 nlohmann_json::nlohmann_json penumbra_warnings)

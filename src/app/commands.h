@@ -19,6 +19,8 @@ int runRender(RenderOptions& o);
 CLI::App* addViewCommand(CLI::App& cli, ViewOptions& o);
 CLI::App* addPlanCommand(CLI::App& cli, RenderOptions& o);
 int runPlan(RenderOptions& o);
+CLI::App* addBenchCommand(CLI::App& cli);
+int runBench();
 int runView(ViewOptions& o);
 
 }  // namespace penumbra::app

@@ -26,7 +26,8 @@ raytrace::Receivers receiversFromGBuffer(const render::Renderer& renderer) {
       size_t i = r.index(x, y);
       r.covered[i] = pos.at(x, y, 3) > 0.0f;
       r.position[i] = {pos.at(x, y, 0), pos.at(x, y, 1), pos.at(x, y, 2)};
-      glm::vec3 n(nrm.at(x, y, 0), nrm.at(x, y, 1), nrm.at(x, y, 2));
+      // The geometric normal: shadow rays leave the true surface (see shaders/common.glsl).
+      glm::vec3 n(nrm.at(x, y, 3), nrm.at(x, y, 4), nrm.at(x, y, 5));
       float len = glm::length(n);
       r.normal[i] = len > 0.0f ? n / len : glm::vec3(0, 1, 0);
     }

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   CLI::App* renderCmd = app::addRenderCommand(cli, render);
   app::RenderOptions plan;
   CLI::App* planCmd = app::addPlanCommand(cli, plan);
+  CLI::App* benchCmd = app::addBenchCommand(cli);
   // `penumbra SCENE` is `penumbra view SCENE`.
   std::string bareScene;
   cli.add_option("scene", bareScene, "scene file (.json, .gltf, .glb): opens the previewer");
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
     if (renderCmd->parsed()) return app::runRender(render);
     if (viewCmd->parsed()) return app::runView(view);
     if (planCmd->parsed()) return app::runPlan(plan);
+    if (benchCmd->parsed()) return app::runBench();
     if (!bareScene.empty()) {
       view.scene = bareScene;
       return app::runView(view);

@@ -21,7 +21,9 @@ struct CbrtSettings {
   bool coherence = true;         // false: every cell of every pixel (brute force)
   BorderRule borderRule = BorderRule::kStrided;
   uint32_t seed = 1;             // cell jitter (and extra depth viewpoints)
-  // Finer controls; the defaults are the tested ones.
+  // Finer controls; the defaults are the tested ones. The paper's sampler is borderRule =
+  // kAll with twoNeighbourPrediction = false (about 60-85 rays per pixel instead of 18-37 on
+  // the test scenes at the same error).
   int borderStride = 6;              // see BorderRule::kStrided
   bool twoNeighbourPrediction = true;  // false: the paper's previous-pixel prediction
   int boundaryStride = 1;              // see CoherenceSettings

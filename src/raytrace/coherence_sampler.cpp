@@ -7,104 +7,116 @@ namespace penumbra::raytrace {
 
 namespace {
 
-// Scratch for one worker's run of pixels (a row or a tile).
+// Scratch for one worker's run of pixels (a row or a tile). Visibility images are C rows of
+// cell bits (cell_bits.h), so prediction, boundaries and masks are a few word operations.
 class PixelSampler {
  public:
   PixelSampler(const ShadowTracer& tracer, const LightCells& cells, const CoherenceSettings& settings)
-      : tracer_(tracer), cells_(cells), settings_(settings), n_(cells.count()), c_(cells.cells()),
-        vis_(n_), pred_(n_), occ_(n_), stamp_(n_, 0) {
+      : tracer_(tracer), cells_(cells), c_(cells.cells()), n_(cells.count()), vis_(c_), pred_(c_), traced_(c_),
+        occ_(n_) {
     // The border ring in walking order (bottom row, right column, top row reversed, left column
-    // reversed), so that the strided subset is spread evenly around the light.
+    // reversed), so that a strided subset is spread evenly around the light; one mask per phase.
+    std::vector<int> ring;
     if (c_ == 1) {
-      ring_.push_back(0);
+      ring.push_back(0);
     } else {
-      for (int x = 0; x < c_; ++x) ring_.push_back(x);
-      for (int y = 1; y < c_; ++y) ring_.push_back(c_ - 1 + c_ * y);
-      for (int x = c_ - 2; x >= 0; --x) ring_.push_back(x + c_ * (c_ - 1));
-      for (int y = c_ - 2; y >= 1; --y) ring_.push_back(c_ * y);
+      for (int x = 0; x < c_; ++x) ring.push_back(x);
+      for (int y = 1; y < c_; ++y) ring.push_back(c_ - 1 + c_ * y);
+      for (int x = c_ - 2; x >= 0; --x) ring.push_back(x + c_ * (c_ - 1));
+      for (int y = c_ - 2; y >= 1; --y) ring.push_back(c_ * y);
     }
+    const int stride = settings.borderRule == BorderRule::kAll ? 1 : std::max(1, settings.borderStride);
+    borderMasks_.assign(stride, std::vector<CellRow>(c_, 0));
+    for (size_t k = 0; k < ring.size(); ++k)
+      borderMasks_[k % stride][ring[k] / c_] |= CellRow(1) << (ring[k] % c_);
+    // Boundary subsets: cells with (x + y + phase) % stride == 0.
+    const int bs = std::max(1, settings.boundaryStride);
+    boundaryMasks_.assign(bs, std::vector<CellRow>(c_, 0));
+    for (int phase = 0; phase < bs; ++phase)
+      for (int y = 0; y < c_; ++y)
+        for (int x = 0; x < c_; ++x)
+          if ((x + y + phase) % bs == 0) boundaryMasks_[phase][y] |= CellRow(1) << x;
     queue_.reserve(8 * n_);
   }
 
   // Every cell; returns the rays traced.
   int full(const glm::vec3& origin) {
     tracer_.occludedMany(origin, cells_.points(), occ_);
-    for (int c = 0; c < n_; ++c) vis_[c] = occ_[c] ? 0 : 1;
+    for (int y = 0; y < c_; ++y) {
+      CellRow r = 0;
+      for (int x = 0; x < c_; ++x)
+        if (!occ_[x + c_ * y]) r |= CellRow(1) << x;
+      vis_[y] = r;
+    }
     return n_;
   }
 
   // Predicts from visibility image a (required), b (optional second neighbour) and d (the
   // pixel diagonally between them, optional); returns the rays traced. `step` rotates the
   // strided subsets from pixel to pixel.
-  int coherent(const glm::vec3& origin, int step, const uint8_t* a, const uint8_t* b, const uint8_t* d) {
-    ++generation_;
+  int coherent(const glm::vec3& origin, int step, const CellRow* a, const CellRow* b, const CellRow* d) {
     rays_ = 0;
     queue_.clear();
-    disagree_.clear();
-    for (int c = 0; c < n_; ++c) {
-      pred_[c] = a[c];
-      if (b && a[c] != b[c]) {
-        if (d) pred_[c] = a[c] != d[c] ? a[c] : b[c];
-        disagree_.push_back(c);
+    std::vector<CellRow>& candidates = occRows_;
+    candidates.assign(c_, 0);
+    // 1. Prediction: a; with b, where they disagree the one differing from d (the change one
+    // step made is assumed to carry over), or a without d; disagreeing cells are traced.
+    for (int y = 0; y < c_; ++y) {
+      CellRow p = a[y];
+      if (b) {
+        if (d) {
+          CellRow changedA = a[y] ^ d[y];
+          p = (changedA & a[y]) | (~changedA & b[y]);
+        }
+        candidates[y] = a[y] ^ b[y];
       }
+      pred_[y] = p;
     }
     vis_ = pred_;
-    // Border cells by rule.
-    int stride = settings_.borderRule == BorderRule::kAll ? 1 : std::max(1, settings_.borderStride);
-    int phase = step % stride;
-    for (size_t k = 0; k < ring_.size(); ++k)
-      if (static_cast<int>(k % stride) == phase) trace(origin, ring_[k]);
-    // Cells on a blocked/unblocked boundary of the prediction (both sides), by stride.
-    int bs = std::max(1, settings_.boundaryStride);
-    for (int y = 0; y < c_; ++y)
-      for (int x = 0; x < c_; ++x) {
-        if ((x + y + step) % bs != 0) continue;
-        int c = x + c_ * y;
-        uint8_t v = pred_[c];
-        if ((x > 0 && pred_[c - 1] != v) || (x + 1 < c_ && pred_[c + 1] != v) ||
-            (y > 0 && pred_[c - c_] != v) || (y + 1 < c_ && pred_[c + c_] != v))
-          trace(origin, c);
-      }
-    for (int c : disagree_) trace(origin, c);
-    // Propagate contradictions.
+    std::fill(traced_.begin(), traced_.end(), 0);
+    // 2. Border cells by rule, boundary cells by stride.
+    const std::vector<CellRow>& border = borderMasks_[step % borderMasks_.size()];
+    const std::vector<CellRow>& subset = boundaryMasks_[step % boundaryMasks_.size()];
+    for (int y = 0; y < c_; ++y) candidates[y] |= border[y] | (boundaryRow(pred_.data(), c_, y) & subset[y]);
+    for (int y = 0; y < c_; ++y) forEachBit(candidates[y], [&](int x) { trace(origin, x, y); });
+    // 3. Propagate contradictions.
     while (!queue_.empty()) {
       int c = queue_.back();
       queue_.pop_back();
-      trace(origin, c);
+      trace(origin, c % c_, c / c_);
     }
     return rays_;
   }
 
-  const uint8_t* visibility() const { return vis_.data(); }
+  const CellRow* visibility() const { return vis_.data(); }
 
  private:
-  void trace(const glm::vec3& origin, int c) {
-    if (stamp_[c] == generation_) return;
-    stamp_[c] = generation_;
+  void trace(const glm::vec3& origin, int x, int y) {
+    const CellRow bit = CellRow(1) << x;
+    if (traced_[y] & bit) return;
+    traced_[y] |= bit;
     ++rays_;
-    uint8_t v = tracer_.occluded(origin, cells_.points()[c]) ? 0 : 1;
-    if (v == pred_[c]) return;
-    vis_[c] = v;
-    int x = c % c_, y = c / c_;
+    const bool visible = !tracer_.occluded(origin, cells_.points()[x + c_ * y]);
+    if (visible == ((pred_[y] & bit) != 0)) return;
+    vis_[y] ^= bit;
     // All 8 neighbours: a thin occluder's shadow is a broken line of single blocked cells
     // that moves diagonally as often as not; 4-neighbour propagation loses it.
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
         int xx = x + dx, yy = y + dy;
         if ((dx == 0 && dy == 0) || xx < 0 || yy < 0 || xx >= c_ || yy >= c_) continue;
-        queue_.push_back(xx + c_ * yy);
+        if (!(traced_[yy] & (CellRow(1) << xx))) queue_.push_back(xx + c_ * yy);
       }
   }
 
   const ShadowTracer& tracer_;
   const LightCells& cells_;
-  const CoherenceSettings& settings_;
-  const int n_, c_;
-  std::vector<uint8_t> vis_, pred_, occ_;
-  std::vector<uint32_t> stamp_;
-  uint32_t generation_ = 0;
+  const int c_, n_;
+  std::vector<CellRow> vis_, pred_, traced_, occRows_;
+  std::vector<uint8_t> occ_;
+  std::vector<std::vector<CellRow>> borderMasks_, boundaryMasks_;
+  std::vector<int> queue_;
   int rays_ = 0;
-  std::vector<int> ring_, queue_, disagree_;
 };
 
 }  // namespace
@@ -120,12 +132,9 @@ void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Rece
   out.raysPerPixel = Image(w, h, {"Y"});
   std::vector<int> rays(receivers.pixelCount(), -1);  // -1: not shaded
 
-  auto shadeable = [&](int x, int y) {
-    size_t k = receivers.index(x, y);
-    return receivers.covered[k] != 0;
-  };
-  // Writes one pixel's outputs; returns false (and writes zeros) when it receives no light.
-  auto write = [&](int x, int y, const uint8_t* vis, int n) {
+  auto covered = [&](int x, int y) { return receivers.covered[receivers.index(x, y)] != 0; };
+  // One lit pixel's outputs from its visibility image and ray count.
+  auto write = [&](int x, int y, const CellRow* vis, int n) {
     size_t k = receivers.index(x, y);
     LightCells::Summary s = cells.summarize(receivers.position[k], receivers.normal[k], vis);
     out.attenuation.at(x, y, 0) = s.attenuation;
@@ -135,6 +144,7 @@ void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Rece
     out.raysPerPixel.at(x, y, 0) = static_cast<float>(n);
     rays[k] = n;
   };
+  // A covered pixel on or behind the light's plane: Y = 0, A = 1, no rays.
   auto writeDark = [&](int x, int y) {
     out.attenuation.at(x, y, 1) = 1.0f;
     out.irradianceRatio.at(x, y, 1) = 1.0f;
@@ -148,7 +158,7 @@ void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Rece
     parallelForWithProgress(h, [&](int y) {
       PixelSampler sampler(tracer, cells, settings);
       for (int x = 0; x < w; ++x) {
-        if (!shadeable(x, y)) continue;
+        if (!covered(x, y)) continue;
         size_t k = receivers.index(x, y);
         if (!inFrontOfLight(light, receivers.position[k])) { writeDark(x, y); continue; }
         int n = sampler.full(originOf(k));
@@ -161,7 +171,7 @@ void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Rece
     const float cosMax = std::cos(settings.maxNormalAngle);
     // Is the receiver at (x, y) valid (covered, lit side) and where is it?
     auto valid = [&](int x, int y) {
-      return x >= 0 && y >= 0 && x < w && y < h && shadeable(x, y) &&
+      return x >= 0 && y >= 0 && x < w && y < h && covered(x, y) &&
              inFrontOfLight(light, receivers.position[receivers.index(x, y)]);
     };
     auto pos = [&](int x, int y) { return receivers.position[receivers.index(x, y)]; };
@@ -180,12 +190,13 @@ void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Rece
       const int x0 = (tile % tilesX) * t, y0 = (tile / tilesX) * t;
       const int x1 = std::min(x0 + t, w), y1 = std::min(y0 + t, h);
       const int tw = x1 - x0;
-      const size_t n = static_cast<size_t>(cells.count());
+      const size_t n = static_cast<size_t>(cells.cells());  // words per visibility image
       PixelSampler sampler(tracer, cells, settings);
       // Visibility images of this tile's previous and current rows, and which are computed.
-      std::vector<uint8_t> rowAbove(tw * n), rowHere(tw * n), doneAbove(tw, 0), doneHere(tw, 0);
+      std::vector<CellRow> rowAbove(tw * n), rowHere(tw * n);
+      std::vector<uint8_t> doneAbove(tw, 0), doneHere(tw, 0);
       int px = -1, py = -1;              // previous pixel in scan order, if computed
-      const uint8_t* prevVis = nullptr;  // its visibility image
+      const CellRow* prevVis = nullptr;  // its visibility image
       int step = 0;
       for (int y = y0; y < y1; ++y) {
         const bool forward = ((y - y0) % 2) == 0;
@@ -193,17 +204,17 @@ void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Rece
         for (int i = 0; i < tw; ++i, ++step) {
           const int x = forward ? x0 + i : x1 - 1 - i;
           const int xi = x - x0;
-          if (!shadeable(x, y)) { px = -1; continue; }
+          if (!covered(x, y)) { px = -1; continue; }
           if (!valid(x, y)) { writeDark(x, y); px = -1; continue; }
           const glm::vec3 origin = originOf(receivers.index(x, y));
           // Predictors: the previous pixel in scan order (beside, or above at a row turn) and,
           // with two-neighbour prediction, the one above when that is a different pixel.
-          const uint8_t* a = px >= 0 && coherentStep(px, py, x, y) ? prevVis : nullptr;
-          const uint8_t* b = nullptr;
+          const CellRow* a = px >= 0 && coherentStep(px, py, x, y) ? prevVis : nullptr;
+          const CellRow* b = nullptr;
           const bool aboveIsPrev = px == x && py == y - 1;
           if (settings.twoNeighbourPrediction && y > y0 && !aboveIsPrev && doneAbove[xi] && coherentStep(x, y - 1, x, y))
             b = &rowAbove[xi * n];
-          const uint8_t* d = nullptr;
+          const CellRow* d = nullptr;
           if (a && b && doneAbove[px - x0] && coherentStep(px, y - 1, px, y) && coherentStep(px, y - 1, x, y - 1))
             d = &rowAbove[(px - x0) * n];
           if (!a) std::swap(a, b);

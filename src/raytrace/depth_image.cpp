@@ -187,7 +187,13 @@ std::vector<DepthImage> buildDepthImages(const EmbreeScene& embree, const scene:
   std::vector<DepthImage> views(params.size());
   for (size_t v = 0; v < views.size(); ++v) {
     DepthImage& d = views[v];
-    d.viewpoint = light.pointAt(params[v]);
+    // The parameters span the light's bounding square: the rect itself, or the square around a
+    // disk (so that the viewpoints' hull holds the whole disk; on the disk's diagonals only,
+    // rays to its rim at 0 and 90 degrees come from far outside it and stay hidden more).
+    glm::vec2 u = params[v];
+    d.viewpoint = light.type == scene::LightType::kDisk
+                      ? light.position + light.radius * ((2 * u.x - 1) * light.right() + (2 * u.y - 1) * light.upOrtho())
+                      : light.pointAt(u);
     d.forward = light.direction;
     d.right = light.right();
     d.up = light.upOrtho();

@@ -1,5 +1,5 @@
-// DepthImage: a depth map from a point on the light, as per-texel surface planes, with a min/max
-// pyramid; and building the set of them for a light and its receivers (CPU, Embree rays).
+// DepthImage: a depth map from a point of the light's plane, as per-texel surface planes, with a
+// min/max pyramid; and building the set of them for a light and its receivers (CPU, Embree).
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -16,12 +16,15 @@ struct DepthImageSettings {
   int cells = 16;            // light cells per side: the viewpoints sit at corner-cell centres
   float nearFraction = 0.02f;  // near plane = this * the farthest receiver's depth (see below)
   // Two neighbouring texels belong to one continuous surface when their planes, evaluated at
-  // the shared edge's midpoint, agree to this fraction of inverse depth.
+  // the shared edge's midpoint, agree to this fraction of inverse depth (0.5%: the planes of
+  // one flat or gently curved surface agree to ~1e-6; a leaf 5 cm over a floor 3 m away
+  // differs by 1.7%). Only sure crossings use it (see ImageTracer).
   float continuityTolerance = 5e-3f;
   uint32_t seed = 1;         // places viewpoints beyond the first four
 };
 
-// Perspective view from `viewpoint` (on the light) along the light's direction. View space:
+// Perspective view from `viewpoint` (in the light's plane, see depthViewpoints) along the
+// light's direction. View space:
 // x along light.right(), y along light.upOrtho(), z along light.direction (metres); a point's
 // tangent coordinates are (x / z, y / z), and the image covers the tangent rectangle
 // [tanLo, tanHi] with R x R texels; texel (i, j) spans image coordinates [i, i + 1) x [j, j + 1)
@@ -104,10 +107,13 @@ class DepthImage {
   std::vector<Node> nodes_;          // levels 1 .. top, one contiguous array
 };
 
-// Viewpoints in the light's parameter square: M = 1 is the centre; otherwise the centres of
-// the four corner cells first (opposite corners for M = 2), so that every ray's light point is
-// within the convex hull of the viewpoints' positions (up to half a cell), then M - 4
-// stratified points (cell centres of a correlated multi-jittered set) inside them.
+// Viewpoints as parameters over the light's bounding square (the rect itself; for a disk the
+// square around it, so their hull holds the whole disk): M = 1 is the centre; otherwise the
+// centres of the four corner cells first (opposite corners for M = 2), so that every ray's
+// light point lies within the viewpoints' hull (up to half a cell), then M - 4 stratified
+// points (cell centres of a correlated multi-jittered set) inside them. M >= 4 is what the
+// tracer's combination needs: with one or two images, stretches near a penumbra receiver are
+// often hidden from all of them and count as blocked (M = 1 is the centre's hard shadow).
 std::vector<glm::vec2> depthViewpoints(int count, int cells, uint32_t seed);
 
 // Builds the M images for shadow rays from these receivers to this light.

@@ -207,7 +207,7 @@ March march(const DepthImage& img, const glm::vec3& q0, const glm::vec3& q1, flo
       else hide(sc, n.s1);
       continue;
     }
-    // 2c. Children, nearest to A first (pushed in reverse).
+    // 2d. Children, nearest to A first (pushed in reverse).
     const int cl = n.level - 1;
     const float size = static_cast<float>(1 << cl);
     const int csize = img.levelSize(cl);

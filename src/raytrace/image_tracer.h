@@ -15,6 +15,8 @@ struct ImageTracerSettings {
 };
 
 // Tests a segment against the depth images (see occluded()). Holds the images; thread-safe.
+// Valid for segments from the receivers the images were built for to the light (inside the
+// hull their frusta cover); anything outside that hull counts as empty space.
 class ImageTracer final : public ShadowTracer {
  public:
   ImageTracer(std::vector<DepthImage> images, ImageTracerSettings settings = {});
@@ -22,9 +24,11 @@ class ImageTracer final : public ShadowTracer {
   // The segment from origin to just short of lightPoint, parameter t in [0, 1], in each image:
   //  1. Clip it to the image's frustum (z >= zNear, the tangent rectangle); what lies outside
   //     meets no geometry (see buildDepthImages) and is unblocked.
-  //  2. March its projection top-down through the min/max pyramid: skip nodes the ray passes
-  //     wholly in front of (its 1/z above the node's max), mark wholly hidden those it passes
-  //     wholly behind, and at texels compare with the texel's plane (1/z is affine along the
+  //  2. March its projection top-down through the min/max pyramid, from the coarsest level at
+  //     which its bounding box spans 2 x 2 nodes: skip nodes the ray passes wholly in front
+  //     of (its 1/z above the node's max), mark wholly hidden those it passes wholly behind,
+  //     settle planar nodes against their plane (descending only into the band around the
+  //     crossing), and at texels compare with the texel's plane (1/z is affine along the
   //     projected ray and on the plane, so the crossing point is exact).
   //  3. A stretch behind a texel's surface is only *hidden*: this image cannot say whether the
   //     ray passes through that surface or behind a silhouette. It is *blocked* for sure where
@@ -33,8 +37,10 @@ class ImageTracer final : public ShadowTracer {
   // Combining: images are taken nearest viewpoint to lightPoint first; each one marches only
   // the stretches all earlier images found hidden. Result: blocked at the first sure crossing,
   // unblocked as soon as every stretch has been seen in front of the surfaces by some image,
-  // blocked if a stretch stays hidden from every image (it lies inside or behind geometry that
-  // every point on the light sees first: a genuine blocker unless a gap hides from them all).
+  // blocked if a stretch stays hidden from every image (it lies inside or behind geometry from
+  // every viewpoint: a genuine blocker, unless a gap between occluders hides from them all,
+  // which is where the tracer's few false blocks come from; its leaks come from sub-texel
+  // geometry: edges and thin parts between the texel centres the images sampled).
   bool occluded(const glm::vec3& origin, const glm::vec3& lightPoint) const override;
 
   const std::vector<DepthImage>& images() const { return images_; }

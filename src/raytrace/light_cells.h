@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "raytrace/cell_bits.h"
 #include "scene/light.h"
 
 namespace penumbra::raytrace {
@@ -23,19 +24,22 @@ class LightCells {
   const std::vector<glm::vec3>& points() const { return points_; }  // world space, metres
   const scene::Light& light() const { return light_; }
 
-  // Attenuation and irradiance ratio of a pixel from its per-cell visibility (1 = visible).
+  // Attenuation and irradiance ratio of a pixel from its visibility image (cells() rows of
+  // cell bits, 1 = visible).
   struct Summary {
     float attenuation = 0.0f;
     float irradianceRatio = 0.0f;
   };
-  // p: receiver point, n: its unit normal. ratio = sum w_c V_c / sum w_c with
-  // w_c = max(cos_i, 0) max(cos_l, 0) / r^2 for cell c's sample; 0 when every w_c is 0.
-  Summary summarize(const glm::vec3& p, const glm::vec3& n, const uint8_t* visible) const;
+  // p: receiver point (in front of the light), n: its unit normal. ratio = sum w_c V_c /
+  // sum w_c with w_c = max(cos_i, 0) max(cos_l, 0) / r^2 for cell c's sample; 0 when every
+  // w_c is 0 (the light below p's horizon).
+  Summary summarize(const glm::vec3& p, const glm::vec3& n, const CellRow* visible) const;
 
  private:
   scene::Light light_;
   int cells_ = 0;
   std::vector<glm::vec3> points_;
+  std::vector<float> xs_, ys_, zs_;  // points_ as separate arrays, for the weight loop
 };
 
 // True when p can receive light: strictly in front of the light's (one-sided) plane.

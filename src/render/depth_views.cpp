@@ -3,6 +3,8 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "core/error.h"
+
 namespace penumbra::render {
 
 LightViewGpu toGpu(const shadow::LightView& v) {
@@ -47,6 +49,30 @@ void DepthViews::uploadViews(gpu::Buffer& ssbo, const std::vector<shadow::LightV
   for (const auto& v : views) data.push_back(toGpu(v));
   ssbo = gpu::createBuffer(static_cast<GLsizeiptr>(std::max<size_t>(data.size(), 1) * sizeof(LightViewGpu)),
                            data.empty() ? nullptr : data.data(), 0);
+}
+
+SampleViewsUniforms::SampleViewsUniforms(const std::vector<shadow::LightView>& views, const glm::vec3& centreEye) {
+  PENUMBRA_CHECK(!views.empty() && views.size() <= 1024, "1 to 1024 sample views");
+  const shadow::LightView& v0 = views[0];
+  // The centre's view space: the views' rotation about the light's centre.
+  frame_ = v0.view * glm::translate(glm::mat4(1.0f), v0.eye - centreEye);
+  proj_ = glm::vec4(v0.proj[0][0], v0.proj[1][1], v0.nearPlane, v0.farPlane);
+  resolution_ = static_cast<float>(v0.resolution);
+  std::vector<glm::vec4> shear(1024, glm::vec4(0.0f));
+  for (size_t i = 0; i < views.size(); ++i) {
+    glm::vec3 o = glm::vec3(frame_ * glm::vec4(views[i].eye, 1.0f));
+    PENUMBRA_CHECK(std::abs(o.z) <= 1e-4f * (std::abs(o.x) + std::abs(o.y) + proj_.z),
+                   "sample views must have their eyes on the light's plane");
+    shear[i] = glm::vec4(o.x, o.y, views[i].proj[2][0], views[i].proj[2][1]);
+  }
+  ubo_ = gpu::createBuffer(static_cast<GLsizeiptr>(shear.size() * sizeof(glm::vec4)), shear.data(), 0);
+}
+
+void SampleViewsUniforms::bind(const gpu::Program& p) const {
+  glBindBufferBase(GL_UNIFORM_BUFFER, 1, ubo_.id());
+  p.set("uSampleFrame", frame_);
+  p.set("uSampleProj", proj_);
+  p.set("uSampleRes", resolution_);
 }
 
 }  // namespace penumbra::render

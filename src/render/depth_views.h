@@ -43,4 +43,20 @@ class DepthViews {
   gpu::Program program_;
 };
 
+// A light's sample views (shadow::fitLightViews) in the shared-frame form read by
+// shaders/sample_views.glsl: one rotation, one projection size, a per-view eye offset and
+// shear in a uniform buffer (binding 1), at most 1024 views.
+class SampleViewsUniforms {
+ public:
+  SampleViewsUniforms(const std::vector<shadow::LightView>& views, const glm::vec3& centreEye);
+  // Binds the buffer and sets the uniforms on `program`.
+  void bind(const gpu::Program& program) const;
+
+ private:
+  gpu::Buffer ubo_;
+  glm::mat4 frame_{1.0f};
+  glm::vec4 proj_{0.0f};
+  float resolution_ = 0.0f;
+};
+
 }  // namespace penumbra::render

@@ -3,13 +3,41 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
+
+#include "core/sampling.h"
 #include "gpu/timing.h"
 
 namespace penumbra::render {
 
 namespace {
-constexpr int kBatch = 32;  // sample views rendered per vote dispatch
+
+constexpr int kBatch = 32;      // sample views rendered per vote dispatch
+constexpr int kFallbackGrid = 4;  // up to 4 x 4 = 16 resident views
+
+// One sample per cell of a kFallbackGrid^2 grid over the light's parameter square (the
+// first that falls in it), so the resident subset covers the light evenly.
+std::vector<int> stratifiedSubset(int n, uint32_t seed) {
+  std::vector<int> out;
+  if (n <= kFallbackGrid * kFallbackGrid) {
+    for (int i = 0; i < n; ++i) out.push_back(i);
+    return out;
+  }
+  std::vector<glm::vec2> u = multiJitteredSamples(n, seed);  // as scene::lightSamples
+  std::vector<int> cell(kFallbackGrid * kFallbackGrid, -1);
+  for (int i = 0; i < n; ++i) {
+    int cx = std::min(static_cast<int>(u[i].x * kFallbackGrid), kFallbackGrid - 1);
+    int cy = std::min(static_cast<int>(u[i].y * kFallbackGrid), kFallbackGrid - 1);
+    int& c = cell[cy * kFallbackGrid + cx];
+    if (c < 0) c = i;
+  }
+  for (int c : cell)
+    if (c >= 0) out.push_back(c);
+  std::sort(out.begin(), out.end());
+  return out;
 }
+
+}  // namespace
 
 Lam::Lam(const scene::Light& light, const Bounds3& region, const LamConfig& config)
     : config_(config), light_(light) {
@@ -18,6 +46,12 @@ Lam::Lam(const scene::Light& light, const Bounds3& region, const LamConfig& conf
   samples_ = scene::lightSamples(light, config.samples, config.seed);
   views_ = shadow::fitLightViews(light, samples_, region, r);
   DepthViews::uploadViews(viewsSsbo_, views_);
+  sampleUniforms_ = std::make_unique<SampleViewsUniforms>(views_, light.position);
+  fallback_ = stratifiedSubset(config.samples, config.seed);
+  std::vector<shadow::LightView> fallbackViews;
+  for (int i : fallback_) fallbackViews.push_back(views_[i]);
+  fallbackUniforms_ = std::make_unique<SampleViewsUniforms>(fallbackViews, light.position);
+  fallbackMaps_ = gpu::createTexture2DArray(GL_DEPTH_COMPONENT32F, r, r, static_cast<int>(fallback_.size()));
   batch_ = std::make_unique<DepthViews>(r, std::min(kBatch, config.samples));
 
   peel_ = gpu::createTexture2DArray(GL_RGBA32F, r, r, layers);
@@ -34,6 +68,7 @@ Lam::Lam(const scene::Light& light, const Bounds3& region, const LamConfig& conf
   stats_.viewsTotal = config.samples;
   stats_.bytes = static_cast<size_t>(r) * r * layers * 16;
   stats_.scratchBytes = batch_->bytes() + static_cast<size_t>(r) * r * (layers * 16 + 16 + 4);
+  stats_.fallbackBytes = static_cast<size_t>(r) * r * 4 * fallback_.size();
 }
 
 void Lam::peel(const GpuScene& scene) {
@@ -56,10 +91,15 @@ void Lam::peel(const GpuScene& scene) {
   glCreateQueries(GL_ANY_SAMPLES_PASSED, 1, &query);
   stats_.layersUsed = 0;
   for (int k = 0; k < config_.maxLayers; ++k) {
+    // Layers 0 .. L-2 peel front to back; the last layer takes the farthest remaining
+    // surface, so that where a texel holds more surfaces than layers, what is dropped is the
+    // clutter in the middle, not the receiver at the back (usually the ground).
+    const bool backMost = k > 0 && k == config_.maxLayers - 1;
+    glDepthFunc(backMost ? GL_LESS : GL_GREATER);  // reversed Z: GREATER keeps the nearest
     glNamedFramebufferTextureLayer(fbo_.id(), GL_COLOR_ATTACHMENT0, peel_.id(), 0, k);
     glNamedFramebufferDrawBuffer(fbo_.id(), GL_COLOR_ATTACHMENT0);
     glClearNamedFramebufferfv(fbo_.id(), GL_COLOR, 0, zero);
-    glClearDepthf(0.0f);
+    glClearDepthf(backMost ? 1.0f : 0.0f);
     glClear(GL_DEPTH_BUFFER_BIT);
     peelProgram_.set("uLayer", k);
     glBeginQuery(GL_ANY_SAMPLES_PASSED, query);
@@ -73,6 +113,8 @@ void Lam::peel(const GpuScene& scene) {
       glCopyImageSubData(peel_.id(), GL_TEXTURE_2D_ARRAY, 0, 0, 0, k, previous_.id(), GL_TEXTURE_2D, 0,
                          0, 0, 0, r, r, 1);
   }
+  glDepthFunc(GL_GREATER);
+  glClearDepthf(0.0f);
   glDeleteQueries(1, &query);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   peeled_ = true;
@@ -85,7 +127,15 @@ bool Lam::build(const GpuScene& scene, int maxViews) {
   while (!complete() && budget > 0) {
     const int first = stats_.viewsDone;
     const int count = std::min({batch_->capacity(), config_.samples - first, budget});
-    stats_.viewsMs += gpu::timeGpuMs([&] { batch_->render(scene, views_, first, count); });
+    stats_.viewsMs += gpu::timeGpuMs([&] {
+      batch_->render(scene, views_, first, count);
+      // Keep the batch's views that belong to the resident subset.
+      while (fallbackDone_ < static_cast<int>(fallback_.size()) && fallback_[fallbackDone_] < first + count) {
+        glCopyImageSubData(batch_->texture(), GL_TEXTURE_2D_ARRAY, 0, 0, 0, fallback_[fallbackDone_] - first,
+                           fallbackMaps_.id(), GL_TEXTURE_2D_ARRAY, 0, 0, 0, fallbackDone_, r, r, 1);
+        ++fallbackDone_;
+      }
+    });
     stats_.mergeMs += gpu::timeGpuMs([&] {
       const gpu::Program& p = voteProgram_;
       glm::mat4 invView = glm::inverse(centre_.view);
@@ -98,6 +148,7 @@ bool Lam::build(const GpuScene& scene, int maxViews) {
       p.set("uBiasRel", config_.biasRel);
       p.set("uWeighted", config_.weighted ? 1 : 0);
       p.set("uLightDir", light_.direction);
+      sampleUniforms_->bind(p);
       p.use();
       glBindTextureUnit(0, peel_.id());
       glBindTextureUnit(3, batch_->texture());
@@ -141,6 +192,11 @@ void Lam::bindForDisplay(const gpu::Program& p) const {
   p.set("uLamEye", glm::vec4(centre_.eye, 1.0f));
   p.set("uLamLayers", std::max(stats_.layersUsed, 1));
   p.set("uLamEpsRel", config_.epsilonRel);
+  glBindTextureUnit(6, fallbackMaps_.id());
+  fallbackUniforms_->bind(p);
+  p.set("uLamFallbackCount", fallbackDone_);
+  p.set("uLamWeighted", config_.weighted ? 1 : 0);
+  p.set("uLamLightDir", light_.direction);
 }
 
 Image Lam::readLayer(int k) const {

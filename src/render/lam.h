@@ -37,6 +37,7 @@ struct LamStats {
   int layersMax = 0;
   size_t bytes = 0;        // GPU memory of the LAM itself (what display reads)
   size_t scratchBytes = 0; // depth-view batch and peel buffers used while building
+  size_t fallbackBytes = 0; // the resident fallback views, read by display
 };
 
 class Lam {
@@ -67,6 +68,13 @@ class Lam {
   std::vector<glm::vec3> samples_;
   std::vector<shadow::LightView> views_;
   gpu::Buffer viewsSsbo_;
+  std::unique_ptr<SampleViewsUniforms> sampleUniforms_;
+  // The stratified subset of sample views kept resident for points the LAM cannot answer
+  // (shaders/lam_lookup.glsl): indices into views_, ascending, and their depth maps.
+  std::vector<int> fallback_;
+  int fallbackDone_ = 0;
+  gpu::Texture fallbackMaps_;
+  std::unique_ptr<SampleViewsUniforms> fallbackUniforms_;
   std::unique_ptr<DepthViews> batch_;
   gpu::Texture peel_;      // RGBA32F array: (depth, normal) per layer
   gpu::Texture previous_;  // RGBA32F: the last peeled layer, read by the next peel pass

@@ -7,6 +7,7 @@
 #include "core/projection.h"
 #include "gpu/timing.h"
 #include "shadow/bias.h"
+#include "shadow/shadow_region.h"
 
 namespace penumbra::render {
 
@@ -107,7 +108,8 @@ void Renderer::buildHardMaps() {
     shadow::ShadowPass pass = plan_.lights[l].pass;
     if (pass != shadow::ShadowPass::kHardMap && pass != shadow::ShadowPass::kPcss) continue;
     hardSlot_[l] = static_cast<int>(hardViews_.size());
-    hardViews_.push_back(shadow::fitLightView(lights_[l], lights_[l].position, region_, settings_.lamSize));
+    hardViews_.push_back(
+        shadow::fitLightView(lights_[l], lights_[l].position, shadow::shadowRegion(scene_, lights_[l]), settings_.lamSize));
   }
   DepthViews::uploadViews(hardViewsSsbo_, hardViews_);
   if (hardViews_.empty()) return;
@@ -120,6 +122,7 @@ void Renderer::buildHardMaps() {
 bool Renderer::precompute(int maxLamViews) {
   if (!precomputeValid_) {
     PENUMBRA_CHECK(!lights_.empty(), "scene without lights");
+    region_ = shadow::shadowRegion(scene_, lights_[0]);
     plan_ = shadow::makePlan(lights_, region_, gpuScene_->hasTextures(), settings_);
     const scene::Light& light0 = lights_[0];
     shadow::LightView centre = shadow::fitLightView(light0, light0.position, region_, settings_.lamSize);
@@ -141,6 +144,7 @@ bool Renderer::precompute(int maxLamViews) {
       accumViews_ = shadow::fitLightViews(light0, scene::lightSamples(light0, plan_.samples, settings_.seed),
                                           region_, settings_.lamSize);
       DepthViews::uploadViews(accumViewsSsbo_, accumViews_);
+      accumUniforms_ = std::make_unique<SampleViewsUniforms>(accumViews_, light0.position);
       accumBatch_ = std::make_unique<DepthViews>(settings_.lamSize, std::min(kAccumBatch, plan_.samples));
       if (!accumProgram_.id()) accumProgram_ = gpu::Program::compute("accum_vote.comp");
     }
@@ -210,6 +214,9 @@ void Renderer::runAccumulation() {
     p.set("uViewCount", count);
     p.set("uBiasRel", epsilonRel_);
     p.set("uLightCentre", lights_[0].position);
+    p.set("uLightDir", lights_[0].direction);
+    p.set("uWeighted", settings_.weighting == shadow::LamWeighting::kIrradiance ? 1 : 0);
+    accumUniforms_->bind(p);
     p.use();
     glBindTextureUnit(0, position_.id());
     glBindTextureUnit(1, normal_.id());
@@ -311,7 +318,33 @@ void Renderer::renderFrame(const scene::Camera& camera, int width, int height) {
 }
 
 Image Renderer::readPositions() const { return readTexture(position_.id(), width_, height_, 4, {"X", "Y", "Z", "A"}); }
-Image Renderer::readNormals() const { return readTexture(normal_.id(), width_, height_, 4, {"NX", "NY", "NZ", "W"}); }
+namespace {
+// shaders/common.glsl octDecode.
+glm::vec3 octDecode(glm::vec2 e) {
+  glm::vec3 n(e, 1.0f - std::abs(e.x) - std::abs(e.y));
+  if (n.z < 0.0f) {
+    glm::vec2 s(n.x >= 0.0f ? 1.0f : -1.0f, n.y >= 0.0f ? 1.0f : -1.0f);
+    n.x = (1.0f - std::abs(e.y)) * s.x;
+    n.y = (1.0f - std::abs(e.x)) * s.y;
+  }
+  return glm::normalize(n);
+}
+}  // namespace
+
+Image Renderer::readNormals() const {
+  Image packed = readTexture(normal_.id(), width_, height_, 4, {"a", "b", "c", "d"});
+  Image out(width_, height_, {"NX", "NY", "NZ", "GX", "GY", "GZ"});
+  for (int y = 0; y < height_; ++y)
+    for (int x = 0; x < width_; ++x) {
+      glm::vec3 n = octDecode({packed.at(x, y, 0), packed.at(x, y, 1)});
+      glm::vec3 g = octDecode({packed.at(x, y, 2), packed.at(x, y, 3)});
+      for (int c = 0; c < 3; ++c) {
+        out.at(x, y, c) = n[c];
+        out.at(x, y, 3 + c) = g[c];
+      }
+    }
+  return out;
+}
 Image Renderer::readColor() const { return readTexture(color_.id(), width_, height_, 4, {"R", "G", "B", "A"}); }
 Image Renderer::readShadow() const { return readTexture(shadow_.id(), width_, height_, 2, {"Y", "A"}); }
 

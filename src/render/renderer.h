@@ -54,7 +54,8 @@ class Renderer {
   // For CPU methods (raytrace, cbrt): light 0's shadow factor per pixel (row 0 at the top),
   // used by the next renderFrame's shading.
   void setShadowImage(const Image& factor);
-  // G-buffer read-back (row 0 at the top): world position (x, y, z, coverage) and normal.
+  // G-buffer read-back (row 0 at the top): world position (X, Y, Z, A coverage) and the
+  // shading (NX, NY, NZ) and geometric (GX, GY, GZ) unit normals, facing the camera.
   Image readPositions() const;
   Image readNormals() const;
   // Colour (R, G, B, A linear) and light 0's shadow factor (Y, A coverage), row 0 at the top.
@@ -85,7 +86,7 @@ class Renderer {
   std::vector<scene::Light> lights_;
   shadow::ShadowSettings settings_;
   std::unique_ptr<GpuScene> gpuScene_;
-  Bounds3 region_;  // what light views cover: the scene's bounds
+  Bounds3 region_;  // what light 0's views cover: shadow::shadowRegion (valid after precompute)
 
   // Precompute state.
   bool precomputeValid_ = false;
@@ -102,6 +103,7 @@ class Renderer {
   // Accumulation (per frame).
   std::vector<shadow::LightView> accumViews_;
   gpu::Buffer accumViewsSsbo_;
+  std::unique_ptr<SampleViewsUniforms> accumUniforms_;
   std::unique_ptr<DepthViews> accumBatch_;
   gpu::Program accumProgram_;
 

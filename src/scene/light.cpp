@@ -70,9 +70,9 @@ bool Light::orthonormalize() {
 
 std::vector<glm::vec3> lightSamples(const Light& light, int n, uint32_t seed) {
   std::vector<glm::vec3> out;
+  if (n <= 0) return out;  // a negative n must not become a huge size_t below
   if (n == 1 || !light.isArea()) {
-    out.assign(std::max(n, 1), light.position);
-    out.resize(n);
+    out.assign(n, light.position);
     return out;
   }
   for (const glm::vec2& u : multiJitteredSamples(n, seed)) out.push_back(light.pointAt(u));

@@ -7,7 +7,7 @@
 #include <iterator>
 
 #include "core/error.h"
-#include "scene/gltf_loader.h"
+#include "scene/gltf_scene.h"
 #include "scene/scene_file.h"
 
 namespace penumbra::scene {

@@ -5,6 +5,7 @@ add_library(penumbra_shadow STATIC
   settings.cpp
   bias.cpp
   plan.cpp
+  shadow_region.cpp
   exact_attenuation.cpp)
 target_link_libraries(penumbra_shadow
   PUBLIC penumbra_scene

@@ -7,6 +7,22 @@ namespace penumbra::shadow {
 
 namespace {
 
+// glm::lookAt(eye, eye + dir, up) without forming eye + dir, which loses the direction's
+// precision when |eye| is large (at 1e4 m a float's ulp is 1 mm: a 1e-3 rad error).
+glm::mat4 lookAlong(const glm::vec3& eye, const glm::vec3& dir, const glm::vec3& up) {
+  const glm::vec3 f = glm::normalize(dir);
+  const glm::vec3 s = glm::normalize(glm::cross(f, up));
+  const glm::vec3 u = glm::cross(s, f);
+  glm::mat4 m(1.0f);
+  m[0][0] = s.x; m[1][0] = s.y; m[2][0] = s.z;
+  m[0][1] = u.x; m[1][1] = u.y; m[2][1] = u.z;
+  m[0][2] = -f.x; m[1][2] = -f.y; m[2][2] = -f.z;
+  m[3][0] = -glm::dot(s, eye);
+  m[3][1] = -glm::dot(u, eye);
+  m[3][2] = glm::dot(f, eye);
+  return m;
+}
+
 // The region's corners, and where its edges cross the plane d = dMin, keeping only the
 // points with view depth d >= dMin: the clipped box's vertices.
 std::vector<glm::vec3> clippedCorners(const Bounds3& b, const glm::vec3& eye, const glm::vec3& dir,
@@ -37,7 +53,7 @@ LightView fitLightView(const scene::Light& light, const glm::vec3& eye, const Bo
   v.resolution = resolution;
   const glm::vec3 dir = light.direction;
   const glm::vec3 up = light.isArea() ? light.upOrtho() : glm::vec3(0, 1, 0);
-  v.view = glm::lookAt(eye, eye + dir, std::abs(glm::dot(up, dir)) > 0.99f ? glm::vec3(1, 0, 0) : up);
+  v.view = lookAlong(eye, dir, std::abs(glm::dot(up, dir)) > 0.99f ? glm::vec3(1, 0, 0) : up);
 
   // Depth range of the region in front of the eye, clipped at a small positive near plane.
   float size = std::max(region.diagonal(), 1e-6f);
@@ -75,6 +91,29 @@ std::vector<LightView> fitLightViews(const scene::Light& light, const std::vecto
   std::vector<LightView> out;
   out.reserve(eyes.size());
   for (const glm::vec3& e : eyes) out.push_back(fitLightView(light, e, region, resolution));
+  if (out.empty()) return out;
+  // Common near/far and window size; each window keeps its own centre.
+  float n = kInfinity, f = 0.0f;
+  glm::vec2 size(0.0f);
+  std::vector<glm::vec2> centres;
+  for (const LightView& v : out) {
+    n = std::min(n, v.nearPlane);
+    f = std::max(f, v.farPlane);
+    // Window at unit depth from the projection: half-size 1/P00, centre -P20/P00 (see
+    // reversedZFrustum: P00 = 2n/(r-l), P20 = (r+l)/(r-l)).
+    glm::vec2 half(1.0f / v.proj[0][0], 1.0f / v.proj[1][1]);
+    size = glm::max(size, 2.0f * half);
+    centres.emplace_back(v.proj[2][0] * half.x, v.proj[2][1] * half.y);
+  }
+  for (size_t i = 0; i < out.size(); ++i) {
+    LightView& v = out[i];
+    glm::vec2 lo = centres[i] - 0.5f * size, hi = centres[i] + 0.5f * size;
+    v.nearPlane = n;
+    v.farPlane = f;
+    v.proj = reversedZFrustum(lo.x * n, hi.x * n, lo.y * n, hi.y * n, n, f);
+    v.viewProj = v.proj * v.view;
+    v.texelAngle = std::max(size.x, size.y) / float(resolution);
+  }
   return out;
 }
 

@@ -32,7 +32,11 @@ inline constexpr float kMaxViewTan = 4.0f;
 LightView fitLightView(const scene::Light& light, const glm::vec3& eye, const Bounds3& region,
                        int resolution);
 
-// One view per sample point, each fitted to `region`.
+// One view per sample point (points on the light's plane), each covering `region`. They share
+// orientation, near and far planes and window size, and differ only by eye and window centre
+// (a shear), so a point has one view depth in all of them and one depth threshold serves
+// every view: the LAM votes and accumulation test a point against N views for the cost of
+// N texel fetches.
 std::vector<LightView> fitLightViews(const scene::Light& light, const std::vector<glm::vec3>& eyes,
                                      const Bounds3& region, int resolution);
 

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "shadow/light_view.h"
+#include "shadow/shadow_region.h"
 
 namespace penumbra::shadow {
 
@@ -51,7 +52,8 @@ RenderPlan makePlan(const scene::Scene& scene, const ShadowSettings& s) {
     if (m.material >= 0 && m.material < static_cast<int>(scene.materials.size()) &&
         scene.materials[m.material].baseColorTexture >= 0)
       textured = true;
-  return makePlan(scene.lights, scene.bounds(), textured, s);
+  Bounds3 region = scene.lights.empty() ? scene.bounds() : shadowRegion(scene, scene.lights[0]);
+  return makePlan(scene.lights, region, textured, s);
 }
 
 RenderPlan makePlan(const std::vector<scene::Light>& lights, const Bounds3& bounds, bool textured,

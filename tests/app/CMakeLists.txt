@@ -2,3 +2,8 @@
 penumbra_add_test(cli_test SOURCES cli_test.cpp
   LIBS penumbra_core nlohmann_json::nlohmann_json LABELS app)
 add_dependencies(cli_test penumbra)
+# `penumbra bench`: the quick run end to end, and its metrics and report writers.
+penumbra_add_test(bench_test SOURCES bench_test.cpp
+  ${PROJECT_SOURCE_DIR}/src/app/bench_metrics.cpp ${PROJECT_SOURCE_DIR}/src/app/bench_report.cpp
+  LIBS penumbra_core LABELS app)
+add_dependencies(bench_test penumbra)

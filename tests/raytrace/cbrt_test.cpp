@@ -20,6 +20,8 @@ struct Case {
   TestScene (*make)(int);
 };
 
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
 class CbrtScenes : public ::testing::TestWithParam<Case> {};
 
 TEST_P(CbrtScenes, CoherenceMatchesBruteForceOnBothTracers) {
@@ -30,13 +32,16 @@ TEST_P(CbrtScenes, CoherenceMatchesBruteForceOnBothTracers) {
     s.tracer = tracer;
     s.coherence = false;
     VisibilityResult brute = traceCbrt(embree, t.scene, t.light, t.receivers, s);
+    // The paper's rule (every border cell, previous-pixel prediction) and the default one.
     for (BorderRule rule : {BorderRule::kAll, BorderRule::kStrided}) {
       s.coherence = true;
       s.borderRule = rule;
+      s.twoNeighbourPrediction = rule == BorderRule::kStrided;
       VisibilityResult cbrt = traceCbrt(embree, t.scene, t.light, t.receivers, s);
+      testing::expectValid(cbrt, t.receivers, 256);
       testing::ImageError e = testing::compareY(cbrt.attenuation, brute.attenuation);
       std::printf("[%s %s %s] rays/pixel %.1f of %d (brute %.1f, ratio %.3f), |ATT err| mean %.5f p99 %.4f max %.3f\n",
-                  t.name.c_str(), tracerName(tracer), rule == BorderRule::kAll ? "paper-border" : "strided-border",
+                  t.name.c_str(), tracerName(tracer), rule == BorderRule::kAll ? "paper rule" : "strided border, two neighbours",
                   cbrt.stats.raysPerPixelMean, s.cells * s.cells, brute.stats.raysPerPixelMean,
                   cbrt.stats.raysPerPixelMean / brute.stats.raysPerPixelMean, e.mean, e.p99, e.max);
       bool ok = e.mean <= 0.005 && e.p99 <= 0.05;
@@ -68,7 +73,8 @@ INSTANTIATE_TEST_SUITE_P(Scenes, CbrtScenes,
                          ::testing::Values(Case{"square", testing::squareOccluderScene}, Case{"wire", testing::wireScene},
                                            Case{"leaf", testing::leafScene},
                                            Case{"box_on_plane", testing::boxOnPlaneScene},
-                                           Case{"wide_penumbra", testing::widePenumbraScene}),
+                                           Case{"wide_penumbra", testing::widePenumbraScene},
+                                           Case{"disk_light", testing::diskLightScene}),
                          [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
 
 }  // namespace

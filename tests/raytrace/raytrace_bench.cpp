@@ -1,14 +1,11 @@
-// raytrace_bench: rays per pixel and wall times of CBRT against brute force, side by side.
-// Not a test: run by hand (build-rt/tests/raytrace/raytrace_bench [resolution]).
+// raytrace_bench: rays per pixel and times of CBRT against brute force, side by side.
+// Not a test: run by hand (build-rt/tests/raytrace/raytrace_bench [resolution [subdivisions]]).
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 
 #include "core/timer.h"
 #include "raytrace/cbrt.h"
-#include "raytrace/depth_image.h"
-#include "raytrace/image_tracer.h"
-#include "raytrace/light_cells.h"
-#include "raytrace/reference.h"
 #include "test_scenes.h"
 
 using namespace penumbra;
@@ -16,39 +13,63 @@ using namespace penumbra::raytrace;
 
 namespace {
 
+// Process CPU time: shared machines make wall time noisy; CPU time shows the work done.
+double cpuMs() {
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
 struct Run {
   VisibilityResult result;
-  double wallMs = 0.0;
+  double wallMs = 0.0, cpuMs = 0.0;
 };
 
 Run run(const EmbreeScene& embree, const testing::TestScene& t, const CbrtSettings& s) {
-  Stopwatch clock;
   Run r;
+  Stopwatch clock;
+  double c0 = cpuMs();
   r.result = traceCbrt(embree, t.scene, t.light, t.receivers, s);
   r.wallMs = clock.elapsedMs();
+  r.cpuMs = cpuMs() - c0;
   return r;
 }
 
 void print(const char* name, const Run& r, const Run* brute) {
   const Stats& st = r.result.stats;
-  std::printf("  %-34s rays/pixel %6.1f of 256 (max %3d)  depth images %7.1f ms  tracing %8.1f ms  wall %8.1f ms",
-              name, st.raysPerPixelMean, st.raysPerPixelMax, st.depthImagesMs, st.tracingMs, r.wallMs);
+  std::printf("  %-36s rays/px %6.1f (max %3d)  depth img %6.0f ms  tracing %7.0f ms  wall %7.0f ms  cpu %7.0f ms", name,
+              st.raysPerPixelMean, st.raysPerPixelMax, st.depthImagesMs, st.tracingMs, r.wallMs, r.cpuMs);
   if (brute) {
     testing::ImageError e = testing::compareY(r.result.attenuation, brute->result.attenuation);
-    std::printf("  |ATT err| mean %.5f p99 %.4f", e.mean, e.p99);
+    std::printf("  err mean %.5f p99 %.4f", e.mean, e.p99);
   }
   std::printf("\n");
 }
 
-}  // namespace
+// Splits every triangle into four, n times: the same surfaces with 4^n times the triangles.
+void subdivide(scene::Scene& s, int n) {
+  for (scene::Mesh& m : s.meshes)
+    for (int k = 0; k < n; ++k) {
+      std::vector<uint32_t> idx;
+      for (size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+        uint32_t a = m.indices[t], b = m.indices[t + 1], c = m.indices[t + 2];
+        auto mid = [&](uint32_t i, uint32_t j) {
+          m.positions.push_back(0.5f * (m.positions[i] + m.positions[j]));
+          if (!m.normals.empty()) m.normals.push_back(m.normals[i]);
+          if (!m.uvs.empty()) m.uvs.push_back(0.5f * (m.uvs[i] + m.uvs[j]));
+          return static_cast<uint32_t>(m.positions.size() - 1);
+        };
+        uint32_t ab = mid(a, b), bc = mid(b, c), ca = mid(c, a);
+        idx.insert(idx.end(), {a, ab, ca, ab, b, bc, ca, bc, c, ab, bc, ca});
+      }
+      m.indices = std::move(idx);
+    }
+}
 
-int main(int argc, char** argv) {
-  const int res = argc > 1 ? std::atoi(argv[1]) : 256;
-  testing::TestScene t = testing::widePenumbraScene(res);
+void bench(const testing::TestScene& t, bool allRules) {
   EmbreeScene embree(t.scene);
-  std::printf("scene %s: %d x %d receivers, %zu triangles, 2 x 2 m light, 16 x 16 cells, 4 depth images of 1024^2\n",
-              t.name.c_str(), res, res, embree.triangleCount());
-
+  std::printf("\nscene %s: %d x %d receivers, %zu triangles, 2 x 2 m light, 16 x 16 cells, 4 depth images of 1024^2\n",
+              t.name.c_str(), t.receivers.width, t.receivers.height, embree.triangleCount());
   CbrtSettings s;
   s.coherence = false;
   s.tracer = TracerKind::kEmbree;
@@ -61,47 +82,60 @@ int main(int argc, char** argv) {
     BorderRule border;
     bool twoNeighbours;
   };
-  const Rule rules[] = {{"paper (all border, prev. pixel)", BorderRule::kAll, false},
+  const Rule rules[] = {{"paper: all border, prev. pixel", BorderRule::kAll, false},
                         {"all border, two neighbours", BorderRule::kAll, true},
                         {"strided border, prev. pixel", BorderRule::kStrided, false},
-                        {"strided border, two nb (default)", BorderRule::kStrided, true}};
-  Run cbrtEmbreeDefault, cbrtImageDefault;
-  for (TracerKind tracer : {TracerKind::kEmbree, TracerKind::kImage}) {
-    const Run& brute = tracer == TracerKind::kEmbree ? bruteEmbree : bruteImage;
-    std::printf("\n%s tracer\n", tracer == TracerKind::kEmbree ? "Embree" : "image-based");
+                        {"strided border, two nb. (default)", BorderRule::kStrided, true}};
+  Run cbrt[2];
+  for (int k = 0; k < 2; ++k) {
+    const TracerKind tracer = k == 0 ? TracerKind::kEmbree : TracerKind::kImage;
+    const Run& brute = k == 0 ? bruteEmbree : bruteImage;
+    std::printf(" %s tracer\n", k == 0 ? "Embree" : "image-based");
     print("brute force", brute, nullptr);
     for (const Rule& rule : rules) {
+      if (!allRules && !(rule.border == BorderRule::kStrided && rule.twoNeighbours)) continue;
       CbrtSettings c;
       c.tracer = tracer;
       c.borderRule = rule.border;
       c.twoNeighbourPrediction = rule.twoNeighbours;
       Run r = run(embree, t, c);
       print(rule.name, r, &brute);
-      if (rule.border == BorderRule::kStrided && rule.twoNeighbours)
-        (tracer == TracerKind::kEmbree ? cbrtEmbreeDefault : cbrtImageDefault) = std::move(r);
+      if (rule.border == BorderRule::kStrided && rule.twoNeighbours) cbrt[k] = std::move(r);
     }
   }
-
+  const Run &cbrtEmbree = cbrt[0], &cbrtImage = cbrt[1];
   auto perRayUs = [](const Run& r) { return 1e3 * r.result.stats.tracingMs / r.result.stats.raysTotal; };
-  std::printf("\nsummary (default CBRT settings)\n");
-  std::printf("  CBRT vs brute force, Embree tracer: rays x%.3f, tracing time x%.3f (wall x%.3f)\n",
-              cbrtEmbreeDefault.result.stats.raysPerPixelMean / bruteEmbree.result.stats.raysPerPixelMean,
-              cbrtEmbreeDefault.result.stats.tracingMs / bruteEmbree.result.stats.tracingMs,
-              cbrtEmbreeDefault.wallMs / bruteEmbree.wallMs);
-  std::printf("  CBRT vs brute force, image tracer:  rays x%.3f, tracing time x%.3f (wall incl. depth images x%.3f)\n",
-              cbrtImageDefault.result.stats.raysPerPixelMean / bruteImage.result.stats.raysPerPixelMean,
-              cbrtImageDefault.result.stats.tracingMs / bruteImage.result.stats.tracingMs,
-              cbrtImageDefault.wallMs / bruteImage.wallMs);
-  std::printf("  CBRT on Embree vs brute-force Embree, wall: %.1f ms vs %.1f ms (speed-up x%.2f)\n",
-              cbrtEmbreeDefault.wallMs, bruteEmbree.wallMs, bruteEmbree.wallMs / cbrtEmbreeDefault.wallMs);
-  std::printf("  CBRT on images vs brute-force Embree, wall: %.1f ms vs %.1f ms (speed-up x%.2f)\n",
-              cbrtImageDefault.wallMs, bruteEmbree.wallMs, bruteEmbree.wallMs / cbrtImageDefault.wallMs);
-  std::printf("  time per ray, brute force (coherent batches; Embree in 8-wide packets): image %.3f us, Embree %.3f us\n",
-              perRayUs(bruteImage), perRayUs(bruteEmbree));
-  std::printf("  time per ray, CBRT (scattered single rays):                           image %.3f us, Embree %.3f us\n",
-              perRayUs(cbrtImageDefault), perRayUs(cbrtEmbreeDefault));
-  testing::ImageError leak = testing::compareY(bruteImage.result.attenuation, bruteEmbree.result.attenuation);
-  std::printf("  image vs Embree, brute force: |ATT err| mean %.5f (signed %+.5f, + = light leaks) p99 %.4f\n",
-              leak.mean, leak.meanSigned, leak.p99);
+  std::printf(" summary (default CBRT settings)\n");
+  std::printf("  CBRT / brute force, same tracer: Embree rays x%.3f tracing time x%.3f | image rays x%.3f tracing time x%.3f"
+              " (wall incl. depth images x%.3f)\n",
+              cbrtEmbree.result.stats.raysPerPixelMean / bruteEmbree.result.stats.raysPerPixelMean,
+              cbrtEmbree.result.stats.tracingMs / bruteEmbree.result.stats.tracingMs,
+              cbrtImage.result.stats.raysPerPixelMean / bruteImage.result.stats.raysPerPixelMean,
+              cbrtImage.result.stats.tracingMs / bruteImage.result.stats.tracingMs, cbrtImage.wallMs / bruteImage.wallMs);
+  std::printf("  CBRT-on-Embree vs brute-force Embree: wall %.0f vs %.0f ms (x%.2f faster), cpu %.0f vs %.0f ms\n",
+              cbrtEmbree.wallMs, bruteEmbree.wallMs, bruteEmbree.wallMs / cbrtEmbree.wallMs, cbrtEmbree.cpuMs,
+              bruteEmbree.cpuMs);
+  std::printf("  CBRT-on-images vs brute-force Embree: wall %.0f vs %.0f ms (x%.2f faster)\n", cbrtImage.wallMs,
+              bruteEmbree.wallMs, bruteEmbree.wallMs / cbrtImage.wallMs);
+  std::printf("  time per ray (wall, 2 threads): brute force image %.3f us vs Embree %.3f us (8-wide packets); "
+              "CBRT image %.3f us vs Embree %.3f us (single rays)\n",
+              perRayUs(bruteImage), perRayUs(bruteEmbree), perRayUs(cbrtImage), perRayUs(cbrtEmbree));
+  testing::ImageError e = testing::compareY(bruteImage.result.attenuation, bruteEmbree.result.attenuation);
+  std::printf("  image vs Embree ATT, brute force: mean %.5f (signed %+.5f, + = light leaks) p99 %.4f\n", e.mean,
+              e.meanSigned, e.p99);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int res = argc > 1 ? std::atoi(argv[1]) : 256;
+  const int subdivisions = argc > 2 ? std::atoi(argv[2]) : 7;
+  testing::TestScene t = testing::widePenumbraScene(res);
+  bench(t, true);
+  // The same surfaces, finely tessellated: Embree's cost grows with the triangle count, the
+  // image tracer's does not (only the depth images' rendering does).
+  subdivide(t.scene, subdivisions);
+  t.name += " tessellated";
+  bench(t, false);
   return 0;
 }

@@ -120,6 +120,34 @@ TestScene widePenumbraScene(int res) {
   return t;
 }
 
+TestScene diskLightScene(int res) {
+  TestScene t = widePenumbraScene(res);
+  t.name = "disk_light";
+  t.light.type = scene::LightType::kDisk;
+  t.light.radius = 1.0f;
+  t.scene.lights = {t.light};
+  return t;
+}
+
+void expectValid(const VisibilityResult& r, const Receivers& recv, int maxRays) {
+  ASSERT_EQ(r.attenuation.width(), recv.width);
+  ASSERT_EQ(r.attenuation.height(), recv.height);
+  for (int y = 0; y < recv.height; ++y)
+    for (int x = 0; x < recv.width; ++x) {
+      float cov = recv.covered[recv.index(x, y)] ? 1.0f : 0.0f;
+      for (const Image* img : {&r.attenuation, &r.irradianceRatio}) {
+        float v = img->at(x, y, 0);
+        ASSERT_TRUE(std::isfinite(v) && v >= 0.0f && v <= 1.0f) << x << ", " << y << ": " << v;
+        ASSERT_EQ(img->at(x, y, 1), cov);
+        if (cov == 0.0f) {
+          ASSERT_EQ(v, 0.0f);
+        }
+      }
+      float n = r.raysPerPixel.at(x, y, 0);
+      ASSERT_TRUE(n >= 0.0f && n <= maxRays);
+    }
+}
+
 ImageError compareY(const Image& a, const Image& b) {
   ImageError e;
   std::vector<double> diffs;

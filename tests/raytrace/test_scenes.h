@@ -4,6 +4,7 @@
 
 #include "core/image.h"
 #include "raytrace/receivers.h"
+#include "raytrace/visibility.h"
 #include "scene/scene.h"
 
 namespace penumbra::raytrace::testing {
@@ -37,6 +38,12 @@ TestScene boxOnPlaneScene(int res);
 // A 2 x 2 m light at y = 2.5 over boxes of several heights (a floating one too): penumbrae
 // up to a metre wide; receivers from a camera.
 TestScene widePenumbraScene(int res);
+// widePenumbraScene under a disk light of radius 1 m (concentric cell mapping).
+TestScene diskLightScene(int res);
+
+// gtest checks: every output finite, ATT and ratio in [0, 1], rays in [0, maxRays]; A is 1
+// exactly where covered and 0 (with Y = 0) elsewhere.
+void expectValid(const VisibilityResult& r, const Receivers& recv, int maxRays);
 
 // Per-pixel |a - b| of channel "Y" over pixels with A > 0 in both.
 struct ImageError {

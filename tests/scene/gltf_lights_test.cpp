@@ -7,7 +7,6 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
-#include "scene/gltf_loader.h"
 #include "scene/load.h"
 #include "test_util.h"
 
@@ -37,10 +36,16 @@ std::string writeGltf(const std::string& name, const json& extraNodes, const jso
                            {{"bufferView", 1}, {"componentType", 5123}, {"count", 6}, {"type", "SCALAR"}}}}};
   if (!lights.empty()) d["extensions"] = {{"KHR_lights_punctual", {{"lights", lights}}}};
   if (!cameras.empty()) d["cameras"] = cameras;
-  std::string path = (std::filesystem::path(::testing::TempDir()) / name).string();
+  std::string path = (test::tempDir() / name).string();
   std::ofstream(path) << d.dump();
   return path;
 }
+
+// Removes the test's generated files.
+class GltfLights : public ::testing::Test {
+ protected:
+  void TearDown() override { std::filesystem::remove_all(test::tempDir()); }
+};
 
 json lightNode(int light, const json& trs) {
   json n = trs;
@@ -48,7 +53,7 @@ json lightNode(int light, const json& trs) {
   return n;
 }
 
-TEST(GltfLights, PointSpotAndDirectional) {
+TEST_F(GltfLights, PointSpotAndDirectional) {
   json lights = json::array({json{{"type", "point"}, {"color", {1, 0.5, 0.25}}, {"intensity", 40}},
                              json{{"type", "spot"}, {"intensity", 5}, {"spot", json::object()}},
                              json{{"type", "directional"}, {"intensity", 3}}});
@@ -77,7 +82,7 @@ TEST(GltfLights, PointSpotAndDirectional) {
   EXPECT_FALSE(s.hasCamera);
 }
 
-TEST(GltfLights, BadLightsAreRejected) {
+TEST_F(GltfLights, BadLightsAreRejected) {
   // nlohmann reads a one-element braced list of objects ambiguously: spell the arrays out.
   auto one = [](const json& j) { return json::array({j}); };
   json node = one(lightNode(0, json::object()));
@@ -87,7 +92,7 @@ TEST(GltfLights, BadLightsAreRejected) {
   EXPECT_THROW(loadScene(writeGltf("l4.gltf", node, one({{"type", "point"}, {"color", {1, 1}}}))), InputError);
 }
 
-TEST(GltfLights, NoLightGivesTheDefaultRectLight) {
+TEST_F(GltfLights, NoLightGivesTheDefaultRectLight) {
   Scene s = loadScene(writeGltf("nolight.gltf", json::array(), json::array()));
   ASSERT_EQ(s.lights.size(), 1u);
   const Light& l = s.lights[0];
@@ -99,7 +104,7 @@ TEST(GltfLights, NoLightGivesTheDefaultRectLight) {
   EXPECT_EQ(s.camera.position, s.framingCamera().position);
 }
 
-TEST(GltfLights, CameraNodeWorldTransform) {
+TEST_F(GltfLights, CameraNodeWorldTransform) {
   json cams = json::array({json{{"type", "orthographic"}, {"orthographic", {{"xmag", 1}, {"ymag", 1}, {"znear", 0.1}, {"zfar", 10}}}},
                            json{{"type", "perspective"}, {"perspective", {{"yfov", 0.5}, {"znear", 0.1}}}}});
   // The orthographic camera comes first and is skipped; the perspective one hangs under a

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/image_io.h"
 #include "scene/load.h"
 #include "test_util.h"
 
@@ -20,8 +21,7 @@ using json = nlohmann::json;
 class GltfValidation : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) / "penumbra_gltf_validation";
-    fs::create_directories(dir_);
+    dir_ = test::tempDir();
     for (const char* f : {"BoxTextured0.bin", "CesiumLogoFlat.png"})
       fs::copy_file(test::assimpModel(std::string("BoxTextured-glTF/") + f), dir_ / f, fs::copy_options::overwrite_existing);
     std::ifstream in(test::boxTexturedPath());
@@ -113,8 +113,13 @@ TEST_F(GltfValidation, ModesAndTransforms) {
 }
 
 TEST_F(GltfValidation, RepairsAndConversions) {
-  // A zero scale collapses the box but stays finite, with unit normals.
+  // No scenes: every root node is drawn (node 1 is node 0's child, so drawn once).
   json d = box_;
+  d.erase("scenes");
+  d.erase("scene");
+  EXPECT_EQ(load(d).triangleCount(), 12u);
+  // A zero scale collapses the box but stays finite, with unit normals.
+  d = box_;
   d["nodes"][1]["scale"] = {0, 0, 0};
   Scene s = load(d);
   for (const glm::vec3& n : s.meshes.at(0).normals) EXPECT_NEAR(glm::length(n), 1.0f, 1e-5f);
@@ -136,6 +141,24 @@ TEST_F(GltfValidation, RepairsAndConversions) {
   s = load(d);
   EXPECT_EQ(s.materials.at(s.meshes.at(0).material).baseColorTexture, -1);
   EXPECT_TRUE(s.textures.empty());
+}
+
+TEST_F(GltfValidation, SixteenBitGreyTextureBecomesRgba8) {
+  Image grey(2, 2, {"Y"});
+  const float v[4] = {0.0f, 0.25f, 0.5f, 1.0f};
+  for (int i = 0; i < 4; ++i) grey.at(i % 2, i / 2, 0) = v[i];
+  writePng((dir_ / "grey16.png").string(), grey, PngEncoding::kLinearGrey);
+  json d = box_;
+  d["images"][0]["uri"] = "grey16.png";
+  Scene s = load(d);
+  ASSERT_EQ(s.textures.size(), 1u);
+  const Texture& t = s.textures[0];
+  ASSERT_EQ(t.width, 2);
+  ASSERT_EQ(t.rgba.size(), 16u);
+  for (int i = 0; i < 4; ++i) {
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(t.rgba[4 * i + c], v[i] * 255.0f, 0.51f) << i;
+    EXPECT_EQ(t.rgba[4 * i + 3], 255);
+  }
 }
 
 // A generated glTF whose nodes are given; its one mesh has no primitives (nothing is read).

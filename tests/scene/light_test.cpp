@@ -38,6 +38,16 @@ TEST(LightSamples, OneSampleIsTheCentre) {
   }
 }
 
+TEST(LightSamples, CountsAsAsked) {
+  Light point;
+  point.type = LightType::kPoint;
+  for (const Light& l : {rectLight(), diskLight(0.5f), point}) {
+    EXPECT_TRUE(lightSamples(l, 0).empty());
+    EXPECT_TRUE(lightSamples(l, -3).empty());
+    EXPECT_EQ(lightSamples(l, 7).size(), 7u);
+  }
+}
+
 TEST(LightSamples, RectSamplesLieOnTheRectOnePerStratum) {
   Light l = rectLight({2.0f, 1.0f});
   const int k = 4, n = k * k;

@@ -107,6 +107,10 @@ TEST(SceneFileBad, MissingModelFile) {
   std::string e = errorOf(sceneText(R"([{"path": "nothere.gltf"}])"), "dir/nothere.gltf");
   EXPECT_EQ(e, "dir/nothere.gltf: no such file (models[0] of dir/scene.json)");
 }
+TEST(SceneFileBad, ModelThatIsNotGltf) {
+  std::string png = test::assimpModel("BoxTextured-glTF/CesiumLogoFlat.png");
+  EXPECT_CONTAINS(errorOf(sceneText("[{\"path\": \"" + png + "\"}]"), png), "not a glTF file");
+}
 TEST(SceneFileBad, BothMatrixAndScale) {
   std::string e = errorOf(sceneText(R"([{"shape": "box", "size": [1, 1, 1], "scale": 2, "matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]}])"));
   EXPECT_CONTAINS(e, "models[0]: has both \"matrix\" and \"scale\"");
@@ -163,16 +167,21 @@ TEST(SceneFileGood, MatrixIsColumnMajor) {
   EXPECT_TRUE(contains(ps, {6, 5, 6}));  // (-1,-1,-1)
 }
 TEST(SceneFileGood, RelativePathsResolveAgainstTheSceneFolder) {
-  fs::path dir = fs::path(::testing::TempDir()) / "penumbra_scene_rel";
+  fs::path dir = test::tempDir();
   fs::create_directories(dir / "models");
   for (const char* f : {"BoxTextured.gltf", "BoxTextured0.bin", "CesiumLogoFlat.png"})
     fs::copy_file(test::assimpModel(std::string("BoxTextured-glTF/") + f), dir / "models" / f,
                   fs::copy_options::overwrite_existing);
   std::ofstream(dir / "scene.json") << sceneText(R"([{"path": "models/BoxTextured.gltf", "translation": [0, 0.5, 0]}])");
-  fs::path old = fs::current_path();
-  fs::current_path("/");  // not the scene's folder
-  Scene s = loadScene((dir / "scene.json").string());
-  fs::current_path(old);
+  struct Cwd {  // run from "/", not the scene's folder, and come back even on a throw
+    fs::path old = fs::current_path();
+    Cwd() { fs::current_path("/"); }
+    ~Cwd() { fs::current_path(old); }
+  };
+  Scene s = [&] {
+    Cwd cwd;
+    return loadScene((dir / "scene.json").string());
+  }();
   EXPECT_EQ(s.triangleCount(), 12u);
   EXPECT_NEAR(s.bounds().lo.y, 0.0f, 1e-5f);
   EXPECT_EQ(s.textures.size(), 1u);

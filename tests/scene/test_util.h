@@ -1,8 +1,13 @@
 // Scene-test helpers: paths of assimp's glTF models and the repo's scenes/, EXPECT_CONTAINS.
 #pragma once
+#include <unistd.h>
+
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 namespace penumbra::scene::test {
 
@@ -11,6 +16,16 @@ inline std::string assimpModel(const std::string& rel) { return "/usr/share/assi
 inline std::string enginePath() { return assimpModel("2CylinderEngine-glTF-Binary/2CylinderEngine.glb"); }
 inline std::string boxTexturedPath() { return assimpModel("BoxTextured-glTF/BoxTextured.gltf"); }
 inline std::string sceneFile(const std::string& name) { return std::string(PENUMBRA_SOURCE_DIR) + "/scenes/" + name; }
+
+// A fresh folder for the running test's files, unique per process and test, since ctest -j
+// runs tests as parallel processes.
+inline std::filesystem::path tempDir() {
+  const ::testing::TestInfo* t = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) /
+                              ("penumbra_" + std::to_string(getpid()) + "_" + t->test_suite_name() + "_" + t->name());
+  std::filesystem::create_directories(dir);
+  return dir;
+}
 
 // Little-endian bytes of `floats` then `shorts` as a base64 data URI, for generated glTF buffers.
 inline std::string dataUri(const std::vector<float>& floats, const std::vector<uint16_t>& shorts = {}) {

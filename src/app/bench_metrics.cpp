@@ -1,0 +1,81 @@
+// Error metrics of `penumbra bench`.
+#include "app/bench_metrics.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+
+namespace penumbra::app {
+
+namespace {
+
+int coverageChannel(const Image& img) {
+  int a = img.channelIndex("A");
+  PENUMBRA_CHECK(a > 0, "a shadow-factor image needs a coverage channel A after the factor");
+  return a;
+}
+
+void checkSameSize(const Image& a, const Image& b) {
+  PENUMBRA_CHECK(a.width() == b.width() && a.height() == b.height(), "bench images differ in size");
+}
+
+}  // namespace
+
+double nearestRankPercentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  size_t rank = static_cast<size_t>(std::ceil(std::clamp(q, 0.0, 1.0) * static_cast<double>(v.size())));
+  size_t k = rank == 0 ? 0 : rank - 1;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
+ErrorMetrics computeErrors(const Image& method, const Image& refAtt, const Image& refIrr) {
+  checkSameSize(method, refAtt);
+  checkSameSize(method, refIrr);
+  const int am = coverageChannel(method), ar = coverageChannel(refAtt), ai = coverageChannel(refIrr);
+  ErrorMetrics m;
+  std::vector<double> abs;
+  abs.reserve(static_cast<size_t>(method.width()) * method.height());
+  double sum = 0.0, sumSq = 0.0, sumPen = 0.0, sumIrr = 0.0;
+  int64_t irrPixels = 0;
+  for (int y = 0; y < method.height(); ++y)
+    for (int x = 0; x < method.width(); ++x) {
+      if (method.at(x, y, am) <= 0.0f || refAtt.at(x, y, ar) <= 0.0f) continue;
+      const double v = method.at(x, y, 0), ref = refAtt.at(x, y, 0);
+      const double e = std::abs(v - ref);
+      abs.push_back(e);
+      sum += e;
+      sumSq += e * e;
+      if (ref > kPenumbraLow && ref < kPenumbraHigh) {
+        sumPen += e;
+        ++m.penumbraPixels;
+      }
+      if (refIrr.at(x, y, ai) > 0.0f) {
+        sumIrr += std::abs(v - refIrr.at(x, y, 0));
+        ++irrPixels;
+      }
+    }
+  m.pixels = static_cast<int64_t>(abs.size());
+  if (m.pixels == 0) return m;
+  const double n = static_cast<double>(m.pixels);
+  m.mae = sum / n;
+  m.rmse = std::sqrt(sumSq / n);
+  m.p99 = nearestRankPercentile(std::move(abs), 0.99);
+  m.penumbraMae = m.penumbraPixels > 0 ? sumPen / static_cast<double>(m.penumbraPixels) : 0.0;
+  m.irrMae = irrPixels > 0 ? sumIrr / static_cast<double>(irrPixels) : 0.0;
+  return m;
+}
+
+Image differenceImage(const Image& method, const Image& refAtt, float scale) {
+  checkSameSize(method, refAtt);
+  const int am = coverageChannel(method), ar = coverageChannel(refAtt);
+  Image out(method.width(), method.height(), {"Y"});
+  for (int y = 0; y < method.height(); ++y)
+    for (int x = 0; x < method.width(); ++x)
+      if (method.at(x, y, am) > 0.0f && refAtt.at(x, y, ar) > 0.0f)
+        out.at(x, y, 0) = scale * std::abs(method.at(x, y, 0) - refAtt.at(x, y, 0));
+  return out;
+}
+
+}  // namespace penumbra::app

@@ -1,0 +1,37 @@
+// `penumbra bench`'s error metrics: a shadow-factor image against the ray-traced reference.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/image.h"
+
+namespace penumbra::app {
+
+// All errors in ATT units ([0, 1]), over the pixels covered (A > 0) in both images.
+struct ErrorMetrics {
+  double mae = 0.0;          // mean |method - reference ATT|
+  double rmse = 0.0;         // root mean square of the same
+  double p99 = 0.0;          // 99th percentile of |err| (nearest rank)
+  double penumbraMae = 0.0;  // mae where the reference ATT is in (0.02, 0.98); 0 if none is
+  double irrMae = 0.0;       // mean |method - reference irradiance ratio|
+  int64_t pixels = 0;        // covered in both
+  int64_t penumbraPixels = 0;
+};
+
+// The reference's ATT is strictly inside (kPenumbraLow, kPenumbraHigh) on penumbra pixels.
+inline constexpr double kPenumbraLow = 0.02;
+inline constexpr double kPenumbraHigh = 0.98;
+
+// `method`, `refAtt`, `refIrr`: channel 0 the factor, channel "A" the coverage, same size.
+// Throws InternalError when the sizes or channels do not match.
+ErrorMetrics computeErrors(const Image& method, const Image& refAtt, const Image& refIrr);
+
+// |method - refAtt| * scale, clamped to [0, 1] by the PNG writer, 0 where either is uncovered;
+// one channel "Y", row 0 at the top.
+Image differenceImage(const Image& method, const Image& refAtt, float scale);
+
+// The q-quantile (q in [0, 1]) by nearest rank: the smallest value with at least q of the
+// values at or below it; 0 for an empty vector.
+double nearestRankPercentile(std::vector<double> values, double q);
+
+}  // namespace penumbra::app

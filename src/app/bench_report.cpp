@@ -1,0 +1,309 @@
+// Writers of `penumbra bench`'s tables and plot: CSV, Markdown and a hand-written SVG.
+#include "app/bench_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <tuple>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+
+namespace penumbra::app {
+
+namespace {
+
+std::string printf1(const char* fmt, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
+}
+
+// Milliseconds with about three significant digits, never in exponent form.
+std::string fmtMs(double ms) {
+  double a = std::abs(ms);
+  return printf1(a >= 100 ? "%.0f" : a >= 10 ? "%.1f" : a >= 1 ? "%.2f" : "%.3f", ms);
+}
+
+std::string fmtErr(double e) { return printf1("%.4f", e); }
+
+// "12.3x", or "n/a" when the denominator was not measured.
+std::string fmtRatio(double num, double den, const char* suffix = "x") {
+  if (!(den > 0.0) || !std::isfinite(num / den)) return "n/a";
+  double r = num / den;
+  return printf1(r >= 100 ? "%.0f" : r >= 10 ? "%.1f" : "%.2f", r) + suffix;
+}
+
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+std::string xmlEscape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '&': o += "&amp;"; break;
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '"': o += "&quot;"; break;
+      default: o += c;
+    }
+  }
+  return o;
+}
+
+std::vector<BenchRow> rowsOf(const std::vector<BenchRow>& rows, const std::string& scene) {
+  std::vector<BenchRow> out;
+  for (const BenchRow& r : rows)
+    if (r.scene == scene) out.push_back(r);
+  return out;
+}
+
+std::vector<std::string> scenesOf(const std::vector<BenchRow>& rows) {
+  std::vector<std::string> out;
+  for (const BenchRow& r : rows)
+    if (std::find(out.begin(), out.end(), r.scene) == out.end()) out.push_back(r.scene);
+  return out;
+}
+
+std::string runName(const BenchRow& r) { return r.method + " " + r.params; }
+
+}  // namespace
+
+std::string csvNumber(double v) { return printf1("%.6g", v); }
+double asPrinted(double v) { return std::strtod(csvNumber(v).c_str(), nullptr); }
+
+std::vector<size_t> paretoFront(const std::vector<BenchRow>& rows) {
+  std::vector<size_t> front;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const double ti = asPrinted(rows[i].frameMs), ei = asPrinted(rows[i].err.mae);
+    bool dominated = false;
+    for (size_t j = 0; j < rows.size() && !dominated; ++j) {
+      const double tj = asPrinted(rows[j].frameMs), ej = asPrinted(rows[j].err.mae);
+      dominated = j != i && tj <= ti && ej <= ei && (tj < ti || ej < ei);
+    }
+    if (!dominated) front.push_back(i);
+  }
+  std::sort(front.begin(), front.end(), [&](size_t a, size_t b) {
+    double ta = asPrinted(rows[a].frameMs), tb = asPrinted(rows[b].frameMs);
+    return ta != tb ? ta < tb : asPrinted(rows[a].err.mae) < asPrinted(rows[b].err.mae);
+  });
+  return front;
+}
+
+int bestWithinBudget(const std::vector<BenchRow>& rows, double budgetMs) {
+  int best = -1;
+  for (size_t i = 0; i < rows.size(); ++i)
+    if (rows[i].frameMs <= budgetMs && (best < 0 || rows[i].err.mae < rows[best].err.mae))
+      best = static_cast<int>(i);
+  return best;
+}
+
+std::string formatCsv(const std::vector<BenchRow>& rows) {
+  std::ostringstream o;
+  o << "scene,method,params,samples,width,height,frames,precompute_ms,frame_ms,total_ms,mae,rmse,p99,"
+       "penumbra_mae,irr_mae,pixels,penumbra_pixels,layers_mean,device,clock,diff\n";
+  for (const BenchRow& r : rows) {
+    o << csvField(r.scene) << ',' << csvField(r.method) << ',' << csvField(r.params) << ',' << r.samples << ','
+      << r.width << ',' << r.height << ',' << r.frames << ',' << csvNumber(r.precomputeMs) << ','
+      << csvNumber(r.frameMs) << ',' << csvNumber(r.totalMs) << ',' << csvNumber(r.err.mae) << ','
+      << csvNumber(r.err.rmse) << ',' << csvNumber(r.err.p99) << ',' << csvNumber(r.err.penumbraMae) << ','
+      << csvNumber(r.err.irrMae) << ',' << r.err.pixels << ',' << r.err.penumbraPixels << ','
+      << csvNumber(r.layersMean) << ',' << csvField(r.device) << ',' << csvField(r.clock) << ','
+      << csvField(r.diff) << '\n';
+  }
+  return o.str();
+}
+
+std::string formatRatios(const std::vector<SpeedRatios>& ratios, const BenchInfo& info) {
+  std::ostringstream o;
+  for (const SpeedRatios& s : ratios) {
+    o << "## Speed ratios: " << s.scene << "\n\n"
+      << "Measured side by side at " << s.width << "x" << s.height << ", LAM " << s.lamSize << " x " << s.lamSize
+      << ", median of " << s.frames << " frames after a warm-up; device: " << info.device
+      << "; clock: " << info.clock << ".\n\n"
+      << "| measure | value | detail |\n| --- | --- | --- |\n";
+    o << "| LAM frame / shadowless frame | " << fmtRatio(s.lamFrameMs64, s.noneFrameMs) << " | "
+      << fmtMs(s.lamFrameMs64) << " ms (N=64) / " << fmtMs(s.noneFrameMs) << " ms (method none) |\n";
+    o << "| accum frame / LAM frame, N=64 | " << fmtRatio(s.accumFrameMs64, s.lamFrameMs64) << " | "
+      << fmtMs(s.accumFrameMs64) << " ms / " << fmtMs(s.lamFrameMs64) << " ms |\n";
+    o << "| accum frame / LAM frame, N=256 | " << fmtRatio(s.accumFrameMs256, s.lamFrameMs256) << " | "
+      << fmtMs(s.accumFrameMs256) << " ms / " << fmtMs(s.lamFrameMs256) << " ms |\n";
+    struct Pre { int n; double total, views, merge; };
+    for (const Pre& p : {Pre{64, s.lamPrecomputeMs64, s.lamViewsMs64, s.lamMergeMs64},
+                         Pre{256, s.lamPrecomputeMs256, s.lamViewsMs256, s.lamMergeMs256}})
+      o << "| LAM precompute / (N x one depth view), N=" << p.n << " | " << fmtRatio(p.total, p.n * s.depthViewMs, "")
+        << " | " << fmtMs(p.total) << " ms / (" << p.n << " x " << fmtMs(s.depthViewMs) << " ms); of it views "
+        << fmtMs(p.views) << " ms, peel + votes " << fmtMs(p.merge) << " ms |\n";
+    for (auto [n, pre, paperS] :
+         {std::tuple{64, s.lamPrecomputeMs64, 7.7}, std::tuple{256, s.lamPrecomputeMs256, 29.4}})
+      o << "| LAM precompute, N=" << n << " | " << fmtMs(pre) << " ms | paper (2000): " << printf1("%.1f", paperS)
+        << " s; " << fmtRatio(paperS * 1000.0, pre) << " faster |\n";
+    o << "| LAM display | " << (s.lamFrameMs64 > 0 ? printf1("%.0f", 1000.0 / s.lamFrameMs64) : "n/a")
+      << " fps | " << fmtMs(s.lamFrameMs64) << " ms per frame at " << s.width << "x" << s.height
+      << "; paper (2000): 5-10 fps |\n\n";
+  }
+  return o.str();
+}
+
+std::string formatMarkdown(const std::vector<BenchRow>& rows, const std::vector<SpeedRatios>& ratios,
+                           const BenchInfo& info) {
+  std::ostringstream o;
+  o << "# penumbra bench\n\n"
+    << "Device: " << info.device << "; clock: " << info.clock << ". Images " << info.width << "x"
+    << info.height << "; GPU frames: median of " << info.frames << " after a warm-up; CPU methods: the tracing "
+    << "time. Errors in ATT units over covered pixels against the reference, " << info.reference
+    << "; irr mae against its irradiance ratio. Penumbra: reference ATT in (" << kPenumbraLow << ", "
+    << kPenumbraHigh << ").\n\n";
+  for (const std::string& scene : scenesOf(rows)) {
+    std::vector<BenchRow> sr = rowsOf(rows, scene);
+    std::stable_sort(sr.begin(), sr.end(), [](const BenchRow& a, const BenchRow& b) { return a.frameMs < b.frameMs; });
+    o << "## " << scene << "\n\n"
+      << "| method | params | frame ms | precompute ms | total ms | mae | rmse | p99 | penumbra mae | irr mae |\n"
+      << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+    for (const BenchRow& r : sr)
+      o << "| " << r.method << " | " << r.params << " | " << fmtMs(r.frameMs) << " | " << fmtMs(r.precomputeMs)
+        << " | " << fmtMs(r.totalMs) << " | " << fmtErr(r.err.mae) << " | " << fmtErr(r.err.rmse) << " | "
+        << fmtErr(r.err.p99) << " | " << fmtErr(r.err.penumbraMae) << " | " << fmtErr(r.err.irrMae) << " |\n";
+    o << "\nBest method per frame budget (lowest mae whose frame fits):\n\n";
+    int previous = -1;
+    double previousBudget = 0.0;
+    for (double budget : kFrameBudgetsMs) {
+      int b = bestWithinBudget(sr, budget);
+      o << "- " << fmtMs(budget) << " ms: ";
+      if (b < 0) {
+        o << "nothing fits\n";
+        continue;
+      }
+      const BenchRow& r = sr[b];
+      o << runName(r) << " (mae " << fmtErr(r.err.mae) << ", " << fmtMs(r.frameMs) << " ms)";
+      if (previous >= 0 && previous != b)
+        o << "; " << fmtRatio(sr[previous].err.mae, r.err.mae) << " lower mae than the " << fmtMs(previousBudget)
+          << " ms pick";
+      else if (previous == b)
+        o << "; no gain over the " << fmtMs(previousBudget) << " ms pick";
+      o << "\n";
+      previous = b;
+      previousBudget = budget;
+    }
+    o << "\nPlot: plot_" << scene << ".svg\n\n";
+  }
+  o << formatRatios(ratios, info);
+  return o.str();
+}
+
+std::string formatSvgPlot(const std::string& scene, const std::vector<BenchRow>& rows) {
+  const double W = 760, H = 500, left = 80, right = 200, top = 40, bottom = 60;
+  const double pw = W - left - right, ph = H - top - bottom;
+  // Decades covering the positive values; non-positive ones sit on the lower edge.
+  auto decades = [&](auto get) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (const BenchRow& r : rows)
+      if (double v = get(r); v > 0.0 && std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+    if (!std::isfinite(lo)) return std::pair{0, 1};
+    int a = static_cast<int>(std::floor(std::log10(lo))), b = static_cast<int>(std::ceil(std::log10(hi)));
+    return std::pair{a, std::max(b, a + 1)};
+  };
+  auto [x0, x1] = decades([](const BenchRow& r) { return asPrinted(r.frameMs); });
+  auto [y0, y1] = decades([](const BenchRow& r) { return asPrinted(r.err.mae); });
+  auto px = [&](double v) {
+    double l = v > 0.0 ? std::clamp(std::log10(v), double(x0), double(x1)) : x0;
+    return left + (l - x0) / (x1 - x0) * pw;
+  };
+  auto py = [&](double v) {
+    double l = v > 0.0 ? std::clamp(std::log10(v), double(y0), double(y1)) : y0;
+    return top + ph - (l - y0) / (y1 - y0) * ph;
+  };
+  auto num = [](double v) { return printf1("%.1f", v); };
+  auto tickLabel = [](int k) {
+    if (k >= 0 && k <= 6) return printf1("%.0f", std::pow(10.0, k));
+    if (k < 0 && k >= -4) return printf1(("%." + std::to_string(-k) + "f").c_str(), std::pow(10.0, k));
+    return "1e" + std::to_string(k);
+  };
+
+  std::ostringstream o;
+  o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+    << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H << "\" viewBox=\"0 0 " << W
+    << " " << H << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
+    << "<rect x=\"0\" y=\"0\" width=\"" << W << "\" height=\"" << H << "\" fill=\"white\"/>\n"
+    << "<text x=\"" << left << "\" y=\"24\" font-size=\"15\">" << xmlEscape(scene)
+    << ": error (mae, ATT) against frame time</text>\n";
+  // Axes and decade ticks with grid lines.
+  auto line = [&](double xa, double ya, double xb, double yb) {
+    o << "<line x1=\"" << num(xa) << "\" y1=\"" << num(ya) << "\" x2=\"" << num(xb) << "\" y2=\"" << num(yb)
+      << "\"/>\n";
+  };
+  o << "<g stroke=\"#ddd\">\n";
+  for (int k = x0; k <= x1; ++k) line(px(std::pow(10.0, k)), top, px(std::pow(10.0, k)), top + ph);
+  for (int k = y0; k <= y1; ++k) line(left, py(std::pow(10.0, k)), left + pw, py(std::pow(10.0, k)));
+  o << "</g>\n<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << pw << "\" height=\"" << ph
+    << "\" fill=\"none\" stroke=\"black\"/>\n";
+  for (int k = x0; k <= x1; ++k)
+    o << "<text x=\"" << num(px(std::pow(10.0, k))) << "\" y=\"" << top + ph + 18 << "\" text-anchor=\"middle\">"
+      << tickLabel(k) << "</text>\n";
+  for (int k = y0; k <= y1; ++k)
+    o << "<text x=\"" << left - 6 << "\" y=\"" << num(py(std::pow(10.0, k)) + 4) << "\" text-anchor=\"end\">"
+      << tickLabel(k) << "</text>\n";
+  o << "<text x=\"" << left + pw / 2 << "\" y=\"" << H - 15
+    << "\" text-anchor=\"middle\">frame time (ms, log)</text>\n<text transform=\"translate(20 " << top + ph / 2
+    << ") rotate(-90)\" text-anchor=\"middle\">mae (ATT, log)</text>\n";
+
+  // One colour per series, in order of first appearance.
+  static const char* palette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
+                                  "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
+  std::vector<std::string> series;
+  for (const BenchRow& r : rows)
+    if (std::find(series.begin(), series.end(), r.series) == series.end()) series.push_back(r.series);
+  auto colour = [&](const std::string& s) {
+    size_t i = std::find(series.begin(), series.end(), s) - series.begin();
+    return palette[i % (sizeof palette / sizeof *palette)];
+  };
+  // Points: squares (circles mark the Pareto front only).
+  for (const BenchRow& r : rows)
+    o << "<rect x=\"" << num(px(asPrinted(r.frameMs)) - 4) << "\" y=\"" << num(py(asPrinted(r.err.mae)) - 4)
+      << "\" width=\"8\" height=\"8\" fill=\"" << colour(r.series) << "\"><title>" << xmlEscape(runName(r))
+      << ": " << fmtMs(r.frameMs) << " ms, mae " << fmtErr(r.err.mae) << "</title></rect>\n";
+  // The Pareto front: the best error reachable within each frame time, a step line.
+  std::vector<size_t> front = paretoFront(rows);
+  if (!front.empty()) {
+    o << "<path fill=\"none\" stroke=\"black\" stroke-dasharray=\"4 3\" d=\"M";
+    for (size_t k = 0; k < front.size(); ++k) {
+      const BenchRow& r = rows[front[k]];
+      if (k == 0) o << num(px(asPrinted(r.frameMs))) << " " << num(py(asPrinted(r.err.mae)));
+      else o << " H" << num(px(asPrinted(r.frameMs))) << " V" << num(py(asPrinted(r.err.mae)));
+    }
+    o << " H" << num(left + pw) << "\"/>\n";
+    for (size_t i : front)
+      o << "<circle cx=\"" << num(px(asPrinted(rows[i].frameMs))) << "\" cy=\""
+        << num(py(asPrinted(rows[i].err.mae))) << "\" r=\"8\" fill=\"none\" stroke=\"black\" stroke-width=\"1.5\">"
+        << "<title>Pareto: " << xmlEscape(runName(rows[i])) << "</title></circle>\n";
+  }
+  // Legend.
+  double ly = top + 10;
+  for (const std::string& s : series) {
+    o << "<rect x=\"" << left + pw + 16 << "\" y=\"" << ly << "\" width=\"10\" height=\"10\" fill=\"" << colour(s)
+      << "\"/><text x=\"" << left + pw + 32 << "\" y=\"" << ly + 9 << "\">" << xmlEscape(s) << "</text>\n";
+    ly += 18;
+  }
+  o << "<path d=\"M" << left + pw + 16 << " " << ly + 5 << " h10\" stroke=\"black\" stroke-dasharray=\"4 3\"/>"
+    << "<text x=\"" << left + pw + 32 << "\" y=\"" << ly + 9 << "\">Pareto front (ringed)</text>\n";
+  o << "</svg>\n";
+  return o.str();
+}
+
+void writeTextFile(const std::string& path, const std::string& text) {
+  writeAtomically(path, [&](const std::string& tmp) {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) throw InputError(path + ": cannot write");
+  });
+}
+
+}  // namespace penumbra::app

@@ -1,0 +1,34 @@
+// Visibility images as bits: one 64-bit word per row of light cells (bit x = cell x; C <= 64).
+#pragma once
+#include <bit>
+#include <cstdint>
+
+namespace penumbra::raytrace {
+
+using CellRow = uint64_t;
+
+// The low `cells` bits set.
+inline CellRow rowMask(int cells) { return cells >= 64 ? ~CellRow(0) : (CellRow(1) << cells) - 1; }
+
+inline bool cellBit(const CellRow* rows, int cells, int c) { return (rows[c / cells] >> (c % cells)) & 1u; }
+
+// Cells of row y having a 4-neighbour of the other value in `rows` (C rows of C cells).
+inline CellRow boundaryRow(const CellRow* rows, int cells, int y) {
+  const CellRow mask = rowMask(cells), p = rows[y];
+  CellRow h = (p ^ (p >> 1)) & (mask >> 1);  // bit x: cells x and x + 1 differ
+  CellRow out = h | (h << 1);
+  if (y > 0) out |= p ^ rows[y - 1];
+  if (y + 1 < cells) out |= p ^ rows[y + 1];
+  return out & mask;
+}
+
+// Calls f(x) for every set bit x of r, lowest first.
+template <typename F>
+inline void forEachBit(CellRow r, const F& f) {
+  while (r) {
+    f(std::countr_zero(r));
+    r &= r - 1;
+  }
+}
+
+}  // namespace penumbra::raytrace

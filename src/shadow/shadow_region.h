@@ -1,0 +1,18 @@
+// The region a light's views must cover: the geometry that can cast shadows, and where
+// those shadows can fall. Fitting views to it, rather than to the whole scene, spends the
+// views' texels where shadows are (a ground plane reaching far past the casters costs none).
+#pragma once
+#include "core/math.h"
+#include "scene/scene.h"
+
+namespace penumbra::shadow {
+
+// A mesh casts no shadow when it is planar (all vertices within 1e-5 of the scene's size of
+// one plane) and every other mesh and the light lie on one side of that plane: such a
+// receiver-only mesh (a floor) cannot block light to anything. The region is the bounds of
+// every caster, extended along the light's rays from any point of the light past each caster
+// to the far side of the scene's bounds. Points outside it are never shadowed by the light.
+// If nothing casts, the scene's bounds.
+Bounds3 shadowRegion(const scene::Scene& scene, const scene::Light& light);
+
+}  // namespace penumbra::shadow

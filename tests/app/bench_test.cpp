@@ -1,0 +1,242 @@
+// `penumbra bench`: the quick run's files checked as a user reads them, and its metrics and
+// Pareto front on hand-made inputs.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "app/bench_metrics.h"
+#include "app/bench_report.h"
+
+namespace fs = std::filesystem;
+using namespace penumbra;
+
+namespace {
+
+fs::path tempDir() {
+  fs::path d = fs::temp_directory_path() / ("penumbra_bench_test_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Runs build/penumbra with `args` (shell words) from the temp dir, without a display; the exit code.
+int runPenumbra(const std::string& args, std::string* err = nullptr) {
+  fs::path dir = tempDir();
+  std::string cmd = "cd '" + dir.string() + "' && env -u DISPLAY '" PENUMBRA_BINARY_DIR "/penumbra' " + args +
+                    " >'" + (dir / "stdout").string() + "' 2>'" + (dir / "stderr").string() + "'";
+  int status = std::system(cmd.c_str());
+  if (err) *err = slurp(dir / "stderr");
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// RFC 4180 lines: fields split at commas outside double quotes, "" inside quotes is one ".
+std::vector<std::vector<std::string>> parseCsv(const std::string& text) {
+  std::vector<std::vector<std::string>> rows(1);
+  std::string field;
+  bool quoted = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    char c = text[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') field += '"', ++i;
+      else if (c == '"') quoted = false;
+      else field += c;
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      rows.back().push_back(field), field.clear();
+    } else if (c == '\n') {
+      rows.back().push_back(field), field.clear();
+      rows.emplace_back();
+    } else {
+      field += c;
+    }
+  }
+  if (rows.back().empty()) rows.pop_back();
+  return rows;
+}
+
+size_t countOf(const std::string& text, const std::string& what) {
+  size_t n = 0;
+  for (size_t p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
+  return n;
+}
+
+// The tiny scene: a ground plane, a thin box occluder 1 m up, a 1 m square light 3 m up.
+fs::path writeTinyScene() {
+  fs::path p = tempDir() / "tiny.json";
+  std::ofstream(p) << R"({
+  "models": [
+    {"shape": "plane", "size": [4, 4], "color": [0.8, 0.8, 0.8]},
+    {"shape": "box", "size": [1, 0.05, 1], "translation": [0, 1, 0], "color": [0.7, 0.3, 0.2]}
+  ],
+  "lights": [
+    {"type": "rect", "position": [0, 3, 0], "direction": [0, -1, 0], "up": [0, 0, -1],
+     "size": [1, 1], "intensity": 30}
+  ],
+  "camera": {"position": [2.5, 2.5, 3.5], "target": [0, 0.4, 0], "fov_y_deg": 45}
+})";
+  return p;
+}
+
+// What --quick promises: (method, params) once each.
+const std::vector<std::pair<std::string, std::string>> kQuickRuns = {
+    {"hard", "size=512"},          {"pcss", "size=512"},          {"lam", "N=16 size=256"},
+    {"lam", "N=64 size=256"},      {"lam", "N=16 size=512"},      {"lam", "N=64 size=512"},
+    {"accum", "N=16 size=512"},    {"cbrt", "K=8"},               {"raytrace", "K=4"}};
+
+const std::vector<std::string> kNumberColumns = {"precompute_ms", "frame_ms", "total_ms", "mae",
+                                                 "rmse", "p99", "penumbra_mae", "irr_mae"};
+
+}  // namespace
+
+TEST(Bench, QuickRunWritesConsistentResults) {
+  fs::path scene = writeTinyScene();
+  fs::path out = tempDir() / "out";
+  fs::remove_all(out);
+  std::string err;
+  ASSERT_EQ(runPenumbra("bench --quick --out '" + out.string() + "' '" + scene.string() + "'", &err), 0) << err;
+
+  auto csv = parseCsv(slurp(out / "results.csv"));
+  ASSERT_GE(csv.size(), 2u);
+  std::map<std::string, size_t> col;
+  for (size_t i = 0; i < csv[0].size(); ++i) col[csv[0][i]] = i;
+  for (const char* c : {"scene", "method", "params", "precompute_ms", "frame_ms", "total_ms", "mae", "rmse", "p99",
+                        "penumbra_mae", "irr_mae", "device"})
+    ASSERT_TRUE(col.count(c)) << "missing column " << c;
+  std::vector<std::vector<std::string>> rows(csv.begin() + 1, csv.end());
+  ASSERT_EQ(rows.size(), kQuickRuns.size());
+
+  std::map<std::pair<std::string, std::string>, int> seen;
+  std::map<std::pair<std::string, std::string>, double> mae;
+  std::vector<app::BenchRow> parsed;
+  for (const auto& r : rows) {
+    ASSERT_EQ(r.size(), csv[0].size());
+    auto key = std::pair{r[col["method"]], r[col["params"]]};
+    ++seen[key];
+    std::map<std::string, double> v;
+    for (const std::string& c : kNumberColumns) {
+      v[c] = std::strtod(r[col[c]].c_str(), nullptr);
+      EXPECT_TRUE(std::isfinite(v[c]) && v[c] >= 0.0) << c << " of " << key.first << " " << key.second;
+    }
+    EXPECT_LE(v["mae"], 1.0);
+    EXPECT_LE(v["p99"], 1.0);
+    EXPECT_GE(v["rmse"], v["mae"] * (1.0 - 1e-5)) << key.first << " " << key.second;
+    EXPECT_FALSE(r[col["device"]].empty());
+    mae[key] = v["mae"];
+    app::BenchRow b;
+    b.frameMs = v["frame_ms"];
+    b.err.mae = v["mae"];
+    parsed.push_back(b);
+  }
+  for (const auto& k : kQuickRuns) EXPECT_EQ(seen[k], 1) << k.first << " " << k.second;
+  // The quick reference (raytrace K=16) is not a row.
+  EXPECT_EQ(seen.count(std::pair<std::string, std::string>("raytrace", "K=16")), 0u);
+  // Soft shadows beat hard shadows against a soft reference.
+  const double hardMae = mae[{"hard", "size=512"}], lamMae = mae[{"lam", "N=64 size=512"}];
+  EXPECT_GT(hardMae, lamMae);
+
+  std::string md = slurp(out / "results.md");
+  for (const auto& r : rows)
+    EXPECT_NE(md.find("| " + r[col["method"]] + " | " + r[col["params"]] + " |"), std::string::npos)
+        << r[col["method"]] << " " << r[col["params"]];
+  EXPECT_NE(md.find("Best method per frame budget"), std::string::npos);
+  EXPECT_NE(slurp(out / "ratios.md").find("LAM frame / shadowless frame"), std::string::npos);
+
+  std::string svg = slurp(out / "plot_tiny.svg");
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);
+  // The Pareto front recomputed here from the CSV, by its definition.
+  size_t front = 0;
+  for (size_t i = 0; i < parsed.size(); ++i) {
+    bool dominated = false;
+    for (size_t j = 0; j < parsed.size(); ++j) {
+      double ti = parsed[i].frameMs, tj = parsed[j].frameMs, ei = parsed[i].err.mae, ej = parsed[j].err.mae;
+      dominated |= j != i && tj <= ti && ej <= ei && (tj < ti || ej < ei);
+    }
+    front += !dominated;
+  }
+  EXPECT_GE(front, 1u);
+  EXPECT_EQ(countOf(svg, "<circle"), front);
+
+  for (const auto& r : rows) {
+    fs::path png = out / r[col["diff"]];
+    std::string bytes = slurp(png);
+    EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << png;
+  }
+}
+
+TEST(Bench, MissingSceneIsExitTwoWithOneLine) {
+  std::string err;
+  EXPECT_EQ(runPenumbra("bench --quick --out x /nonexistent/scene.json", &err), 2);
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_NE(err.find("/nonexistent/scene.json"), std::string::npos) << err;
+}
+
+TEST(BenchMetrics, PercentileIsNearestRank) {
+  std::vector<double> v;
+  for (int i = 1; i <= 100; ++i) v.push_back(i);
+  EXPECT_EQ(app::nearestRankPercentile(v, 0.99), 99.0);
+  EXPECT_EQ(app::nearestRankPercentile(v, 1.0), 100.0);
+  EXPECT_EQ(app::nearestRankPercentile({5.0}, 0.99), 5.0);
+  EXPECT_EQ(app::nearestRankPercentile({}, 0.99), 0.0);
+}
+
+TEST(BenchMetrics, ErrorsCountOnlyPixelsCoveredInBoth) {
+  // 4 pixels: reference ATT 0, 0.5, 1, 0.5 (the last uncovered in the method's image).
+  Image ref(4, 1, {"Y", "A"}), irr(4, 1, {"Y", "A"}), m(4, 1, {"Y", "A"});
+  const float refV[] = {0.0f, 0.5f, 1.0f, 0.5f}, mV[] = {0.1f, 0.3f, 1.0f, 0.0f};
+  for (int x = 0; x < 4; ++x) {
+    ref.at(x, 0, 0) = refV[x], ref.at(x, 0, 1) = 1.0f;
+    irr.at(x, 0, 0) = refV[x] + 0.1f, irr.at(x, 0, 1) = 1.0f;
+    m.at(x, 0, 0) = mV[x], m.at(x, 0, 1) = x < 3 ? 1.0f : 0.0f;
+  }
+  app::ErrorMetrics e = app::computeErrors(m, ref, irr);
+  EXPECT_EQ(e.pixels, 3);
+  EXPECT_NEAR(e.mae, (0.1 + 0.2 + 0.0) / 3, 1e-6);
+  EXPECT_NEAR(e.rmse, std::sqrt((0.01 + 0.04) / 3), 1e-6);
+  EXPECT_NEAR(e.p99, 0.2, 1e-6);
+  EXPECT_EQ(e.penumbraPixels, 1);  // only the 0.5 pixel is inside (0.02, 0.98)
+  EXPECT_NEAR(e.penumbraMae, 0.2, 1e-6);
+  EXPECT_NEAR(e.irrMae, (0.0 + 0.3 + 0.1) / 3, 1e-6);
+  Image d = app::differenceImage(m, ref, 4.0f);
+  EXPECT_NEAR(d.at(1, 0, 0), 0.8f, 1e-6);
+  EXPECT_EQ(d.at(3, 0, 0), 0.0f);
+}
+
+TEST(BenchReport, ParetoFrontAndBudgets) {
+  auto row = [](const char* params, double ms, double mae) {
+    app::BenchRow r;
+    r.scene = "s";
+    r.method = "lam";
+    r.series = "lam";
+    r.params = params;
+    r.frameMs = ms;
+    r.err.mae = mae;
+    return r;
+  };
+  // b is dominated by a (slower and worse); d ties c's time with a worse error.
+  std::vector<app::BenchRow> rows = {row("a", 1.0, 0.1), row("b", 2.0, 0.2), row("c", 5.0, 0.01),
+                                     row("d", 5.0, 0.05), row("e", 0.5, 0.3)};
+  std::vector<size_t> front = app::paretoFront(rows);
+  EXPECT_EQ(front, (std::vector<size_t>{4, 0, 2}));
+  EXPECT_EQ(app::bestWithinBudget(rows, 1.0), 0);
+  EXPECT_EQ(app::bestWithinBudget(rows, 10.0), 2);
+  EXPECT_EQ(app::bestWithinBudget(rows, 0.1), -1);
+  std::string svg = app::formatSvgPlot("s", rows);
+  EXPECT_EQ(countOf(svg, "<circle"), 3u);
+  std::string csv = app::formatCsv(rows);
+  EXPECT_EQ(countOf(csv, "\n"), rows.size() + 1);
+}
