@@ -176,6 +176,7 @@ TEST(Bench, QuickRunWritesConsistentResults) {
     std::string bytes = slurp(png);
     EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << png;
   }
+  if (!HasFailure()) fs::remove_all(out);  // kept for a look when something failed
 }
 
 TEST(Bench, MissingSceneIsExitTwoWithOneLine) {
