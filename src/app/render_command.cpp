@@ -66,7 +66,7 @@ int runRender(RenderOptions& o) {
   stats.lights = scene.lights.size();
 
   auto context = platform::createHeadlessContext();
-  if (std::getenv("PENUMBRA_GL_DEBUG")) gpu::enableDebugOutput(true);
+  gpu::enableDebugOutputIfRequested();
   stats.device = gpu::contextDescription();
   stats.clock = gpu::gpuClockName();
   render::Renderer renderer(scene);

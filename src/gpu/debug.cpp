@@ -2,6 +2,7 @@
 #include "gpu/debug.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 #include "gpu/gl.h"
@@ -23,6 +24,14 @@ void enableDebugOutput(bool verbose) {
   glEnable(GL_DEBUG_OUTPUT);
   glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
   glDebugMessageCallback(onMessage, nullptr);
+}
+
+void enableDebugOutputIfRequested() {
+  const char* env = std::getenv("PENUMBRA_GL_DEBUG");
+#ifdef NDEBUG
+  if (!env) return;
+#endif
+  enableDebugOutput(env && std::strcmp(env, "2") == 0);
 }
 
 std::string contextDescription() {

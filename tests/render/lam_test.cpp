@@ -197,3 +197,62 @@ TEST(Lam, DepthBeyondMaxLayersDegradesGracefully) {
 }
 
 }  // namespace penumbra::test
+
+namespace penumbra::test {
+
+namespace {
+
+// The cosine-weighted visible fraction E / E_unoccluded at p on the floor (normal +y) under a
+// downward rect light, past the planar occluder kOccluderQuad: midpoint rule over the light,
+// visibility by intersecting each segment with the occluder's plane (independent of the
+// renderer and of exactAttenuationParallel).
+double referenceIrradianceRatio(const scene::Light& light, const glm::vec3& p, int grid) {
+  double visible = 0.0, total = 0.0;
+  for (int j = 0; j < grid; ++j)
+    for (int i = 0; i < grid; ++i) {
+      glm::vec3 l = light.pointAt({(i + 0.5f) / grid, (j + 0.5f) / grid});
+      glm::vec3 d = l - p;
+      double r2 = glm::dot(d, d);
+      double w = std::max(0.0f, d.y) * std::max(0.0f, d.y) / (r2 * r2);  // cos_i cos_l / r^2
+      total += w;
+      float t = (1.0f - p.y) / d.y;  // where the segment crosses y = 1
+      glm::vec3 x = p + t * d;
+      bool blocked = t > 0.0f && t < 1.0f && std::abs(x.x) < 0.5f && std::abs(x.z) < 0.5f;
+      if (!blocked) visible += w;
+    }
+  return total > 0.0 ? visible / total : 0.0;
+}
+
+}  // namespace
+
+TEST(Lam, IrradianceWeightingMatchesTheCosineWeightedVisibleFraction) {
+  // A 2 m light 1 m above a 1 m occluder: cos_i cos_l / r^2 varies strongly over the light,
+  // so the unweighted ATT (the paper's separable approximation) differs from E / E_unoccluded.
+  scene::Scene s = parallelScene(2.0f);
+  s.lights[0].position.y = 2.0f;
+  shadow::ShadowSettings st = lamSettings(256, 512);
+  RenderResult uniform = renderMethod(s, st, 120, 90);
+  st.weighting = shadow::LamWeighting::kIrradiance;
+  RenderResult weighted = renderMethod(s, st, 120, 90);
+  double errUniform = 0.0, errWeighted = 0.0;
+  int n = 0;
+  for (int y = 0; y < 90; y += 2)
+    for (int x = 0; x < 120; x += 2) {
+      if (!awayFromSilhouette(uniform.positions, x, y) || std::abs(uniform.positions.at(x, y, 1)) > 1e-4f) continue;
+      glm::vec3 p(uniform.positions.at(x, y, 0), 0.0f, uniform.positions.at(x, y, 2));
+      double ref = referenceIrradianceRatio(s.lights[0], p, 96);
+      if (ref < 0.02 || ref > 0.98) continue;  // penumbra only
+      errUniform += std::abs(uniform.shadow.at(x, y, 0) - ref);
+      errWeighted += std::abs(weighted.shadow.at(x, y, 0) - ref);
+      ++n;
+    }
+  ASSERT_GT(n, 200);
+  errUniform /= n;
+  errWeighted /= n;
+  std::printf("penumbra mean |error| vs E/E0: uniform ATT %.4f, irradiance-weighted %.4f (%d px)\n", errUniform,
+              errWeighted, n);
+  EXPECT_LE(errWeighted, 0.01) << writeDiagnostic("lam_weighted", weighted.shadow);
+  EXPECT_LT(errWeighted, 0.5 * errUniform);
+}
+
+}  // namespace penumbra::test
