@@ -250,7 +250,9 @@ int runBench() {
     render::Renderer renderer(scene);
     ShadowSettings ref = make(Method::kRaytrace, 1, 512, refCells);
     renderer.setSettings(ref);
-    const Image refAtt = computeCpuShadow(scene, renderer, ref, cam, o.width, o.height, false).factor;
+    CpuShadowResult refRun = computeCpuShadow(scene, renderer, ref, cam, o.width, o.height, false);
+    const Image refAtt = std::move(refRun.factor);
+    info.referenceMs.emplace_back(names[si], refRun.traceMs);
     steps.done();
     const Image refIrr = computeCpuShadow(scene, renderer, ref, cam, o.width, o.height, true).factor;
     steps.done();

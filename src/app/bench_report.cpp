@@ -164,7 +164,10 @@ std::string formatMarkdown(const std::vector<BenchRow>& rows, const std::vector<
   for (const std::string& scene : scenesOf(rows)) {
     std::vector<BenchRow> sr = rowsOf(rows, scene);
     std::stable_sort(sr.begin(), sr.end(), [](const BenchRow& a, const BenchRow& b) { return a.frameMs < b.frameMs; });
-    o << "## " << scene << "\n\n"
+    o << "## " << scene << "\n\n";
+    for (const auto& [name, ms] : info.referenceMs)
+      if (name == scene) o << "Reference: " << info.reference << ", traced in " << fmtMs(ms) << " ms.\n\n";
+    o
       << "| method | params | frame ms | precompute ms | total ms | mae | rmse | p99 | penumbra mae | irr mae |\n"
       << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
     for (const BenchRow& r : sr)

@@ -1,6 +1,7 @@
 // `penumbra bench`'s outputs: results.csv, results.md, ratios.md and plot_<scene>.svg.
 #pragma once
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/bench_metrics.h"
@@ -42,6 +43,7 @@ struct BenchInfo {
   std::string device, clock;
   int width = 0, height = 0, frames = 0;
   std::string reference;  // e.g. "raytrace K=32 (1024 Embree rays per pixel)"
+  std::vector<std::pair<std::string, double>> referenceMs;  // per scene: the reference's ATT trace, ms
 };
 
 // Numbers as the CSV writes them (6 significant digits), and the value read back from that.

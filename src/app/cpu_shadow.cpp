@@ -38,7 +38,7 @@ raytrace::Receivers receiversFromGBuffer(const render::Renderer& renderer) {
 
 CpuShadowResult computeCpuShadow(const scene::Scene& scene, render::Renderer& renderer,
                                  const shadow::ShadowSettings& s, const scene::Camera& camera, int width,
-                                 int height, bool irradianceRatio) {
+                                 int height, bool irradianceRatio, bool compareBruteForce) {
   // Primary visibility from the rasterized G-buffer, so every method sees the same points.
   renderer.renderFrame(camera, width, height);
   raytrace::Receivers receivers = receiversFromGBuffer(renderer);
@@ -69,7 +69,7 @@ CpuShadowResult computeCpuShadow(const scene::Scene& scene, render::Renderer& re
     }
   } catch (const raytrace::Cancelled&) {
     bar.finish();
-    throw InputError("interrupted: no file written");
+    throw Interrupted("interrupted: no file written");
   }
   bar.finish();
   out.factor = irradianceRatio ? v.irradianceRatio : v.attenuation;
@@ -77,6 +77,26 @@ CpuShadowResult computeCpuShadow(const scene::Scene& scene, render::Renderer& re
   out.precomputeMs = bvhMs + v.stats.depthImagesMs;
   out.traceMs = v.stats.tracingMs;
   const int cells = s.lightCells * s.lightCells;
+  if (compareBruteForce && s.method == shadow::Method::kCbrt && s.coherence) {
+    // The speed-up over brute force with the same tracer, measured: the same run, coherence off.
+    raytrace::CbrtSettings bs;
+    bs.cells = s.lightCells;
+    bs.depthImages = s.depthImages;
+    bs.depthResolution = s.depthImageSize;
+    bs.tracer = s.embreeTracer ? raytrace::TracerKind::kEmbree : raytrace::TracerKind::kImage;
+    bs.coherence = false;
+    bs.seed = s.seed;
+    ProgressBar bruteBar("brute force");
+    raytrace::VisibilityResult b;
+    try {
+      b = raytrace::traceCbrt(embree, scene, light, receivers, bs, [&](float f) { return bruteBar.update(f); });
+    } catch (const raytrace::Cancelled&) {
+      throw Interrupted("interrupted: no file written");
+    }
+    out.stats["brute_force"] = {{"tracing_ms", b.stats.tracingMs},
+                                {"rays_per_pixel_mean", b.stats.raysPerPixelMean},
+                                {"speedup", v.stats.tracingMs > 0 ? b.stats.tracingMs / v.stats.tracingMs : 0.0}};
+  }
   out.stats["rays"] = {{"total", v.stats.raysTotal},
                        {"per_pixel_mean", v.stats.raysPerPixelMean},
                        {"per_pixel_max", v.stats.raysPerPixelMax},

@@ -20,6 +20,8 @@ struct CpuShadowResult {
 
 CpuShadowResult computeCpuShadow(const scene::Scene& scene, render::Renderer& renderer,
                                  const shadow::ShadowSettings& settings, const scene::Camera& camera,
-                                 int width, int height, bool irradianceRatio);
+                                 int width, int height, bool irradianceRatio, bool compareBruteForce = false);
+// compareBruteForce (cbrt with coherence on): also trace every cell with the same tracer and
+// report the measured speed-up in stats["brute_force"].
 
 }  // namespace penumbra::app

@@ -1,5 +1,6 @@
 // penumbra: soft shadows from area lights. Dispatches to the modes; maps errors to exit codes
-// (0 success, 2 bad input with one line on stderr naming the file and problem, 1 internal).
+// (0 success, 2 bad input with one line on stderr naming the file and problem, 1 internal,
+// 130 interrupted by Ctrl-C).
 #include <cstdio>
 #include <string>
 
@@ -43,6 +44,9 @@ int main(int argc, char** argv) {
     }
     std::printf("%s", cli.help().c_str());
     return 0;
+  } catch (const Interrupted& e) {
+    std::fprintf(stderr, "penumbra: %s\n", e.what());
+    return 130;
   } catch (const InputError& e) {
     std::fprintf(stderr, "penumbra: %s\n", e.what());
     return 2;

@@ -76,7 +76,7 @@ int runRender(RenderOptions& o) {
   Image shadowImage, raysImage;
   if (shadow::isCpuMethod(o.shadow.method)) {
     CpuShadowResult cpu = computeCpuShadow(scene, renderer, o.shadow, scene.camera, o.width, o.height,
-                                           kind == OutputKind::kIrradianceRatio);
+                                           kind == OutputKind::kIrradianceRatio, !o.statsPath.empty());
     stats.precomputeMs = cpu.precomputeMs;
     stats.frameMs.push_back(cpu.traceMs);
     stats.extra = cpu.stats;
@@ -120,6 +120,11 @@ int runRender(RenderOptions& o) {
   }
   if (!out.allFinite()) throw InternalError("the rendered image holds a non-finite value");
   writeImage(o.out, out, kind);
+  if (raysImage.width() > 0 && ext == ".exr") {  // offline stills get a PNG preview beside the EXR
+    std::filesystem::path preview = std::filesystem::path(o.out).replace_extension(".preview.png");
+    writePng(preview.string(), kind == OutputKind::kColor ? renderer.readColor() : out,
+             kind == OutputKind::kColor ? PngEncoding::kSrgbColor : PngEncoding::kLinearGrey);
+  }
   stats.totalMs = total.elapsedMs();
   if (!o.statsPath.empty()) writeStats(o.statsPath, stats);
   std::printf("%s\n", o.out.c_str());

@@ -18,6 +18,12 @@ class InternalError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The user interrupted a long run (Ctrl-C): nothing was written. The app exits with 130.
+class Interrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 [[noreturn]] void throwInternal(const char* expr, const char* file, int line, const std::string& what);
 
 }  // namespace penumbra
