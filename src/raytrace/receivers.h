@@ -9,9 +9,11 @@
 namespace penumbra::raytrace {
 
 // Per pixel, row-major, row 0 at the top: the world-space surface point (metres) and unit
-// shading normal seen through the pixel centre. covered[i] = 0 where no surface is seen (the
-// other two entries are then ignored). The GPU renderer fills this from its G-buffer;
-// primaryHits() fills it from Embree camera rays.
+// normal seen through the pixel centre. covered[i] = 0 where no surface is seen (the other two
+// entries are then ignored). The normal serves twice: shadow rays leave along it (flipped to
+// the light's side, see shadowRayOrigin) and it is cos_i in the irradiance ratio; a geometric
+// normal keeps interpolated normals from shadowing their own surface. The GPU renderer fills
+// this from its G-buffer; primaryHits() fills it from Embree camera rays.
 struct Receivers {
   int width = 0;
   int height = 0;

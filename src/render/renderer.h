@@ -62,6 +62,16 @@ class Renderer {
   Image readColor() const;
   Image readShadow() const;
   GLuint colorTexture() const { return color_.id(); }
+  // The last frame's other targets (GL names), for the previewer's debug views: light 0's
+  // shadow factor (RG32F: factor, coverage), world positions (RGBA32F: XYZ, coverage) and the
+  // octahedral normals (RGBA16F: shading, geometric); and their size in pixels.
+  GLuint shadowTexture() const { return shadow_.id(); }
+  GLuint positionTexture() const { return position_.id(); }
+  GLuint normalTexture() const { return normal_.id(); }
+  int frameWidth() const { return width_; }
+  int frameHeight() const { return height_; }
+  // False from an invalidation (setSettings, setLight) until precompute() starts anew.
+  bool precomputeValid() const { return precomputeValid_; }
 
   // Names of the passes run since the last clearPassLog(), in order, each once.
   const std::vector<std::string>& passLog() const { return passLog_; }

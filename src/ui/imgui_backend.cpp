@@ -12,6 +12,9 @@ ImGuiBackend::ImGuiBackend(GLFWwindow* window) {
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // layout is the app's, not a file in the cwd
   ImGui::StyleColorsDark();
+  // Opaque panels: the view behind them never bleeds through, and window tests can find them
+  // by their background colour.
+  ImGui::GetStyle().Colors[ImGuiCol_WindowBg].w = 1.0f;
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 450");
 }

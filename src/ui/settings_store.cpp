@@ -1,0 +1,266 @@
+// The settings key table, its parsers, and the settings file.
+#include "ui/settings_store.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+
+namespace penumbra::ui {
+
+namespace {
+
+using shadow::Method;
+using Json = nlohmann::json;
+
+[[noreturn]] void bad(const std::string& key, const std::string& what) { throw InputError(key + ": " + what); }
+
+int parseInt(const std::string& key, const std::string& v, int lo, int hi) {
+  errno = 0;
+  char* end = nullptr;
+  long x = std::strtol(v.c_str(), &end, 10);
+  if (v.empty() || *end != '\0' || errno == ERANGE) bad(key, "'" + v + "' is not an integer");
+  if (x < lo || x > hi) bad(key, v + " is outside " + std::to_string(lo) + ".." + std::to_string(hi));
+  return static_cast<int>(x);
+}
+
+float parseFloat(const std::string& key, const std::string& v, float lo, float hi) {
+  errno = 0;
+  char* end = nullptr;
+  float x = std::strtof(v.c_str(), &end);
+  if (v.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(x)) bad(key, "'" + v + "' is not a number");
+  if (x < lo || x > hi) {
+    std::ostringstream o;
+    o << v << " is outside " << lo << ".." << hi;
+    bad(key, o.str());
+  }
+  return x;
+}
+
+bool parseBool(const std::string& key, const std::string& v) {
+  if (v == "true" || v == "on" || v == "1" || v == "yes") return true;
+  if (v == "false" || v == "off" || v == "0" || v == "no") return false;
+  bad(key, "'" + v + "' is not true|false");
+}
+
+// Index of `v` in `names`, or an error listing them.
+int parseChoice(const std::string& key, const std::string& v, const std::vector<std::string>& names) {
+  for (size_t i = 0; i < names.size(); ++i)
+    if (v == names[i]) return static_cast<int>(i);
+  std::string all;
+  for (const std::string& n : names) all += (all.empty() ? "" : "|") + n;
+  bad(key, "'" + v + "' is not one of " + all);
+}
+
+const std::vector<std::string> kInteractiveMethods = {"none", "hard", "pcss", "lam", "accum"};
+const std::vector<std::string> kViewModes = {"color",       "attenuation", "layer-index", "layer-count",
+                                             "layer-depth", "lam-image",   "error"};
+
+struct Entry {
+  SettingKey key;
+  std::function<void(ViewerSettings&, const std::string&)> set;
+  std::function<Json(const ViewerSettings&)> get;
+};
+
+// The table: every key the file, --set and the tests know. Ranges match the command-line flags.
+const std::vector<Entry>& entries() {
+  static const std::vector<Entry> table = [] {
+    std::vector<Entry> t;
+    auto add = [&](const char* name, const char* help, auto set, auto get) {
+      t.push_back({{name, help}, set, get});
+    };
+    add("method", "interactive shadows: none|hard|pcss|lam|accum",
+        [](ViewerSettings& s, const std::string& v) {
+          if (v == "raytrace" || v == "cbrt") bad("method", v + " is an offline method: set still-method=" + v);
+          s.shadow.method = *shadow::parseMethod(kInteractiveMethods[parseChoice("method", v, kInteractiveMethods)]);
+        },
+        [](const ViewerSettings& s) { return Json(shadow::methodName(s.shadow.method)); });
+    add("light-samples", "N light samples (lam, accum), 1..1024",
+        [](ViewerSettings& s, const std::string& v) { s.shadow.lightSamples = parseInt("light-samples", v, 1, 1024); },
+        [](const ViewerSettings& s) { return Json(s.shadow.lightSamples); });
+    add("lam-size", "resolution of light views (texels), 16..8192",
+        [](ViewerSettings& s, const std::string& v) { s.shadow.lamSize = parseInt("lam-size", v, 16, 8192); },
+        [](const ViewerSettings& s) { return Json(s.shadow.lamSize); });
+    add("bias", "epsilon in metres, or auto (derived from the scene and texel size)",
+        [](ViewerSettings& s, const std::string& v) { s.shadow.bias = v == "auto" ? -1.0f : parseFloat("bias", v, 0.0f, 1e9f); },
+        [](const ViewerSettings& s) { return s.shadow.bias < 0.0f ? Json("auto") : Json(s.shadow.bias); });
+    add("max-layers", "LAM layers per texel, 1..16",
+        [](ViewerSettings& s, const std::string& v) { s.shadow.maxLayers = parseInt("max-layers", v, 1, 16); },
+        [](const ViewerSettings& s) { return Json(s.shadow.maxLayers); });
+    add("lam-weighting", "uniform (the paper's ATT) | irradiance",
+        [](ViewerSettings& s, const std::string& v) {
+          s.shadow.weighting = parseChoice("lam-weighting", v, {"uniform", "irradiance"}) == 1
+                                   ? shadow::LamWeighting::kIrradiance : shadow::LamWeighting::kUniform;
+        },
+        [](const ViewerSettings& s) {
+          return Json(s.shadow.weighting == shadow::LamWeighting::kIrradiance ? "irradiance" : "uniform");
+        });
+    add("light-cells", "K: K x K light cells of the still (raytrace, cbrt), 1..64",
+        [](ViewerSettings& s, const std::string& v) { s.shadow.lightCells = parseInt("light-cells", v, 1, 64); },
+        [](const ViewerSettings& s) { return Json(s.shadow.lightCells); });
+    add("depth-images", "cbrt depth images, 1..16",
+        [](ViewerSettings& s, const std::string& v) { s.shadow.depthImages = parseInt("depth-images", v, 1, 16); },
+        [](const ViewerSettings& s) { return Json(s.shadow.depthImages); });
+    add("depth-image-size", "cbrt depth image resolution, 16..8192",
+        [](ViewerSettings& s, const std::string& v) { s.shadow.depthImageSize = parseInt("depth-image-size", v, 16, 8192); },
+        [](const ViewerSettings& s) { return Json(s.shadow.depthImageSize); });
+    add("tracer", "cbrt tracer: image|embree",
+        [](ViewerSettings& s, const std::string& v) { s.shadow.embreeTracer = parseChoice("tracer", v, {"image", "embree"}) == 1; },
+        [](const ViewerSettings& s) { return Json(s.shadow.embreeTracer ? "embree" : "image"); });
+    add("coherence", "cbrt coherence sampler: on|off",
+        [](ViewerSettings& s, const std::string& v) { s.shadow.coherence = parseBool("coherence", v); },
+        [](const ViewerSettings& s) { return Json(s.shadow.coherence ? "on" : "off"); });
+    add("seed", "sample pattern seed, 0..2^31-1",
+        [](ViewerSettings& s, const std::string& v) { s.shadow.seed = static_cast<uint32_t>(parseInt("seed", v, 0, 2147483647)); },
+        [](const ViewerSettings& s) { return Json(s.shadow.seed); });
+    add("keep-samples", "keep N even where the plan finds fewer samples resolve the penumbrae",
+        [](ViewerSettings& s, const std::string& v) { s.shadow.keepSamples = parseBool("keep-samples", v); },
+        [](const ViewerSettings& s) { return Json(s.shadow.keepSamples); });
+    add("still-method", "the still's tracer: cbrt|raytrace",
+        [](ViewerSettings& s, const std::string& v) {
+          s.stillMethod = parseChoice("still-method", v, {"cbrt", "raytrace"}) == 1 ? Method::kRaytrace : Method::kCbrt;
+        },
+        [](const ViewerSettings& s) { return Json(shadow::methodName(s.stillMethod)); });
+    add("view", "color|attenuation|layer-index|layer-count|layer-depth|lam-image|error",
+        [](ViewerSettings& s, const std::string& v) { s.view = static_cast<ViewMode>(parseChoice("view", v, kViewModes)); },
+        [](const ViewerSettings& s) { return Json(viewModeName(s.view)); });
+    add("layer", "LAM layer shown by the layer views, 0..15",
+        [](ViewerSettings& s, const std::string& v) { s.layer = parseInt("layer", v, 0, 15); },
+        [](const ViewerSettings& s) { return Json(s.layer); });
+    add("exposure", "linear multiplier before display, 0.01..100",
+        [](ViewerSettings& s, const std::string& v) { s.exposure = parseFloat("exposure", v, 0.01f, 100.0f); },
+        [](const ViewerSettings& s) { return Json(s.exposure); });
+    add("error-scale", "error heat map gain: |dATT| * scale = 1 is red, 1..100",
+        [](ViewerSettings& s, const std::string& v) { s.errorScale = parseFloat("error-scale", v, 1.0f, 100.0f); },
+        [](const ViewerSettings& s) { return Json(s.errorScale); });
+    add("render-scale", "3-D view resolution / window resolution, 0.125..1",
+        [](ViewerSettings& s, const std::string& v) { s.renderScale = parseFloat("render-scale", v, 0.125f, 1.0f); },
+        [](const ViewerSettings& s) { return Json(s.renderScale); });
+    add("adaptive-resolution", "lower the resolution while the view moves: true|false",
+        [](ViewerSettings& s, const std::string& v) { s.adaptiveResolution = parseBool("adaptive-resolution", v); },
+        [](const ViewerSettings& s) { return Json(s.adaptiveResolution); });
+    add("target-fps", "what adaptive resolution aims for, 5..240",
+        [](ViewerSettings& s, const std::string& v) { s.targetFps = parseFloat("target-fps", v, 5.0f, 240.0f); },
+        [](const ViewerSettings& s) { return Json(s.targetFps); });
+    add("rebuild-budget-ms", "progressive LAM rebuild budget per frame (ms), 1..1000",
+        [](ViewerSettings& s, const std::string& v) { s.rebuildBudgetMs = parseFloat("rebuild-budget-ms", v, 1.0f, 1000.0f); },
+        [](const ViewerSettings& s) { return Json(s.rebuildBudgetMs); });
+    add("camera-speed", "walk speed multiplier, 0.01..100",
+        [](ViewerSettings& s, const std::string& v) { s.cameraSpeed = parseFloat("camera-speed", v, 0.01f, 100.0f); },
+        [](const ViewerSettings& s) { return Json(s.cameraSpeed); });
+    add("width", "window width (pixels), 16..16384",
+        [](ViewerSettings& s, const std::string& v) { s.width = parseInt("width", v, 16, 16384); },
+        [](const ViewerSettings& s) { return Json(s.width); });
+    add("height", "window height (pixels), 16..16384",
+        [](ViewerSettings& s, const std::string& v) { s.height = parseInt("height", v, 16, 16384); },
+        [](const ViewerSettings& s) { return Json(s.height); });
+    add("screenshot-dir", "folder for F12 screenshots and saved stills (empty: the working directory)",
+        [](ViewerSettings& s, const std::string& v) { s.screenshotDir = v; },
+        [](const ViewerSettings& s) { return Json(s.screenshotDir); });
+    add("panels", "show the panels: true|false",
+        [](ViewerSettings& s, const std::string& v) { s.panels = parseBool("panels", v); },
+        [](const ViewerSettings& s) { return Json(s.panels); });
+    return t;
+  }();
+  return table;
+}
+
+const Entry& find(const std::string& key) {
+  for (const Entry& e : entries())
+    if (key == e.key.name) return e;
+  throw InputError(key + ": unknown setting (known: see penumbra view --help-settings)");
+}
+
+// A JSON value as the text --set would take.
+std::string asText(const Json& v) {
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
+  return v.dump();
+}
+
+}  // namespace
+
+const char* viewModeName(ViewMode m) { return kViewModes.at(static_cast<size_t>(m)).c_str(); }
+
+const std::vector<SettingKey>& settingKeys() {
+  static const std::vector<SettingKey> keys = [] {
+    std::vector<SettingKey> k;
+    for (const Entry& e : entries()) k.push_back(e.key);
+    return k;
+  }();
+  return keys;
+}
+
+void setSetting(ViewerSettings& s, const std::string& key, const std::string& value) { find(key).set(s, value); }
+
+nlohmann::json getSetting(const ViewerSettings& s, const std::string& key) { return find(key).get(s); }
+
+void applySetArgument(ViewerSettings& s, const std::string& arg) {
+  size_t eq = arg.find('=');
+  if (eq == std::string::npos || eq == 0) throw InputError("--set " + arg + ": expected key=value");
+  try {
+    setSetting(s, arg.substr(0, eq), arg.substr(eq + 1));
+  } catch (const InputError& e) {
+    throw InputError("--set " + arg + ": " + e.what());
+  }
+}
+
+nlohmann::json toJson(const ViewerSettings& s) {
+  Json j = Json::object();
+  for (const Entry& e : entries()) j[e.key.name] = e.get(s);
+  return j;
+}
+
+std::vector<std::string> applyJson(ViewerSettings& s, const nlohmann::json& j) {
+  std::vector<std::string> warnings;
+  if (!j.is_object()) return {"settings: not a JSON object"};
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    try {
+      setSetting(s, it.key(), asText(it.value()));
+    } catch (const InputError& e) {
+      warnings.push_back(e.what());
+    }
+  }
+  return warnings;
+}
+
+std::string defaultSettingsPath() {
+  namespace fs = std::filesystem;
+  const char* xdg = std::getenv("XDG_CONFIG_HOME");
+  if (xdg && *xdg) return (fs::path(xdg) / "penumbra" / "settings.json").string();
+  const char* home = std::getenv("HOME");
+  if (home && *home) return (fs::path(home) / ".config" / "penumbra" / "settings.json").string();
+  return "";
+}
+
+std::vector<std::string> loadSettingsFile(const std::string& path, ViewerSettings& s) {
+  if (path.empty() || !std::filesystem::exists(path)) return {};
+  std::ifstream in(path);
+  if (!in) return {path + ": cannot read; using defaults"};
+  Json j = Json::parse(in, nullptr, false);
+  if (j.is_discarded()) return {path + ": not valid JSON; using defaults"};
+  std::vector<std::string> w = applyJson(s, j);
+  for (std::string& m : w) m = path + ": " + m;
+  return w;
+}
+
+void saveSettingsFile(const std::string& path, const ViewerSettings& s) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::path(path).has_parent_path()) fs::create_directories(fs::path(path).parent_path(), ec);
+  if (ec) throw InputError(path + ": cannot create its folder: " + ec.message());
+  const std::string text = toJson(s).dump(2) + "\n";
+  writeAtomically(path, [&](const std::string& tmp) {
+    std::ofstream out(tmp);
+    out << text;
+    if (!out.flush()) throw InputError(path + ": cannot write");
+  });
+}
+
+}  // namespace penumbra::ui

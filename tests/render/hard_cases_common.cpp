@@ -1,0 +1,182 @@
+// Hard-case helpers: any-method rendering, statistics, diagnostics.
+#include "hard_cases_common.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "raytrace/cbrt.h"
+#include "raytrace/embree_scene.h"
+#include "raytrace/reference.h"
+#include "render/renderer.h"
+
+namespace penumbra::test::hc {
+
+shadow::ShadowSettings settingsFor(shadow::Method m) {
+  shadow::ShadowSettings s;
+  s.method = m;
+  return s;
+}
+
+const std::vector<shadow::Method>& allMethods() {
+  static const std::vector<shadow::Method> m = {shadow::Method::kLam, shadow::Method::kAccum,
+                                                shadow::Method::kRaytrace, shadow::Method::kCbrt,
+                                                shadow::Method::kHard, shadow::Method::kPcss};
+  return m;
+}
+
+const char* name(shadow::Method m) { return shadow::methodName(m); }
+
+raytrace::Receivers receiversFromGBuffer(const Image& pos, const Image& nrm) {
+  raytrace::Receivers r;
+  r.width = pos.width();
+  r.height = pos.height();
+  r.position.resize(r.pixelCount());
+  r.normal.resize(r.pixelCount());
+  r.covered.resize(r.pixelCount());
+  for (int y = 0; y < r.height; ++y)
+    for (int x = 0; x < r.width; ++x) {
+      size_t i = r.index(x, y);
+      r.covered[i] = pos.at(x, y, 3) > 0.0f;
+      r.position[i] = {pos.at(x, y, 0), pos.at(x, y, 1), pos.at(x, y, 2)};
+      glm::vec3 n(nrm.at(x, y, 3), nrm.at(x, y, 4), nrm.at(x, y, 5));  // geometric normal
+      float len = glm::length(n);
+      r.normal[i] = len > 0.0f ? n / len : glm::vec3(0, 1, 0);
+    }
+  return r;
+}
+
+Frame renderAny(const scene::Scene& scene, const shadow::ShadowSettings& s, int width, int height) {
+  ensureContext();
+  render::Renderer r(scene);
+  r.setSettings(s);
+  r.renderFrame(scene.camera, width, height);
+  Frame f;
+  f.positions = r.readPositions();
+  f.normals = r.readNormals();
+  if (!shadow::isCpuMethod(s.method)) {
+    f.att = r.readShadow();
+    return f;
+  }
+  raytrace::Receivers receivers = receiversFromGBuffer(f.positions, f.normals);
+  raytrace::EmbreeScene embree(scene);
+  const scene::Light& light = scene.lights.at(0);
+  raytrace::VisibilityResult v;
+  if (s.method == shadow::Method::kRaytrace) {
+    raytrace::ReferenceSettings rs;
+    rs.cells = s.lightCells;
+    rs.seed = s.seed;
+    v = raytrace::traceReference(embree, light, receivers, rs);
+  } else {
+    raytrace::CbrtSettings cs;
+    cs.cells = s.lightCells;
+    cs.depthImages = s.depthImages;
+    cs.depthResolution = s.depthImageSize;
+    cs.tracer = s.embreeTracer ? raytrace::TracerKind::kEmbree : raytrace::TracerKind::kImage;
+    cs.coherence = s.coherence;
+    cs.seed = s.seed;
+    v = raytrace::traceCbrt(embree, scene, light, receivers, cs);
+  }
+  f.att = v.attenuation;
+  return f;
+}
+
+scene::Camera cameraAbove(const glm::vec3& centre, float height, float halfWidth) {
+  scene::Camera c;
+  c.position = centre + glm::vec3(0.0f, height, 0.0f);
+  c.target = centre;
+  c.up = glm::vec3(0.0f, 0.0f, -1.0f);
+  c.fovY = 2.0f * std::atan(halfWidth / height);
+  return c;
+}
+
+int countInvalid(const Image& att, std::string* why) {
+  int bad = 0;
+  for (int y = 0; y < att.height(); ++y)
+    for (int x = 0; x < att.width(); ++x) {
+      float v = att.at(x, y, 0), a = att.at(x, y, 1);
+      bool ok = std::isfinite(v) && v >= 0.0f && v <= 1.0f && (a == 0.0f || a == 1.0f);
+      if (!ok) {
+        if (bad == 0 && why) {
+          char buf[128];
+          std::snprintf(buf, sizeof buf, "pixel (%d, %d): Y = %g, A = %g", x, y, v, a);
+          *why = buf;
+        }
+        ++bad;
+      }
+    }
+  return bad;
+}
+
+Diff diffImages(const Image& a, const Image& b, const std::function<bool(int, int)>& use, float threshold) {
+  Diff d;
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x) {
+      if (a.at(x, y, 1) == 0.0f || b.at(x, y, 1) == 0.0f) continue;
+      if (use && !use(x, y)) continue;
+      double e = std::abs(double(a.at(x, y, 0)) - double(b.at(x, y, 0)));
+      if (!std::isfinite(e)) e = 1.0;
+      d.mean += e;
+      d.max = std::max(d.max, e);
+      d.over += e > threshold;
+      ++d.pixels;
+    }
+  d.mean /= std::max(d.pixels, 1);
+  return d;
+}
+
+std::string diagnose(const std::string& name, const Image& a, const Image& b) {
+  Image diff(a.width(), a.height(), {"Y", "A"});
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x) {
+      diff.at(x, y, 0) = std::abs(a.at(x, y, 0) - b.at(x, y, 0));
+      diff.at(x, y, 1) = a.at(x, y, 1);
+    }
+  std::string out = writeDiagnostic("hard_cases_" + name + "_a", a) + " " +
+                    writeDiagnostic("hard_cases_" + name + "_b", b) + " " +
+                    writeDiagnostic("hard_cases_" + name + "_diff", diff);
+  std::printf("[hard_cases] diagnostics: %s\n", out.c_str());
+  std::fflush(stdout);
+  return out;
+}
+
+std::string diagnose(const std::string& name, const Image& a) {
+  std::string out = writeDiagnostic("hard_cases_" + name, a);
+  std::printf("[hard_cases] diagnostics: %s\n", out.c_str());
+  std::fflush(stdout);
+  return out;
+}
+
+Image imageOf(const Image& positions, const std::function<float(int, int)>& f) {
+  Image out(positions.width(), positions.height(), {"Y", "A"});
+  for (int y = 0; y < positions.height(); ++y)
+    for (int x = 0; x < positions.width(); ++x)
+      if (covered(positions, x, y)) {
+        out.at(x, y, 0) = f(x, y);
+        out.at(x, y, 1) = 1.0f;
+      }
+  return out;
+}
+
+void report(const std::string& key, const std::string& line) {
+  std::printf("[hard_cases] %s: %s\n", key.c_str(), line.c_str());
+  std::fflush(stdout);
+  ::testing::Test::RecordProperty(key, line);
+}
+
+bool onPlaneInterior(const Image& pos, int x, int y, float planeY, float tol) {
+  if (x < 1 || y < 1 || x + 1 >= pos.width() || y + 1 >= pos.height()) return false;
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx)
+      if (!covered(pos, x + dx, y + dy) || std::abs(pos.at(x + dx, y + dy, 1) - planeY) > tol) return false;
+  return true;
+}
+
+bool awayFromSilhouette(const Image& pos, int x, int y, float tol) {
+  if (x < 1 || y < 1 || x + 1 >= pos.width() || y + 1 >= pos.height()) return false;
+  if (!covered(pos, x, y)) return false;
+  return onPlaneInterior(pos, x, y, pos.at(x, y, 1), tol);
+}
+
+}  // namespace penumbra::test::hc
