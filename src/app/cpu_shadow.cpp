@@ -10,38 +10,13 @@
 
 namespace penumbra::app {
 
-namespace {
-
-// The renderer's G-buffer as receivers (row 0 at the top, as both read it).
-raytrace::Receivers receiversFromGBuffer(const render::Renderer& renderer) {
-  Image pos = renderer.readPositions(), nrm = renderer.readNormals();
-  raytrace::Receivers r;
-  r.width = pos.width();
-  r.height = pos.height();
-  r.position.resize(r.pixelCount());
-  r.normal.resize(r.pixelCount());
-  r.covered.resize(r.pixelCount());
-  for (int y = 0; y < r.height; ++y)
-    for (int x = 0; x < r.width; ++x) {
-      size_t i = r.index(x, y);
-      r.covered[i] = pos.at(x, y, 3) > 0.0f;
-      r.position[i] = {pos.at(x, y, 0), pos.at(x, y, 1), pos.at(x, y, 2)};
-      // The geometric normal: shadow rays leave the true surface (see shaders/common.glsl).
-      glm::vec3 n(nrm.at(x, y, 3), nrm.at(x, y, 4), nrm.at(x, y, 5));
-      float len = glm::length(n);
-      r.normal[i] = len > 0.0f ? n / len : glm::vec3(0, 1, 0);
-    }
-  return r;
-}
-
-}  // namespace
 
 CpuShadowResult computeCpuShadow(const scene::Scene& scene, render::Renderer& renderer,
                                  const shadow::ShadowSettings& s, const scene::Camera& camera, int width,
                                  int height, bool irradianceRatio, bool compareBruteForce) {
   // Primary visibility from the rasterized G-buffer, so every method sees the same points.
   renderer.renderFrame(camera, width, height);
-  raytrace::Receivers receivers = receiversFromGBuffer(renderer);
+  raytrace::Receivers receivers = raytrace::receiversFromImages(renderer.readPositions(), renderer.readNormals());
   CpuShadowResult out;
   Stopwatch bvh;
   raytrace::EmbreeScene embree(scene);

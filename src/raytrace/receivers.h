@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/image.h"
 #include "core/math.h"
 
 namespace penumbra::raytrace {
@@ -26,5 +27,10 @@ struct Receivers {
   // Throws InputError unless the three arrays hold width * height entries (width, height > 0).
   void validate() const;
 };
+
+// Receivers from G-buffer images (row 0 at the top): `positions` with channels X, Y, Z, A
+// (A > 0 where covered) and `normals` with the unit normal to use in channels GX, GY, GZ
+// (penumbra's renderer writes the geometric normal there: shadow rays leave the true surface).
+Receivers receiversFromImages(const Image& positions, const Image& normals);
 
 }  // namespace penumbra::raytrace
