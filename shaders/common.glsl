@@ -56,3 +56,16 @@ vec3 octDecode(vec2 e) {
 // true surface is blocked by it, whatever the interpolated normal says).
 vec3 shadingNormal(vec4 g) { return octDecode(g.xy); }
 vec3 geometricNormal(vec4 g) { return octDecode(g.zw); }
+
+// A unit vector in one float: octahedral coordinates quantized to 11 bits each, stored as the
+// integer qx * 2048 + qy (< 2^22, so exact in a float32; no bit-casting, whose NaN patterns a
+// float texture may not keep). About 0.1 degree of precision.
+float packNormal(vec3 n) {
+  vec2 q = round((octEncode(n) * 0.5 + 0.5) * 2047.0);
+  return q.x * 2048.0 + q.y;
+}
+vec3 unpackNormal(float v) {
+  float qx = floor(v / 2048.0);
+  vec2 e = vec2(qx, v - qx * 2048.0) / 2047.0 * 2.0 - 1.0;
+  return octDecode(e);
+}

@@ -11,12 +11,16 @@
 #include "sample_views.glsl"
 
 // RGBA32F, one slice per layer, nearest first: (depth from the centre view in metres,
-// sum of weighted votes, sum of weights, 0); depth 0 marks an empty layer.
+// sum of weighted votes, sum of weights, packed normal in the centre's view space); depth 0
+// marks an empty layer. Each entry is a surfel: the surface point at its texel's centre ray
+// and its plane, so a pixel matches an entry by its distance to the entry's plane, which is
+// exact for planes at any slope (a floor under grazing light), not by a depth difference.
 layout(binding = 5) uniform sampler2DArray uLam;
 uniform mat4 uLamViewProj;
 uniform mat4 uLamView;
 uniform vec4 uLamParams;   // near, far, texelAngle, resolution
 uniform vec4 uLamEye;      // light centre
+uniform vec4 uLamProj;     // P00, P11, P20, P21 of the centre view's projection
 uniform int uLamLayers;
 uniform float uLamEpsRel;  // layer epsilon as a fraction of the centre-view depth
 layout(binding = 6) uniform sampler2DArray uLamFallback;  // the resident sample views
@@ -42,8 +46,6 @@ float lamDirect(vec3 p, vec3 n, LightViewGpu v) {
   return wsum > 0.0 ? clamp(sum / wsum, 0.0, 1.0) : 0.0;
 }
 
-const float kLamMaxSlope = 3.0;  // tan(72 degrees)
-
 float lamShadow(vec3 p, vec3 n) {
   LightViewGpu v = LightViewGpu(uLamViewProj, uLamView, uLamParams, uLamEye);
   vec4 c = v.viewProj * vec4(p, 1.0);
@@ -51,14 +53,11 @@ float lamShadow(vec3 p, vec3 n) {
   vec2 ndc = c.xy / c.w;
   if (any(greaterThan(abs(ndc), vec2(1.0)))) return 1.0;  // outside every view: unshadowed
   float d = c.w;
-  // Tolerance: epsilon plus the depth change of p's surface across one texel (slope).
-  // Surfaces steeper than kLamMaxSlope to the centre's rays are slivers in the LAM, where a
-  // wide tolerance would match other surfaces: they are tested directly.
-  vec3 toP = normalize(p - uLamEye.xyz);
-  float cosT = abs(dot(n, toP));
-  float tanT = sqrt(max(1.0 - cosT * cosT, 0.0)) / max(cosT, 1e-6);
-  if (tanT > kLamMaxSlope) return lamDirect(p, n, v);
-  float tol = d * uLamEpsRel + texelFootprint(v, d) * (1.0 + 1.5 * tanT);
+  vec3 pv = (uLamView * vec4(p, 1.0)).xyz;
+  vec3 nv = mat3(uLamView) * n;
+  // A pixel's surface lies within epsilon of its own surfels' planes (curvature adds
+  // ~footprint^2 / radius, far below half a footprint).
+  float tol = d * uLamEpsRel + 0.5 * texelFootprint(v, d);
 
   int res = int(uLamParams.w);
   vec2 st = (0.5 * ndc + 0.5) * float(res) - 0.5;
@@ -69,12 +68,17 @@ float lamShadow(vec3 p, vec3 n) {
     ivec2 o = ivec2(j & 1, j >> 1);
     ivec2 q = clamp(i0 + o, ivec2(0), ivec2(res - 1));
     float w = (o.x == 1 ? f.x : 1.0 - f.x) * (o.y == 1 ? f.y : 1.0 - f.y);
+    // The texel's centre ray in view space, scaled to unit depth.
+    vec2 qn = (vec2(q) + 0.5) / float(res) * 2.0 - 1.0;
+    vec3 ray = vec3((qn.x + uLamProj.z) / uLamProj.x, (qn.y + uLamProj.w) / uLamProj.y, -1.0);
     float bestErr = tol;
     vec4 best = vec4(0.0);
     for (int k = 0; k < uLamLayers; ++k) {
       vec4 e = texelFetch(uLam, ivec3(q, k), 0);
       if (e.x == 0.0) break;
-      float err = abs(e.x - d);
+      vec3 ne = unpackNormal(e.w);
+      if (dot(ne, nv) < 0.2) continue;  // a surface facing another way
+      float err = abs(dot(ne, pv - ray * e.x));
       if (err < bestErr) {
         bestErr = err;
         best = e;

@@ -2,7 +2,8 @@
 // LAM precompute, step 2: every LAM entry (a peeled surface point) gets one vote from each
 // light-sample view that sees it, weighted by 1 (the paper's attenuation) or by the sample's
 // cos_i cos_l / r^2 at the entry (irradiance weighting). Runs per batch of views so memory
-// stays bounded and the previewer can rebuild progressively; (sum w V, sum w) accumulate.
+// stays bounded and the previewer can rebuild progressively. Each entry is a surfel:
+// (depth, sum w V, sum w, packed normal in the centre's view space).
 #include "common.glsl"
 #include "light_views.glsl"
 #include "sample_views.glsl"
@@ -40,6 +41,7 @@ void main() {
     SampleReceiver r = sampleReceiver(p, n, kNormalOffsetTexels * texelFootprint(v0, viewDepth(v0, p)), uBiasRel);
     vec4 acc = imageLoad(uLamImage, ivec3(t, k));
     acc.x = d;
+    acc.w = packNormal(r.nc);  // the entry's normal in the centre's view space
     if (uWeighted == 0) {
       float lit = 0.0;
       for (int i = 0; i < uViewCount; ++i) lit += sampleLit(uViewFirst + i, r, uViewMaps, i);

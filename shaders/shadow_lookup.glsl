@@ -24,6 +24,10 @@ float shadowFactor(int l, vec3 p, vec3 n, LightGpu L, ivec2 px) {
   if (L.position.w != 0.0 && dot(p - L.position.xyz, L.direction.xyz) <= 0.0) return 0.0;
   if (L.direction.w == 0.0) return 1.0;  // "shadows": false
   int slot = L.outline.z;
+#if defined(SHADOW_PCSS)
+  // PCSS reads light 0's centre shadow map (slot 0) with its own filter.
+  if (l == 0 && L.position.w != 0.0) return pcssShadow(p, facing(n, p, L.position.xyz), L);
+#endif
   if (l == 0 && slot < 0) {  // light 0's soft method (a point light 0 has a hard slot)
 #if defined(SHADOW_NONE)
     return 1.0;
@@ -32,8 +36,6 @@ float shadowFactor(int l, vec3 p, vec3 n, LightGpu L, ivec2 px) {
     return s.g > 0.0 ? clamp(s.r / s.g, 0.0, 1.0) : 0.0;
 #elif defined(SHADOW_LAM)
     return lamShadow(p, facing(n, p, L.position.xyz));
-#elif defined(SHADOW_PCSS)
-    return pcssShadow(p, facing(n, p, L.position.xyz), L);
 #endif
   }
   return slot >= 0 ? hardShadow(slot, p, n, L.position.xyz) : 1.0;

@@ -15,8 +15,9 @@ namespace {
 constexpr int kBatch = 32;      // sample views rendered per vote dispatch
 constexpr int kFallbackGrid = 4;  // up to 4 x 4 = 16 resident views
 
-// One sample per cell of a kFallbackGrid^2 grid over the light's parameter square (the
-// first that falls in it), so the resident subset covers the light evenly.
+// One sample per cell of a kFallbackGrid^2 grid over the light's parameter square (the one
+// nearest the cell's centre), so the resident subset covers the light evenly and is centred
+// on it (the first sample in each cell would sit at its low corner: CMJ orders them so).
 std::vector<int> stratifiedSubset(int n, uint32_t seed) {
   std::vector<int> out;
   if (n <= kFallbackGrid * kFallbackGrid) {
@@ -25,11 +26,17 @@ std::vector<int> stratifiedSubset(int n, uint32_t seed) {
   }
   std::vector<glm::vec2> u = multiJitteredSamples(n, seed);  // as scene::lightSamples
   std::vector<int> cell(kFallbackGrid * kFallbackGrid, -1);
+  std::vector<float> dist(cell.size(), kInfinity);
   for (int i = 0; i < n; ++i) {
     int cx = std::min(static_cast<int>(u[i].x * kFallbackGrid), kFallbackGrid - 1);
     int cy = std::min(static_cast<int>(u[i].y * kFallbackGrid), kFallbackGrid - 1);
-    int& c = cell[cy * kFallbackGrid + cx];
-    if (c < 0) c = i;
+    glm::vec2 centre = (glm::vec2(cx, cy) + 0.5f) / float(kFallbackGrid);
+    float d2 = glm::dot(u[i] - centre, u[i] - centre);
+    size_t c = static_cast<size_t>(cy * kFallbackGrid + cx);
+    if (d2 < dist[c]) {
+      dist[c] = d2;
+      cell[c] = i;
+    }
   }
   for (int c : cell)
     if (c >= 0) out.push_back(c);
@@ -190,6 +197,7 @@ void Lam::bindForDisplay(const gpu::Program& p) const {
   p.set("uLamView", centre_.view);
   p.set("uLamParams", glm::vec4(centre_.nearPlane, centre_.farPlane, centre_.texelAngle, float(config_.resolution)));
   p.set("uLamEye", glm::vec4(centre_.eye, 1.0f));
+  p.set("uLamProj", glm::vec4(centre_.proj[0][0], centre_.proj[1][1], centre_.proj[2][0], centre_.proj[2][1]));
   p.set("uLamLayers", std::max(stats_.layersUsed, 1));
   p.set("uLamEpsRel", config_.epsilonRel);
   glBindTextureUnit(6, fallbackMaps_.id());

@@ -28,25 +28,6 @@ const std::vector<shadow::Method>& allMethods() {
 
 const char* name(shadow::Method m) { return shadow::methodName(m); }
 
-raytrace::Receivers receiversFromGBuffer(const Image& pos, const Image& nrm) {
-  raytrace::Receivers r;
-  r.width = pos.width();
-  r.height = pos.height();
-  r.position.resize(r.pixelCount());
-  r.normal.resize(r.pixelCount());
-  r.covered.resize(r.pixelCount());
-  for (int y = 0; y < r.height; ++y)
-    for (int x = 0; x < r.width; ++x) {
-      size_t i = r.index(x, y);
-      r.covered[i] = pos.at(x, y, 3) > 0.0f;
-      r.position[i] = {pos.at(x, y, 0), pos.at(x, y, 1), pos.at(x, y, 2)};
-      glm::vec3 n(nrm.at(x, y, 3), nrm.at(x, y, 4), nrm.at(x, y, 5));  // geometric normal
-      float len = glm::length(n);
-      r.normal[i] = len > 0.0f ? n / len : glm::vec3(0, 1, 0);
-    }
-  return r;
-}
-
 Frame renderAny(const scene::Scene& scene, const shadow::ShadowSettings& s, int width, int height) {
   ensureContext();
   render::Renderer r(scene);
@@ -59,7 +40,7 @@ Frame renderAny(const scene::Scene& scene, const shadow::ShadowSettings& s, int 
     f.att = r.readShadow();
     return f;
   }
-  raytrace::Receivers receivers = receiversFromGBuffer(f.positions, f.normals);
+  raytrace::Receivers receivers = raytrace::receiversFromImages(f.positions, f.normals);  // geometric normals
   raytrace::EmbreeScene embree(scene);
   const scene::Light& light = scene.lights.at(0);
   raytrace::VisibilityResult v;

@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "core/image.h"
-#include "raytrace/receivers.h"
 #include "render_fixture.h"
 #include "scene/scene.h"
 #include "shadow/settings.h"
@@ -24,15 +23,13 @@ struct Frame {
 // Default settings for `m` (the settings.h defaults) with the method set.
 shadow::ShadowSettings settingsFor(shadow::Method m);
 // Renders `scene` from scene.camera with any method. For raytrace and cbrt the receivers are
-// the G-buffer's positions and geometric normals (app/cpu_shadow.cpp's conversion).
+// the G-buffer's positions and geometric normals (raytrace::receiversFromImages, as
+// app/cpu_shadow.cpp does).
 Frame renderAny(const scene::Scene& scene, const shadow::ShadowSettings& s, int width, int height);
 
 // The methods the issue lists, GPU and CPU.
 const std::vector<shadow::Method>& allMethods();
 const char* name(shadow::Method m);
-
-// G-buffer -> receivers, as app/cpu_shadow.cpp does it.
-raytrace::Receivers receiversFromGBuffer(const Image& positions, const Image& normals);
 
 // Camera at `centre` + (0, height, 0) looking straight down at `centre` (up = -z), framing a
 // vertical half-width `halfWidth` at the centre's depth.

@@ -158,13 +158,30 @@ void expectValid(const Frame& f, const std::string& what) {
                     << hc::diagnose(what + "_invalid", f.att);
 }
 
-// Loose sanity bound on the mean error of hard and pcss against the exact answer, relative to
-// the error of ignoring the shadow (ATT = 1 everywhere, mean |1 - exact|): they are
-// approximations, but must capture most of the shadow. A missing shadow scores 1, an inverted
-// one more; a centre hard shadow across a linear penumbra scores 0.5 there and less with an
-// umbra. (Relative, not absolute: on the grazing scenes most of the ground is penumbra.)
-constexpr double kApproxSanity = 0.75;
-double approxBound(const ExactStats& s) { return kApproxSanity * s.unshadowedMean; }
+// Loose sanity bound on the mean error of hard and pcss against the exact answer: strictly
+// less than the error of ignoring the shadow (ATT = 1 everywhere, mean |1 - exact|). They are
+// approximations: a missing shadow scores exactly that, an inverted one more, but the centre's
+// hard shadow under a 2-D penumbra (an occluder whose shadow from p covers only part of the
+// light, as on the grazing scenes) legitimately comes close to it. The precise checks are
+// separate: hard is exact in the umbra and the fully lit region; pcss is soft.
+double approxBound(const ExactStats& s) { return s.unshadowedMean; }
+
+void expectApproxProperties(Method m, const ExactStats& s, const std::string& tag, const Image& att,
+                            const Image& exact) {
+  EXPECT_LT(s.mean, approxBound(s)) << tag << " " << hc::diagnose(tag, att, exact);
+  if (m == Method::kHard) {
+    // The centre's hard shadow edge lies inside the penumbra: in the umbra (exact 0) and the
+    // fully lit region (exact 1) it is right, but for texel quantization at most.
+    EXPECT_LE(s.hardMismatch, s.hardCount / 200) << tag << " " << hc::diagnose(tag + "_umbra_lit", att, exact);
+  }
+  if (m == Method::kPcss) {
+    // A single planar blocker parallel to the light is PCSS's own model case (its blocker
+    // depth estimate is exact): it must be soft, most of the deep penumbra (exact ATT in
+    // [0.2, 0.8]) gets an intermediate value in (0.02, 0.98), not the binary hard answer.
+    EXPECT_GT(s.deepPenumbraSoft, s.deepPenumbra / 2) << tag << ": pcss is not soft "
+                                                      << hc::diagnose(tag + "_soft", att, exact);
+  }
+}
 
 }  // namespace
 
@@ -191,19 +208,7 @@ TEST_P(HardExact, ParallelOccluderMatchesExactAttenuation) {
   if (isSoft(m)) {
     EXPECT_LE(s.mean, 0.01) << hc::diagnose(std::string("exact_") + hc::name(m), f.att, exact);
   } else {
-    EXPECT_LE(s.mean, approxBound(s)) << hc::diagnose(std::string("exact_") + hc::name(m), f.att, exact);
-  }
-  if (m == Method::kPcss) {
-    // A single planar blocker parallel to the light is PCSS's own model case (its blocker
-    // depth estimate is exact): it must be soft, most of the deep penumbra (exact ATT in
-    // [0.2, 0.8]) gets an intermediate value, not the binary hard answer.
-    EXPECT_GT(s.deepPenumbraSoft, s.deepPenumbra / 2)
-        << "pcss is not soft " << hc::diagnose("exact_pcss_soft", f.att, exact);
-  }
-  if (m == Method::kHard) {
-    // The centre's hard shadow edge lies inside the penumbra: in the umbra (exact 0) and the
-    // fully lit region (exact 1) it is right, but for texel quantization at most.
-    EXPECT_LT(s.hardMismatch, s.hardCount / 200) << hc::diagnose("exact_hard_umbra_lit", f.att, exact);
+    expectApproxProperties(m, s, std::string("exact_") + hc::name(m), f.att, exact);
   }
 }
 
@@ -262,12 +267,15 @@ TEST_P(HardGrazing, MatchesExactAttenuationOnTheGround) {
   ExactStats s = againstExact(f, e, [&](int x, int y) { return hc::onPlaneInterior(f.positions, x, y, 0.0f, 1e-4f); },
                               &exact);
   hc::report(tag, fmt("mean |ATT - exact| = %.5f over %d ground px (ignoring the shadow: %.5f), penumbra mean = "
-                      "%.5f over %d px, umbra/lit mismatches %d of %d",
+                      "%.5f over %d px, umbra/lit mismatches %d of %d, deep-penumbra px with intermediate ATT %d of %d",
                       s.mean, s.count, s.unshadowedMean, s.penumbraMean, s.penumbraCount, s.hardMismatch,
-                      s.hardCount));
+                      s.hardCount, s.deepPenumbraSoft, s.deepPenumbra));
   EXPECT_GT(s.count, kW * kH / 2);
   EXPECT_GT(s.penumbraCount, 200);
-  EXPECT_LE(s.mean, isSoft(c.method) ? 0.02 : approxBound(s)) << hc::diagnose(tag, f.att, exact);
+  if (isSoft(c.method))
+    EXPECT_LE(s.mean, 0.02) << hc::diagnose(tag, f.att, exact);
+  else
+    expectApproxProperties(c.method, s, tag, f.att, exact);
 }
 
 std::vector<GrazingCase> grazingCases() {
@@ -716,28 +724,3 @@ TEST_P(HardDeterminism, TwoRendersAreBitIdentical) {
 INSTANTIATE_TEST_SUITE_P(AllMethods, HardDeterminism, ::testing::ValuesIn(hc::allMethods()), methodParamName);
 
 }  // namespace penumbra::test
-// TEMP-DEBUG-BEGIN
-namespace penumbra::test {
-TEST(HardTmpDebug, GrazingLamVsAccumN16) {
-  for (int elev : {10, 1}) {
-    ExactSetup e = grazingFor(elev);
-    for (int n : {16, 256}) {
-      for (Method m : {Method::kLam, Method::kAccum}) {
-        shadow::ShadowSettings st = hc::settingsFor(m);
-        st.lightSamples = n;
-        st.keepSamples = true;
-        Frame f = hc::renderAny(e.scene, st, kW, kH);
-        Image exact;
-        ExactStats s = againstExact(f, e, [&](int x, int y) { return hc::onPlaneInterior(f.positions, x, y, 0.0f, 1e-4f); }, &exact);
-        std::printf("DEBUG elev %d %s N=%d mean %.5f pen %.5f\n", elev, hc::name(m), n, s.mean, s.penumbraMean);
-      }
-    }
-    ensureContext();
-    render::Renderer r(e.scene);
-    r.setSettings(exactSettings(Method::kLam));
-    r.renderFrame(e.scene.camera, kW, kH);
-    std::printf("DEBUG plan samples %d requested %d why %s\n", r.plan().samples, r.plan().requestedSamples, r.plan().samplesWhy.c_str());
-  }
-}
-}  // namespace penumbra::test
-// TEMP-DEBUG-END

@@ -1,0 +1,101 @@
+#version 450
+// The previewer's debug views (render/debug_view.h): per pixel, the LAM layer its surface
+// falls in, the layers its LAM texel holds, a layer's depth there; a LAM layer as the light's
+// centre sees it; and the heat map |interactive ATT - still ATT|. Output is display-ready
+// (no sRGB encoding follows).
+#include "common.glsl"
+#include "light_views.glsl"
+#include "lam_lookup.glsl"
+
+in vec2 vUv;
+layout(binding = 0) uniform sampler2D gPosition;  // xyz world (metres), w = coverage
+layout(binding = 1) uniform sampler2D gNormal;    // octahedral shading, geometric normals
+layout(binding = 2) uniform sampler2D uShadowA;   // interactive: R = ATT, G = coverage
+layout(binding = 3) uniform sampler2D uShadowB;   // the still: R = ATT, G = coverage
+uniform int uMode;     // 0 layer index, 1 layer count, 2 layer depth, 3 LAM ATT, 4 LAM depth, 5 error
+uniform int uLayer;    // the layer shown by modes 2..4
+uniform float uScale;  // mode 5: |dATT| * uScale = 1 is red
+out vec4 outColor;
+
+const vec3 kBackground = vec3(0.05);
+const vec3 kOutside = vec3(0.12);           // outside the LAM's view
+const vec3 kNoLayer = vec3(0.0);            // no layer within tolerance: shadowed (or dropped)
+const vec3 kFallback = vec3(0.45, 0.3, 0.45);  // steep to the light: the resident views answer
+
+vec3 palette(int i) {
+  const vec3 c[8] = vec3[8](vec3(0.9, 0.25, 0.2), vec3(0.3, 0.8, 0.3), vec3(0.25, 0.45, 0.95), vec3(0.95, 0.85, 0.2),
+                            vec3(0.2, 0.85, 0.85), vec3(0.85, 0.3, 0.85), vec3(0.95, 0.55, 0.15), vec3(0.9));
+  return c[i & 7];
+}
+
+// Black -> red -> yellow -> white as t goes 0 -> 1 -> 2 -> 3.
+vec3 heat(float t) { return clamp(vec3(t, t - 1.0, t - 2.0), 0.0, 1.0); }
+
+// Depth (metres) mapped to grey between the LAM view's near (white) and far (dark) planes.
+vec3 depthGrey(float d) {
+  float t = clamp((d - uLamParams.x) / max(uLamParams.y - uLamParams.x, 1e-6), 0.0, 1.0);
+  return vec3(1.0 - 0.85 * sqrt(t));
+}
+
+// p's LAM texel as lamShadow finds it (nearest texel, same tolerance): x = the matching layer
+// (-1 none, -2 outside the view, -3 too steep: fallback views), y = layers at the texel,
+// z = depth of layer uLayer there (0: empty).
+vec3 lamTexel(vec3 p, vec3 n) {
+  LightViewGpu v = LightViewGpu(uLamViewProj, uLamView, uLamParams, uLamEye);
+  vec4 c = v.viewProj * vec4(p, 1.0);
+  if (c.w <= 0.0) return vec3(-2.0, 0.0, 0.0);
+  vec2 ndc = c.xy / c.w;
+  if (any(greaterThan(abs(ndc), vec2(1.0)))) return vec3(-2.0, 0.0, 0.0);
+  float d = c.w;
+  vec3 toP = normalize(p - uLamEye.xyz);
+  float cosT = abs(dot(n, toP));
+  float tanT = sqrt(max(1.0 - cosT * cosT, 0.0)) / max(cosT, 1e-6);
+  float tol = d * uLamEpsRel + texelFootprint(v, d) * (1.0 + 1.5 * tanT);
+  int res = int(uLamParams.w);
+  ivec2 q = clamp(ivec2((0.5 * ndc + 0.5) * float(res)), ivec2(0), ivec2(res - 1));
+  float match = tanT > kLamMaxSlope ? -3.0 : -1.0;
+  float bestErr = tol, count = 0.0, depthK = 0.0;
+  for (int k = 0; k < uLamLayers; ++k) {
+    vec4 e = texelFetch(uLam, ivec3(q, k), 0);
+    if (e.x == 0.0) break;
+    count = float(k + 1);
+    if (k == uLayer) depthK = e.x;
+    float err = abs(e.x - d);
+    if (match != -3.0 && err < bestErr) {
+      bestErr = err;
+      match = float(k);
+    }
+  }
+  return vec3(match, count, depthK);
+}
+
+void main() {
+  if (uMode == 3 || uMode == 4) {  // the LAM layer itself, the light centre's view
+    int res = int(uLamParams.w);
+    ivec2 q = clamp(ivec2(vUv * float(res)), ivec2(0), ivec2(res - 1));
+    vec4 e = texelFetch(uLam, ivec3(q, uLayer), 0);
+    vec3 c = uLayer >= uLamLayers || e.x == 0.0 ? vec3(0.05, 0.05, 0.2)
+             : uMode == 3                     ? vec3(e.z > 0.0 ? e.y / e.z : 0.0)
+                                              : depthGrey(e.x);
+    outColor = vec4(c, 1.0);
+    return;
+  }
+  if (uMode == 5) {
+    vec2 a = texture(uShadowA, vUv).rg, b = texture(uShadowB, vUv).rg;
+    outColor = vec4(a.g > 0.0 && b.g > 0.0 ? heat(abs(a.r - b.r) * uScale) : kBackground, 1.0);
+    return;
+  }
+  vec4 pos = texture(gPosition, vUv);
+  if (pos.w == 0.0) {
+    outColor = vec4(kBackground, 1.0);
+    return;
+  }
+  vec3 n = facing(geometricNormal(texture(gNormal, vUv)), pos.xyz, uLamEye.xyz);
+  vec3 t = lamTexel(pos.xyz, n);
+  vec3 c;
+  if (t.x == -2.0) c = kOutside;
+  else if (uMode == 0) c = t.x >= 0.0 ? palette(int(t.x)) : t.x == -3.0 ? kFallback : kNoLayer;
+  else if (uMode == 1) c = t.y > 0.0 ? palette(int(t.y) - 1) : kNoLayer;
+  else c = t.z > 0.0 ? depthGrey(t.z) * (int(t.x) == uLayer ? vec3(0.6, 1.0, 0.6) : vec3(1.0)) : vec3(0.05, 0.05, 0.2);
+  outColor = vec4(c, 1.0);
+}
