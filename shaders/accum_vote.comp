@@ -25,7 +25,7 @@ void main() {
   if (px.x >= uSize.x || px.y >= uSize.y) return;
   vec4 pos = texelFetch(gPosition, px, 0);
   if (pos.w == 0.0) return;
-  vec3 n = facing(geometricNormal(texelFetch(gNormal, px, 0)), pos.xyz, uLightCentre);
+  vec3 n = geometricNormal(texelFetch(gNormal, px, 0));  // the seen side's, see common.glsl
   LightViewGpu v0 = views[uViewFirst];
   SampleReceiver r = sampleReceiver(pos.xyz, n, kNormalOffsetTexels * texelFootprint(v0, viewDepth(v0, pos.xyz)), uBiasRel);
   vec2 acc = imageLoad(uAccum, px).xy;

@@ -19,8 +19,8 @@ out vec4 outColor;
 
 const vec3 kBackground = vec3(0.05);
 const vec3 kOutside = vec3(0.12);           // outside the LAM's view
-const vec3 kNoLayer = vec3(0.0);            // no layer within tolerance: shadowed (or dropped)
-const vec3 kFallback = vec3(0.45, 0.3, 0.45);  // steep to the light: the resident views answer
+const vec3 kNoLayer = vec3(0.0);               // the texel holds no layer
+const vec3 kFallback = vec3(0.45, 0.3, 0.45);  // no layer matches: the resident fallback views answer
 
 vec3 palette(int i) {
   const vec3 c[8] = vec3[8](vec3(0.9, 0.25, 0.2), vec3(0.3, 0.8, 0.3), vec3(0.25, 0.45, 0.95), vec3(0.95, 0.85, 0.2),
@@ -37,9 +37,9 @@ vec3 depthGrey(float d) {
   return vec3(1.0 - 0.85 * sqrt(t));
 }
 
-// p's LAM texel as lamShadow finds it (nearest texel, same tolerance): x = the matching layer
-// (-1 none, -2 outside the view, -3 too steep: fallback views), y = layers at the texel,
-// z = depth of layer uLayer there (0: empty).
+// p's nearest LAM texel as lamShadow reads it (surfels matched by plane distance, same
+// tolerance): x = the matching layer (-1 none: the resident fallback views answer, -2 outside
+// the LAM's view), y = layers at the texel, z = depth of layer uLayer there (0: empty).
 vec3 lamTexel(vec3 p, vec3 n) {
   LightViewGpu v = LightViewGpu(uLamViewProj, uLamView, uLamParams, uLamEye);
   vec4 c = v.viewProj * vec4(p, 1.0);
@@ -47,21 +47,23 @@ vec3 lamTexel(vec3 p, vec3 n) {
   vec2 ndc = c.xy / c.w;
   if (any(greaterThan(abs(ndc), vec2(1.0)))) return vec3(-2.0, 0.0, 0.0);
   float d = c.w;
-  vec3 toP = normalize(p - uLamEye.xyz);
-  float cosT = abs(dot(n, toP));
-  float tanT = sqrt(max(1.0 - cosT * cosT, 0.0)) / max(cosT, 1e-6);
-  float tol = d * uLamEpsRel + texelFootprint(v, d) * (1.0 + 1.5 * tanT);
+  vec3 pv = (uLamView * vec4(p, 1.0)).xyz;
+  vec3 nv = mat3(uLamView) * n;
+  float tol = d * uLamEpsRel + 0.5 * texelFootprint(v, d);
   int res = int(uLamParams.w);
   ivec2 q = clamp(ivec2((0.5 * ndc + 0.5) * float(res)), ivec2(0), ivec2(res - 1));
-  float match = tanT > kLamMaxSlope ? -3.0 : -1.0;
-  float bestErr = tol, count = 0.0, depthK = 0.0;
+  vec2 qn = (vec2(q) + 0.5) / float(res) * 2.0 - 1.0;
+  vec3 ray = vec3((qn.x + uLamProj.z) / uLamProj.x, (qn.y + uLamProj.w) / uLamProj.y, -1.0);
+  float match = -1.0, bestErr = tol, count = 0.0, depthK = 0.0;
   for (int k = 0; k < uLamLayers; ++k) {
     vec4 e = texelFetch(uLam, ivec3(q, k), 0);
     if (e.x == 0.0) break;
     count = float(k + 1);
     if (k == uLayer) depthK = e.x;
-    float err = abs(e.x - d);
-    if (match != -3.0 && err < bestErr) {
+    vec3 ne = unpackNormal(e.w);
+    if (dot(ne, nv) < 0.2) continue;  // a surface facing another way
+    float err = abs(dot(ne, pv - ray * e.x));
+    if (err < bestErr) {
       bestErr = err;
       match = float(k);
     }
@@ -94,7 +96,7 @@ void main() {
   vec3 t = lamTexel(pos.xyz, n);
   vec3 c;
   if (t.x == -2.0) c = kOutside;
-  else if (uMode == 0) c = t.x >= 0.0 ? palette(int(t.x)) : t.x == -3.0 ? kFallback : kNoLayer;
+  else if (uMode == 0) c = t.x >= 0.0 ? palette(int(t.x)) : t.y > 0.0 ? kFallback : kNoLayer;
   else if (uMode == 1) c = t.y > 0.0 ? palette(int(t.y) - 1) : kNoLayer;
   else c = t.z > 0.0 ? depthGrey(t.z) * (int(t.x) == uLayer ? vec3(0.6, 1.0, 0.6) : vec3(1.0)) : vec3(0.05, 0.05, 0.2);
   outColor = vec4(c, 1.0);

@@ -17,8 +17,8 @@ float sampleDepthThreshold(float d, float biasRel) {
   return n * f / (dd * (f - n)) - n / (f - n);
 }
 
-// A receiver in the centre's view space: its surface point pc, unit normal nc (facing the
-// light's centre), the point qc offset off the surface for the depth test, and qc's depth
+// A receiver in the centre's view space: its surface point pc, unit normal nc (of the side
+// the camera sees), the point qc offset off the surface for the depth test, and qc's depth
 // threshold (sampleDepthThreshold).
 struct SampleReceiver {
   vec3 pc;

@@ -15,9 +15,12 @@ layout(binding = 4) uniform sampler2D uShadowTexture;
 #include "pcss.glsl"
 #endif
 
+// n: the geometric normal of the side the camera sees; a light below its horizon is blocked
+// by the surface itself (shaders/common.glsl).
 float hardShadow(int slot, vec3 p, vec3 n, vec3 eye) {
+  if (dot(n, eye - p) <= 0.0) return 0.0;
   LightViewGpu v = hardViews[slot];
-  return litFromView(v, uHardMaps, slot, offsetReceiver(v, p, facing(n, p, eye)), uBiasRel);
+  return litFromView(v, uHardMaps, slot, offsetReceiver(v, p, n), uBiasRel);
 }
 
 float shadowFactor(int l, vec3 p, vec3 n, LightGpu L, ivec2 px) {
@@ -26,7 +29,7 @@ float shadowFactor(int l, vec3 p, vec3 n, LightGpu L, ivec2 px) {
   int slot = L.outline.z;
 #if defined(SHADOW_PCSS)
   // PCSS reads light 0's centre shadow map (slot 0) with its own filter.
-  if (l == 0 && L.position.w != 0.0) return pcssShadow(p, facing(n, p, L.position.xyz), L);
+  if (l == 0 && L.position.w != 0.0) return dot(n, L.position.xyz - p) > 0.0 ? pcssShadow(p, n, L) : 0.0;
 #endif
   if (l == 0 && slot < 0) {  // light 0's soft method (a point light 0 has a hard slot)
 #if defined(SHADOW_NONE)
@@ -35,7 +38,7 @@ float shadowFactor(int l, vec3 p, vec3 n, LightGpu L, ivec2 px) {
     vec2 s = texelFetch(uShadowTexture, px, 0).rg;
     return s.g > 0.0 ? clamp(s.r / s.g, 0.0, 1.0) : 0.0;
 #elif defined(SHADOW_LAM)
-    return lamShadow(p, facing(n, p, L.position.xyz));
+    return lamShadow(p, n);
 #endif
   }
   return slot >= 0 ? hardShadow(slot, p, n, L.position.xyz) : 1.0;

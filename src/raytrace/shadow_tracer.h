@@ -34,11 +34,13 @@ class EmbreeTracer final : public ShadowTracer {
   const EmbreeScene& scene_;
 };
 
-// Shadow-ray origin for a receiver at p with unit normal n: p moved by eps (metres, use
-// EmbreeScene::epsilon()) along n flipped to the side of the light's centre, so rays to light
-// points below p's tangent plane go into the surface and are blocked by it, as they should.
-inline glm::vec3 shadowRayOrigin(const glm::vec3& p, const glm::vec3& n, const glm::vec3& lightCentre, float eps) {
-  return p + (glm::dot(n, lightCentre - p) >= 0.0f ? eps : -eps) * n;
+// Shadow-ray origin for a receiver at p with unit normal n (facing the viewer: the side of
+// the surface that is seen): p moved by eps (metres, use EmbreeScene::epsilon()) along n, so
+// rays to light points below the seen side's tangent plane go into the surface and are
+// blocked by it, as they are for an opaque surface; a surface seen from its unlit side is
+// dark. lightCentre is unused and kept for the callers' convenience.
+inline glm::vec3 shadowRayOrigin(const glm::vec3& p, const glm::vec3& n, const glm::vec3& /*lightCentre*/, float eps) {
+  return p + eps * n;
 }
 
 }  // namespace penumbra::raytrace
