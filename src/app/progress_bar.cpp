@@ -14,22 +14,26 @@ std::atomic<bool> gInterrupted{false};
 void onSigint(int) { gInterrupted = true; }
 using Handler = void (*)(int);
 Handler gPrevious = SIG_DFL;
+int gDepth = 0;  // bars alive; only the outermost draws and owns the SIGINT handler
 }  // namespace
 
 ProgressBar::ProgressBar(std::string label) : label_(std::move(label)) {
+  nested_ = gDepth++ > 0;
+  if (nested_) return;
   gInterrupted = false;
   gPrevious = std::signal(SIGINT, onSigint);
 }
 
 ProgressBar::~ProgressBar() {
   finish();
-  std::signal(SIGINT, gPrevious);
+  if (--gDepth == 0) std::signal(SIGINT, gPrevious);
 }
 
 bool ProgressBar::interrupted() { return gInterrupted; }
 
 bool ProgressBar::update(float fraction) {
   if (gInterrupted) return false;
+  if (nested_) return true;  // the outer bar shows the overall progress
   const int width = 30;
   int filled = static_cast<int>(fraction * width + 0.5f);
   double elapsed = clock_.elapsedMs() / 1000.0;

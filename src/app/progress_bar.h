@@ -8,7 +8,8 @@ namespace penumbra::app {
 
 class ProgressBar {
  public:
-  // Draws on stderr; installs a SIGINT handler for its lifetime (Ctrl-C cancels).
+  // Draws on stderr; installs a SIGINT handler for its lifetime (Ctrl-C cancels). A bar
+  // created while another lives draws nothing and shares the outer one's handler.
   explicit ProgressBar(std::string label);
   ~ProgressBar();
   ProgressBar(const ProgressBar&) = delete;
@@ -22,6 +23,7 @@ class ProgressBar {
   std::string label_;
   Stopwatch clock_;
   bool drawn_ = false;
+  bool nested_ = false;  // another bar is already showing: report Ctrl-C only
 };
 
 }  // namespace penumbra::app
