@@ -10,12 +10,12 @@
 // samples, only where the LAM cannot answer.
 #include "sample_views.glsl"
 
-// RGBA32F, one slice per layer, nearest first: (depth from the centre view in metres,
-// sum of weighted votes, sum of weights, packed normal in the centre's view space); depth 0
-// marks an empty layer. Each entry is a surfel: the surface point at its texel's centre ray
-// and its plane, so a pixel matches an entry by its distance to the entry's plane, which is
-// exact for planes at any slope (a floor under grazing light), not by a depth difference.
-layout(binding = 5) uniform sampler2DArray uLam;
+// RG32UI, one slice per layer, nearest first, packed by lam_finalize.comp: depth from the
+// centre view in metres (negative on a texel's last entry, 0 for none), attenuation and the
+// normal in the centre's view space. Each entry is a surfel: the surface point on its texel's
+// centre ray and its plane, so a pixel matches an entry by its distance to the entry's plane,
+// which is exact for planes at any slope (a floor under grazing light).
+layout(binding = 5) uniform usampler2DArray uLam;
 uniform mat4 uLamViewProj;
 uniform mat4 uLamView;
 uniform vec4 uLamParams;   // near, far, texelAngle, resolution
@@ -71,21 +71,21 @@ float lamShadow(vec3 p, vec3 n) {
     // The texel's centre ray in view space, scaled to unit depth.
     vec2 qn = (vec2(q) + 0.5) / float(res) * 2.0 - 1.0;
     vec3 ray = vec3((qn.x + uLamProj.z) / uLamProj.x, (qn.y + uLamProj.w) / uLamProj.y, -1.0);
-    float bestErr = tol;
-    vec4 best = vec4(0.0);
+    float bestErr = tol, bestAtt = -1.0;
     for (int k = 0; k < uLamLayers; ++k) {
-      vec4 e = texelFetch(uLam, ivec3(q, k), 0);
-      if (e.x == 0.0) break;
-      vec3 ne = unpackNormal(e.w);
-      if (dot(ne, nv) < 0.2) continue;  // a surface facing another way
-      float err = abs(dot(ne, pv - ray * e.x));
-      if (err < bestErr) {
+      uvec2 e = texelFetch(uLam, ivec3(q, k), 0).xy;
+      if (e.x == 0u) break;
+      float depth = uintBitsToFloat(e.x);
+      vec3 ne = octDecode(vec2((e.y >> 8) & 255u, e.y & 255u) / 255.0 * 2.0 - 1.0);
+      float err = abs(dot(ne, pv - ray * abs(depth)));
+      if (dot(ne, nv) >= 0.2 && err < bestErr) {  // not a surface facing another way
         bestErr = err;
-        best = e;
+        bestAtt = float(e.y >> 16) / 65535.0;
       }
+      if (depth < 0.0) break;  // the texel's last entry
     }
-    if (best.z > 0.0) {
-      sum += w * best.y / best.z;
+    if (bestAtt >= 0.0) {
+      sum += w * bestAtt;
       wsum += w;
     }
   }

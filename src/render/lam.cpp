@@ -65,16 +65,18 @@ Lam::Lam(const scene::Light& light, const Bounds3& region, const LamConfig& conf
   previous_ = gpu::createTexture2D(GL_RGBA32F, r, r);
   peelDepth_ = gpu::createTexture2D(GL_DEPTH_COMPONENT32F, r, r);
   lam_ = gpu::createTexture2DArray(GL_RGBA32F, r, r, layers);
+  display_ = gpu::createTexture2DArray(GL_RG32UI, r, r, layers);
   GLuint fbo = 0;
   glCreateFramebuffers(1, &fbo);
   fbo_ = gpu::Framebuffer(fbo);
   glNamedFramebufferTexture(fbo, GL_DEPTH_ATTACHMENT, peelDepth_.id(), 0);
   peelProgram_ = gpu::Program::graphics("mesh.vert", "lam_peel.frag");
   voteProgram_ = gpu::Program::compute("lam_vote.comp");
+  finalizeProgram_ = gpu::Program::compute("lam_finalize.comp");
 
   stats_.viewsTotal = config.samples;
-  stats_.bytes = static_cast<size_t>(r) * r * layers * 16;
-  stats_.scratchBytes = batch_->bytes() + static_cast<size_t>(r) * r * (layers * 16 + 16 + 4);
+  stats_.bytes = static_cast<size_t>(r) * r * layers * 8;
+  stats_.scratchBytes = batch_->bytes() + static_cast<size_t>(r) * r * (2 * layers * 16 + 16 + 4);
   stats_.fallbackBytes = static_cast<size_t>(r) * r * 4 * fallback_.size();
 }
 
@@ -167,8 +169,20 @@ bool Lam::build(const GpuScene& scene, int maxViews) {
     stats_.viewsDone += count;
     budget -= count;
   }
+  stats_.mergeMs += gpu::timeGpuMs([&] { finalize(); });
   if (complete() && stats_.layersMax == 0) computeLayerStats();
   return complete();
+}
+
+void Lam::finalize() {
+  const int r = config_.resolution;
+  finalizeProgram_.set("uResolution", r);
+  finalizeProgram_.set("uLayers", std::max(stats_.layersUsed, 1));
+  finalizeProgram_.use();
+  glBindTextureUnit(0, lam_.id());
+  glBindImageTexture(0, display_.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RG32UI);
+  glDispatchCompute((r + 7) / 8, (r + 7) / 8, 1);
+  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
 }
 
 void Lam::computeLayerStats() {
@@ -192,7 +206,7 @@ void Lam::computeLayerStats() {
 }
 
 void Lam::bindForDisplay(const gpu::Program& p) const {
-  glBindTextureUnit(5, lam_.id());
+  glBindTextureUnit(5, display_.id());
   p.set("uLamViewProj", centre_.viewProj);
   p.set("uLamView", centre_.view);
   p.set("uLamParams", glm::vec4(centre_.nearPlane, centre_.farPlane, centre_.texelAngle, float(config_.resolution)));

@@ -61,6 +61,7 @@ class Lam {
  private:
   void peel(const GpuScene& scene);
   void computeLayerStats();
+  void finalize();
 
   LamConfig config_;
   scene::Light light_;
@@ -79,10 +80,12 @@ class Lam {
   gpu::Texture peel_;      // RGBA32F array: (depth, normal) per layer
   gpu::Texture previous_;  // RGBA32F: the last peeled layer, read by the next peel pass
   gpu::Texture peelDepth_; // DEPTH32F for the peel passes
-  gpu::Texture lam_;       // RGBA32F array: (depth, sum wV, sum w, 0)
+  gpu::Texture lam_;       // RGBA32F array: (depth, sum wV, sum w, packed normal), accumulating
+  gpu::Texture display_;   // RG32UI array: the packed entries display reads (lam_finalize.comp)
   gpu::Framebuffer fbo_;
   gpu::Program peelProgram_;
   gpu::Program voteProgram_;
+  gpu::Program finalizeProgram_;
   bool peeled_ = false;
   LamStats stats_;
 };
