@@ -1,5 +1,6 @@
 # render: the passes (G-buffer, light views, LAM, accumulation, PCSS, shading) and read-back.
-add_library(penumbra_render gpu_scene.cpp depth_views.cpp lam.cpp renderer.cpp present.cpp)
+add_library(penumbra_render gpu_scene.cpp depth_views.cpp lam.cpp renderer.cpp present.cpp
+  debug_view.cpp)
 target_link_libraries(penumbra_render
   PUBLIC penumbra_gpu penumbra_scene penumbra_shadow
   PRIVATE penumbra_warnings)

@@ -13,10 +13,11 @@ const char* kColumns[] = {"method", "params", "precompute_ms", "frame_ms", "mae"
 }  // namespace
 
 void drawBenchPanel(const FrameInfo& info, PanelChanges& c) {
-  if (!ImGui::CollapsingHeader("Accuracy vs time")) return;
   const BenchView& b = info.bench;
+  if (b.running || !b.rows.empty()) ImGui::SetNextItemOpen(true, ImGuiCond_Once);  // opens with the first run
+  if (!ImGui::CollapsingHeader("Accuracy vs time")) return;
   if (!b.running) {
-    c.startBench |= ImGui::Button("Run quick bench on this scene");
+    c.startBench |= ImGui::Button("Run quick bench on this scene (B)");
   } else {
     c.cancelBench |= ImGui::Button("Cancel bench");
   }

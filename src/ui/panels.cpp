@@ -18,7 +18,7 @@ PanelChanges drawPanels(ViewerState& s, const FrameInfo& info, WidgetRects& rect
   ImGui::SetNextWindowPos(ImVec2(kMargin, kMargin), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(kLeftWidth, io.DisplaySize.y - 2 * kMargin), ImGuiCond_FirstUseEver);
   if (ImGui::Begin("penumbra")) {
-    drawScenePanel(s, info, c);
+    drawScenePanel(s, info, c, rects);
     drawShadowPanel(s, info, c, rects);
     drawLightPanel(s, c, rects);
     drawViewPanel(s, info, c);
@@ -28,9 +28,12 @@ PanelChanges drawPanels(ViewerState& s, const FrameInfo& info, WidgetRects& rect
   ImGui::End();
   // Right: the offline still and the accuracy-vs-time bench.
   ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - kRightWidth - kMargin, kMargin), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(kRightWidth, 0.0f), ImGuiCond_FirstUseEver);
-  if (ImGui::Begin("Still and accuracy")) {
-    drawStillPanel(s, info, c);
+  // Fixed width, height following its content (the bench table appears later) up to the window's.
+  ImGui::SetNextWindowSizeConstraints(ImVec2(kRightWidth, 0.0f), ImVec2(kRightWidth, io.DisplaySize.y - 2 * kMargin));
+  // On a narrow window it would cover the view: it starts collapsed there.
+  ImGui::SetNextWindowCollapsed(io.DisplaySize.x < kLeftWidth + kRightWidth + 400.0f, ImGuiCond_FirstUseEver);
+  if (ImGui::Begin("Still and accuracy", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    drawStillPanel(s, info, c, rects);
     drawBenchPanel(info, c);
     if (!s.message.empty()) {
       ImGui::Separator();

@@ -91,13 +91,13 @@ using WidgetRects = std::map<std::string, std::array<float, 4>>;
 PanelChanges drawPanels(ViewerState& state, const FrameInfo& info, WidgetRects& rects);
 
 // The sections, each drawn inside the current ImGui window.
-void drawScenePanel(ViewerState& s, const FrameInfo& info, PanelChanges& c);
+void drawScenePanel(ViewerState& s, const FrameInfo& info, PanelChanges& c, WidgetRects& rects);
 void drawShadowPanel(ViewerState& s, const FrameInfo& info, PanelChanges& c, WidgetRects& rects);
 void drawLightPanel(ViewerState& s, PanelChanges& c, WidgetRects& rects);
 void drawViewPanel(ViewerState& s, const FrameInfo& info, PanelChanges& c);
 void drawCameraPanel(ViewerState& s, PanelChanges& c);
 void drawPerformancePanel(const FrameInfo& info);
-void drawStillPanel(ViewerState& s, const FrameInfo& info, PanelChanges& c);
+void drawStillPanel(ViewerState& s, const FrameInfo& info, PanelChanges& c, WidgetRects& rects);
 void drawBenchPanel(const FrameInfo& info, PanelChanges& c);
 
 // Records the last item's rectangle under `label`.

@@ -6,11 +6,12 @@
 
 namespace penumbra::ui {
 
-void drawScenePanel(ViewerState& s, const FrameInfo& info, PanelChanges& c) {
+void drawScenePanel(ViewerState& s, const FrameInfo& info, PanelChanges& c, WidgetRects& rects) {
   if (!ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) return;
   ImGui::TextWrapped("%s  (%zu triangles)", info.scenePath.c_str(), info.triangles);
   ImGui::SetNextItemWidth(-60.0f);
   if (ImGui::InputText("##path", &s.openPath, ImGuiInputTextFlags_EnterReturnsTrue)) c.open = true;
+  recordItemRect(rects, "scene path");
   ImGui::SameLine();
   if (ImGui::Button("Open")) c.open = true;
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("a .json scene, or a .gltf / .glb model; or drop one on the window");

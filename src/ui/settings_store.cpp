@@ -174,7 +174,7 @@ const std::vector<Entry>& entries() {
 const Entry& find(const std::string& key) {
   for (const Entry& e : entries())
     if (key == e.key.name) return e;
-  throw InputError(key + ": unknown setting (known: see penumbra view --help-settings)");
+  throw InputError(key + ": unknown setting (penumbra view --help lists them)");
 }
 
 // A JSON value as the text --set would take.

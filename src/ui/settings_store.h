@@ -32,7 +32,8 @@ struct ViewerSettings {
   float renderScale = 1.0f;      // 3-D view resolution as a fraction of the window's
   bool adaptiveResolution = true;  // lower the resolution while the view moves, for targetFps
   float targetFps = 30.0f;       // what adaptive resolution aims for, frames per second
-  float rebuildBudgetMs = 15.0f; // progressive LAM rebuild: GPU time per frame, ms
+  float rebuildBudgetMs = 15.0f; // progressive LAM rebuild: time per frame while moving or dragging
+                                 // (4x that otherwise), ms
   float cameraSpeed = 1.0f;      // walk speed multiplier (1: 0.3 scene diagonals per second)
   int width = 1280, height = 720;  // window size, pixels (the last one used)
   std::string screenshotDir;     // F12 and still saves go here; empty: the working directory

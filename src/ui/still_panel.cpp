@@ -8,7 +8,7 @@
 
 namespace penumbra::ui {
 
-void drawStillPanel(ViewerState& s, const FrameInfo& info, PanelChanges& c) {
+void drawStillPanel(ViewerState& s, const FrameInfo& info, PanelChanges& c, WidgetRects& rects) {
   if (!ImGui::CollapsingHeader("Still (offline)", ImGuiTreeNodeFlags_DefaultOpen)) return;
   shadow::ShadowSettings& sh = s.settings.shadow;
   const StillInfo& st = info.still;
@@ -35,21 +35,22 @@ void drawStillPanel(ViewerState& s, const FrameInfo& info, PanelChanges& c) {
     ImGui::ProgressBar(st.progress, ImVec2(-1, 0), text);
   }
   if (!st.available) return;
-  ImGui::Text("%s %d x %d: %.0f ms trace, %.0f ms setup, %.1f rays/px", st.method.c_str(), st.width, st.height,
+  ImGui::TextWrapped("%s %d x %d: %.0f ms trace, %.0f ms setup, %.1f rays/px", st.method.c_str(), st.width, st.height,
               st.traceMs, st.precomputeMs, st.raysPerPixel);
   ImGui::Checkbox("show still (C)", &s.showStill);
   ImGui::SameLine();
   ImGui::Checkbox("swipe", &s.compare);
+  recordItemRect(rects, "swipe");
   if (s.compare) ImGui::SliderFloat("##swipe", &s.swipe, 0.0f, 1.0f, "interactive | still at %.2f");
   if (!st.atThisView) {
     ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "the view changed since the still");
     c.goToStill |= ImGui::Button("Go to the still's camera");
   } else if (st.errorValid) {
-    ImGui::Text("|ATT - still|: mean %.4f, p99 %.4f, max %.3f", st.errorMean, st.errorP99, st.errorMax);
+    ImGui::TextWrapped("|ATT - still|: mean %.4f, p99 %.4f, max %.3f", st.errorMean, st.errorP99, st.errorMax);
   } else {
     ImGui::TextDisabled("error: waiting for the LAM to finish");
   }
-  c.saveStill |= ImGui::Button("Save still (EXR + PNG)");
+  c.saveStill |= ImGui::Button("Save still (F9): EXR + PNG");
 }
 
 }  // namespace penumbra::ui

@@ -1,0 +1,27 @@
+// DisplayCache: one RGBA8 colour attachment and a blit.
+#include "app/display_cache.h"
+
+namespace penumbra::app {
+
+bool DisplayCache::bind(int width, int height) {
+  const bool realloc = !sized(width, height);
+  if (realloc) {
+    colour_ = gpu::createTexture2D(GL_RGBA8, width, height);
+    GLuint fbo = 0;
+    glCreateFramebuffers(1, &fbo);
+    fbo_ = gpu::Framebuffer(fbo);
+    glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, colour_.id(), 0);
+    gpu::checkFramebuffer(fbo, "display cache");
+    width_ = width;
+    height_ = height;
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
+  return realloc;
+}
+
+void DisplayCache::blitToWindow() const {
+  glBlitNamedFramebuffer(fbo_.id(), 0, 0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+}  // namespace penumbra::app

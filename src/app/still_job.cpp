@@ -1,0 +1,103 @@
+// StillJob: raytrace::traceCbrt / traceReference on a std::thread with a cancelling progress.
+#include "app/still_job.h"
+
+#include "core/error.h"
+#include "core/timer.h"
+#include "raytrace/cbrt.h"
+#include "raytrace/reference.h"
+
+namespace penumbra::app {
+
+raytrace::Receivers readReceivers(const render::Renderer& renderer) {
+  return raytrace::receiversFromImages(renderer.readPositions(), renderer.readNormals());
+}
+
+StillJob::StillJob(const scene::Scene& scene) : scene_(scene) {}
+
+StillJob::~StillJob() {
+  cancel();
+  wait();
+}
+
+void StillJob::cancel() { cancel_ = true; }
+
+void StillJob::wait() {
+  if (thread_.joinable()) thread_.join();
+}
+
+void StillJob::start(StillRequest request) {
+  cancel();
+  wait();
+  cancel_ = false;
+  progress_ = 0.0f;
+  running_ = true;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    outcome_ = Outcome::kNone;
+  }
+  thread_ = std::thread([this, r = std::move(request)]() mutable { work(std::move(r)); });
+}
+
+StillJob::Outcome StillJob::poll(StillResult& out, std::string& message) {
+  if (running_) return Outcome::kNone;
+  std::lock_guard<std::mutex> lock(mutex_);
+  Outcome o = outcome_;
+  outcome_ = Outcome::kNone;
+  if (o == Outcome::kDone) out = std::move(result_);
+  message = message_;
+  return o;
+}
+
+void StillJob::work(StillRequest req) {
+  StillResult res;
+  Outcome outcome = Outcome::kDone;
+  std::string message;
+  try {
+    Stopwatch setup;
+    if (!embree_) embree_ = std::make_unique<raytrace::EmbreeScene>(scene_);
+    const double bvhMs = setup.elapsedMs();
+    raytrace::ProgressCallback progress = [this](float f) {
+      progress_ = f;
+      return !cancel_.load();
+    };
+    raytrace::VisibilityResult v;
+    if (req.method == shadow::Method::kRaytrace) {
+      raytrace::ReferenceSettings rs;
+      rs.cells = req.settings.lightCells;
+      rs.seed = req.settings.seed;
+      v = raytrace::traceReference(*embree_, req.light, req.receivers, rs, progress);
+    } else {
+      raytrace::CbrtSettings cs;
+      cs.cells = req.settings.lightCells;
+      cs.depthImages = req.settings.depthImages;
+      cs.depthResolution = req.settings.depthImageSize;
+      cs.tracer = req.settings.embreeTracer ? raytrace::TracerKind::kEmbree : raytrace::TracerKind::kImage;
+      cs.coherence = req.settings.coherence;
+      cs.seed = req.settings.seed;
+      v = raytrace::traceCbrt(*embree_, scene_, req.light, req.receivers, cs, progress);
+    }
+    res.attenuation = std::move(v.attenuation);
+    res.rays = std::move(v.raysPerPixel);
+    res.precomputeMs = bvhMs + v.stats.depthImagesMs;
+    res.traceMs = v.stats.tracingMs;
+    res.raysPerPixel = v.stats.raysPerPixelMean;
+    req.receivers = {};
+    res.request = std::move(req);
+  } catch (const raytrace::Cancelled&) {
+    outcome = Outcome::kCancelled;
+    message = "still cancelled";
+  } catch (const std::exception& e) {
+    outcome = Outcome::kFailed;
+    message = std::string("still failed: ") + e.what();
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    outcome_ = outcome;
+    result_ = std::move(res);
+    message_ = std::move(message);
+  }
+  progress_ = 1.0f;
+  running_ = false;
+}
+
+}  // namespace penumbra::app

@@ -1,0 +1,85 @@
+// Output folders, unique names, framebuffer read-back and the JSON writer.
+#include "app/view_files.h"
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "gpu/gl.h"
+
+namespace penumbra::app {
+
+namespace fs = std::filesystem;
+
+std::string outputFolder(const std::string& configured) {
+  if (configured.empty()) return fs::current_path().string();
+  std::error_code ec;
+  fs::create_directories(configured, ec);
+  if (ec || !fs::is_directory(configured)) throw InputError(configured + ": cannot create the folder");
+  return configured;
+}
+
+std::string uniqueStem(const std::string& folder, const std::string& prefix, const std::string& ext) {
+  std::time_t now = std::time(nullptr);
+  std::tm local{};
+  localtime_r(&now, &local);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
+  std::string stem = (fs::path(folder) / (prefix + "-" + stamp)).string();
+  std::string candidate = stem;
+  for (int k = 2; fs::exists(candidate + ext); ++k) candidate = stem + "-" + std::to_string(k);
+  return candidate;
+}
+
+namespace {
+float srgbToLinear(float v) { return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f); }
+}  // namespace
+
+Image readDisplayed(int x, int y, int width, int height) {
+  std::vector<unsigned char> px(static_cast<size_t>(width) * height * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(x, y, width, height, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+  Image out(width, height, {"R", "G", "B"});
+  for (int row = 0; row < height; ++row)
+    for (int col = 0; col < width; ++col) {
+      const unsigned char* p = &px[(static_cast<size_t>(height - 1 - row) * width + col) * 4];  // GL rows bottom-up
+      for (int c = 0; c < 3; ++c) out.at(col, row, c) = srgbToLinear(p[c] / 255.0f);
+    }
+  return out;
+}
+
+Image exposed(Image colour, float exposure) {
+  const int channels = std::min(colour.channelCount(), 3);
+  for (int y = 0; y < colour.height(); ++y)
+    for (int x = 0; x < colour.width(); ++x)
+      for (int c = 0; c < channels; ++c) colour.at(x, y, c) *= exposure;
+  return colour;
+}
+
+Image withChannel(const Image& colour, const Image& extra, const std::string& name) {
+  std::vector<std::string> names = colour.channels();
+  names.push_back(name);
+  Image out(colour.width(), colour.height(), names);
+  const int n = colour.channelCount();
+  for (int y = 0; y < colour.height(); ++y)
+    for (int x = 0; x < colour.width(); ++x) {
+      for (int c = 0; c < n; ++c) out.at(x, y, c) = colour.at(x, y, c);
+      out.at(x, y, n) = extra.at(x, y, 0);
+    }
+  return out;
+}
+
+void writeJsonFile(const std::string& path, const nlohmann::json& j) {
+  const std::string text = j.dump(2) + "\n";
+  writeAtomically(path, [&](const std::string& tmp) {
+    std::ofstream out(tmp);
+    out << text;
+    if (!out.flush()) throw InputError(path + ": cannot write");
+  });
+}
+
+}  // namespace penumbra::app

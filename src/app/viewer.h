@@ -1,0 +1,167 @@
+// The previewer: a resizable GLFW window with the scene lit by the interactive renderer, ImGui
+// panels over it, walkthrough and orbit cameras, live shadow settings with a progressive LAM
+// rebuild, debug views, offline stills on a worker thread and the quick bench as a child.
+#pragma once
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/bench_job.h"
+#include "app/display_cache.h"
+#include "app/still_job.h"
+#include "app/viewer_input.h"
+#include "core/timer.h"
+#include "platform/window.h"
+#include "render/debug_view.h"
+#include "render/present.h"
+#include "render/renderer.h"
+#include "scene/scene.h"
+#include "ui/imgui_backend.h"
+#include "ui/panels.h"
+
+namespace penumbra::app {
+
+struct ViewerConfig {
+  std::string scenePath;
+  ui::ViewerSettings settings;
+  std::string settingsPath;  // where settings are saved on exit; empty: not saved
+  int quitAfterFrames = 0;   // testing: close after this many frames (0: never)
+  std::string screenshot;    // testing: PNG of the last frame's 3-D view on closing
+  std::string statsFile;     // testing: JSON stats, rewritten twice a second and on exit
+};
+
+class Viewer {
+ public:
+  // Opens the window and loads the scene; throws InputError when that first load fails.
+  explicit Viewer(ViewerConfig config);
+  ~Viewer();
+  Viewer(const Viewer&) = delete;
+  Viewer& operator=(const Viewer&) = delete;
+  // Runs until the window closes; saves the settings and the stats file. Returns 0.
+  int run();
+
+ private:
+  // One scene with what depends on it; replaced as a whole on open and reload.
+  struct Loaded {
+    std::unique_ptr<scene::Scene> scene;
+    std::unique_ptr<render::Renderer> renderer;
+    std::unique_ptr<render::Renderer> stillRenderer;  // shades stills (method cbrt), lazily made
+    std::unique_ptr<StillJob> still;
+  };
+
+  // viewer.cpp: scenes and the loop's outer steps.
+  // Loads `path` (or takes `preloaded`) with a new renderer; on failure keeps the current scene
+  // and shows the error. keepView: keep the camera and the edited light (reload).
+  bool openScene(const std::string& path, bool keepView, std::unique_ptr<scene::Scene> preloaded = nullptr);
+  void frame();
+  void adaptResolution(float frameMs);
+  void drawOverlays(int fbWidth, int fbHeight);
+  void writeStats() const;
+  // Light 0 as edited, a point light aimed at the scene as the renderer aims it.
+  scene::Light lightForRenderer() const;
+
+  // viewer_controls.cpp: keys, mouse, drops and the panels' requests.
+  void handleInput(float dt);
+  void handleKey(int key, int mods);
+  void applyPanelChanges(const ui::PanelChanges& c);
+  void markSettingsChanged();
+  void markLightChanged();
+
+  // viewer_render.cpp: precompute budget, the 3-D view, stills' results, screenshots.
+  void stepPrecompute();
+  void renderView(int fbWidth, int fbHeight);
+  void present(int fbWidth, int fbHeight);
+  void drawView(int fbWidth, int fbHeight);
+  void startStill();
+  void pollStill();
+  void updateStillError();
+  void saveStill();
+  void screenshotNow(int fbWidth, int fbHeight);
+  void pollBench();
+  void fillFrameInfo();
+  bool stillMatchesView() const;
+
+  ViewerConfig config_;
+  InputEvents input_;
+  std::unique_ptr<platform::Window> window_;
+  std::unique_ptr<ui::ImGuiBackend> imgui_;
+  std::unique_ptr<render::Presenter> presenter_;
+  std::unique_ptr<render::DebugView> debug_;
+  Loaded loaded_;
+  BenchJob bench_;
+
+  ui::ViewerState state_;
+  ui::FrameInfo info_;
+  ui::WidgetRects widgetRects_;
+  float sceneSize_ = 1.0f;  // bounds diagonal, metres
+  // The last shadow settings and light that rendered without an error, restored after one.
+  shadow::ShadowSettings goodShadow_;
+  scene::Light goodLight_;
+
+  // Pending work for the renderer, set by input and panels, applied once per frame.
+  bool settingsDirty_ = false, lightDirty_ = false, renderDirty_ = true;
+  bool screenshotPending_ = false;
+  Stopwatch sinceInteraction_;  // since the camera or the light last moved
+  bool interacting_ = false;    // moved within the last kSettleMs
+  bool ownsDrag_[2] = {false, false};  // the current drag started in the view, not on a panel
+
+  // Progressive rebuild. A restart (new plan, LAM allocation, peel) costs one long frame, so
+  // while a slider or the light is dragged restarts are coalesced to one per kRestartMs. Views
+  // are then voted from a time credit of rebuildBudgetMs per frame: a frame votes as many views
+  // as the credit pays for at the measured cost per view, or none (and is an idle frame).
+  static constexpr double kRestartMs = 300.0;
+  Stopwatch sinceRestart_;
+  bool restartedThisFrame_ = false;
+  double viewCreditMs_ = 0.0;
+  double msPerView_ = 0.0;  // wall time of one view's render and vote; 0: not measured yet
+  int precomputeStarts_ = 0;
+  // Adaptive resolution while moving or rebuilding: fraction of the window, adjusted towards
+  // the target fps (adaptiveRaw_ moves continuously, adaptiveScale_ is it in 1/16 steps).
+  static constexpr float kMinAdaptiveScale = 0.25f;
+  float adaptiveRaw_ = 1.0f, adaptiveScale_ = 1.0f;
+
+  // What the display cache holds; it is redrawn when this or the rendered image changes.
+  struct DisplayKey {
+    int width = 0, height = 0;
+    ui::ViewMode view = ui::ViewMode::kColor;
+    int layer = 0;
+    float exposure = 0.0f, errorScale = 0.0f, swipe = 0.0f;
+    bool showStill = false, compare = false, stillAvailable = false, panels = false, stillMatches = false;
+    bool operator==(const DisplayKey&) const = default;
+  };
+  DisplayCache display_;
+  DisplayKey displayKey_;
+  bool displayDirty_ = true;
+
+  // The still shown, and its error against the interactive image.
+  bool stillAvailable_ = false;
+  StillResult still_;  // images and the request (camera, light) it was traced for
+  bool stillErrorValid_ = false;
+  bool stillErrorStale_ = true;
+
+  // Timing and the stats file.
+  Stopwatch clock_;
+  Stopwatch sinceStats_;
+  int frames_ = 0;
+  std::deque<float> history_;  // recent frame intervals, ms
+  // Frame intervals (ms) by what the frame did: rebuilding the LAM, moving with a complete
+  // precompute, idle (nothing changed); and every frame.
+  std::vector<float> rebuildMs_, movingMs_, idleMs_, allMs_;
+  // The last kRecentFrames frames, for benchmarks that measure one phase of a run
+  // (tests/ui/fps_bench.sh): interval and its parts (ms), kind ('r' rebuilding, 'm' drew the
+  // view, 'i' idle) and the 3-D view's width in pixels.
+  struct FrameRecord {
+    float ms, precomputeMs, renderMs, swapMs;
+    char kind;
+    int renderWidth;
+  };
+  static constexpr size_t kRecentFrames = 2000;
+  std::deque<FrameRecord> recent_;
+  double swapMs_ = 0.0;
+  std::vector<std::string> screenshots_, stillsSaved_;  // paths written (PNG; EXR)
+  std::string benchStatus_;
+  Stopwatch sinceBenchStatus_;
+};
+
+}  // namespace penumbra::app

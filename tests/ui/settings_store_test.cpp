@@ -1,0 +1,118 @@
+// The previewer's settings: every key round-trips, bad keys and values fail with one line
+// naming them, the file survives junk, and --set parses key=value.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.h"
+#include "ui/settings_store.h"
+
+namespace fs = std::filesystem;
+using namespace penumbra;
+using ui::ViewerSettings;
+
+TEST(SettingsStore, EveryKeyRoundTripsThroughJson) {
+  ViewerSettings s;
+  ui::setSetting(s, "light-samples", "32");
+  ui::setSetting(s, "bias", "0.02");
+  ui::setSetting(s, "method", "accum");
+  ui::setSetting(s, "view", "layer-depth");
+  ui::setSetting(s, "still-method", "raytrace");
+  ui::setSetting(s, "screenshot-dir", "/tmp/shots");
+  ui::setSetting(s, "adaptive-resolution", "false");
+  nlohmann::json j = ui::toJson(s);
+  EXPECT_EQ(j.size(), ui::settingKeys().size());
+  ViewerSettings t;
+  EXPECT_TRUE(ui::applyJson(t, j).empty());
+  EXPECT_EQ(ui::toJson(t), j);
+  EXPECT_EQ(t.shadow.lightSamples, 32);
+  EXPECT_FLOAT_EQ(t.shadow.bias, 0.02f);
+  EXPECT_EQ(t.shadow.method, shadow::Method::kAccum);
+  EXPECT_EQ(t.view, ui::ViewMode::kLayerDepth);
+  EXPECT_EQ(t.stillMethod, shadow::Method::kRaytrace);
+  EXPECT_EQ(t.screenshotDir, "/tmp/shots");
+  EXPECT_FALSE(t.adaptiveResolution);
+}
+
+TEST(SettingsStore, KeysAreTheFlagNames) {
+  for (const char* k : {"method", "light-samples", "lam-size", "bias", "max-layers", "lam-weighting", "light-cells",
+                        "depth-images", "depth-image-size", "tracer", "coherence", "seed", "exposure"}) {
+    ViewerSettings s;
+    EXPECT_NO_THROW(ui::getSetting(s, k)) << k;
+  }
+}
+
+TEST(SettingsStore, AutoBiasIsANameNotANumber) {
+  ViewerSettings s;
+  EXPECT_EQ(ui::getSetting(s, "bias"), "auto");
+  ui::setSetting(s, "bias", "0.5");
+  ui::setSetting(s, "bias", "auto");
+  EXPECT_LT(s.shadow.bias, 0.0f);
+}
+
+TEST(SettingsStore, BadKeysAndValuesNameThemselves) {
+  ViewerSettings s;
+  auto message = [&](const std::string& arg) {
+    try {
+      ui::applySetArgument(s, arg);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("nope=1").find("nope: unknown setting"), std::string::npos);
+  EXPECT_NE(message("light-samples=0").find("outside 1..1024"), std::string::npos);
+  EXPECT_NE(message("light-samples=12x").find("not an integer"), std::string::npos);
+  EXPECT_NE(message("exposure=abc").find("not a number"), std::string::npos);
+  EXPECT_NE(message("method=cbrt").find("still-method"), std::string::npos);
+  EXPECT_NE(message("view=sideways").find("not one of"), std::string::npos);
+  EXPECT_NE(message("light-samples").find("expected key=value"), std::string::npos);
+  for (const std::string& m : {message("nope=1"), message("lam-size=1")}) {
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+    EXPECT_EQ(m.rfind("--set ", 0), 0u) << m;
+  }
+  EXPECT_EQ(s.shadow.lightSamples, ViewerSettings().shadow.lightSamples);  // failed sets change nothing
+}
+
+TEST(SettingsStore, JunkInTheFileIsSkippedWithWarnings) {
+  ViewerSettings s;
+  nlohmann::json j = {{"light-samples", 8}, {"lam-size", "huge"}, {"from-the-future", 1}};
+  std::vector<std::string> w = ui::applyJson(s, j);
+  EXPECT_EQ(w.size(), 2u);
+  EXPECT_EQ(s.shadow.lightSamples, 8);
+  EXPECT_EQ(s.shadow.lamSize, ViewerSettings().shadow.lamSize);
+}
+
+TEST(SettingsStore, FileRoundTripAndBadFiles) {
+  fs::path dir = fs::temp_directory_path() / ("penumbra_settings_test_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const std::string path = (dir / "penumbra" / "settings.json").string();
+  ViewerSettings s;
+  s.shadow.maxLayers = 7;
+  s.exposure = 2.5f;
+  ui::saveSettingsFile(path, s);  // makes the folder
+  ViewerSettings t;
+  EXPECT_TRUE(ui::loadSettingsFile(path, t).empty());
+  EXPECT_EQ(t.shadow.maxLayers, 7);
+  EXPECT_FLOAT_EQ(t.exposure, 2.5f);
+  std::ofstream(path) << "{ not json";
+  ViewerSettings u;
+  std::vector<std::string> w = ui::loadSettingsFile(path, u);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("not valid JSON"), std::string::npos);
+  EXPECT_TRUE(ui::loadSettingsFile((dir / "missing.json").string(), u).empty());
+  fs::remove_all(dir);
+}
+
+TEST(SettingsStore, DefaultPathFollowsXdg) {
+  const char* old = std::getenv("XDG_CONFIG_HOME");
+  std::string saved = old ? old : "";
+  ::setenv("XDG_CONFIG_HOME", "/tmp/xdg-test", 1);
+  EXPECT_EQ(ui::defaultSettingsPath(), "/tmp/xdg-test/penumbra/settings.json");
+  ::unsetenv("XDG_CONFIG_HOME");
+  if (std::getenv("HOME")) {
+    EXPECT_NE(ui::defaultSettingsPath().find("/.config/penumbra/settings.json"), std::string::npos);
+  }
+  if (old) ::setenv("XDG_CONFIG_HOME", saved.c_str(), 1);
+}

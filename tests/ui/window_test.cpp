@@ -1,0 +1,327 @@
+// The previewer in a real window (a private Xvfb server, llvmpipe), driven by synthetic keys
+// and mouse motion: panels and shadows on screen, camera and light controls, precompute only
+// where settings change, settings persistence, errors in the window, screenshots, stills.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <thread>
+
+#include "core/image_io.h"
+#include "core/math.h"
+#include "x_session.h"
+
+namespace fs = std::filesystem;
+using penumbra::Image;
+using penumbra::test::Viewer;
+using penumbra::test::XSession;
+using Json = nlohmann::json;
+
+namespace {
+
+std::string scene(const std::string& name) { return std::string(PENUMBRA_SOURCE_DIR) + "/scenes/" + name; }
+
+// Small and quick on llvmpipe: an 800 x 600 window, N = 16.
+const std::string kSmall = "--width 800 --height 600 --set light-samples=16";
+const int kPanelBg[3] = {15, 15, 15};  // ImGui's dark style, opaque (ui/imgui_backend.cpp)
+
+bool lamComplete(const Json& j) { return j.contains("lam") && j["lam"].is_object() && j["lam"].value("complete", false); }
+
+glm::vec3 vec(const Json& v) { return {v[0].get<float>(), v[1].get<float>(), v[2].get<float>()}; }
+
+void sleepS(double s) { std::this_thread::sleep_for(std::chrono::duration<double>(s)); }
+
+// Left drag in the 3-D view (right of the panels), in steps so several frames see motion.
+void orbitDrag(const Viewer& v) {
+  v.xdo("mousemove --window %W 600 450");
+  v.xdo("mousedown 1");
+  for (int i = 1; i <= 4; ++i) {
+    v.xdo("mousemove --window %W " + std::to_string(600 + 25 * i) + " " + std::to_string(450 - 5 * i));
+    sleepS(0.05);
+  }
+  v.xdo("mouseup 1");
+}
+
+class WindowTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!penumbra::test::windowToolsAvailable()) GTEST_SKIP() << "xvfb-run, xdotool or import missing";
+    x_ = std::make_unique<XSession>();
+    ASSERT_TRUE(x_->ok()) << "Xvfb did not start";
+  }
+  std::unique_ptr<XSession> x_;
+};
+
+}  // namespace
+
+TEST_F(WindowTest, PanelsAndTheShadowedSceneAreOnScreen) {
+  Viewer v(*x_, scene("boxes.json"), kSmall);
+  ASSERT_TRUE(v.hasWindow());
+  ASSERT_TRUE(v.waitFor(lamComplete, 40));
+  ASSERT_TRUE(v.waitFrames(3, 20));
+  Image img = v.screenshot("panels");
+  ASSERT_EQ(img.width(), 800);
+  ASSERT_EQ(img.height(), 600);
+  // The left panel: mostly its flat background; the 3-D view beside it: hardly any of it.
+  EXPECT_GT(penumbra::test::fractionNear(img, 12, 30, 340, 580, kPanelBg, 3), 0.25);
+  EXPECT_LT(penumbra::test::fractionNear(img, 450, 300, 790, 590, kPanelBg, 3), 0.02);
+  // The box's shadow: a dark patch on the lit ground (boxes.json's camera, 800 x 600).
+  double shadow = penumbra::test::meanOver(img, 410, 345, 440, 375);
+  double lit = penumbra::test::meanOver(img, 630, 430, 680, 470);
+  EXPECT_LT(shadow, 0.25) << "shadow " << shadow;
+  EXPECT_GT(lit, 0.5) << "lit " << lit;
+  // H hides the panels: the scene shows where they were.
+  v.xdo("key h");
+  ASSERT_TRUE(v.waitFor([](const Json& j) { return !j["settings"]["panels"].get<bool>(); }, 10));
+  ASSERT_TRUE(v.waitFrames(3, 20));
+  Image hidden = v.screenshot("hidden");
+  EXPECT_LT(penumbra::test::fractionNear(hidden, 12, 30, 340, 580, kPanelBg, 3), 0.02);
+  EXPECT_EQ(v.quit(), 0);
+}
+
+TEST_F(WindowTest, DragAndKeysMoveTheCamera) {
+  Viewer v(*x_, scene("boxes.json"), kSmall);
+  ASSERT_TRUE(v.hasWindow());
+  ASSERT_TRUE(v.waitFor(lamComplete, 40));
+  ASSERT_TRUE(v.waitFrames(3, 20));
+  const Json c0 = v.stats()["camera"];
+  Image before = v.screenshot("before");
+
+  orbitDrag(v);  // orbit: the position moves, the target and the distance stay
+  ASSERT_TRUE(v.sync());
+  const Json c1 = v.stats()["camera"];
+  EXPECT_NE(c1["position"], c0["position"]);
+  EXPECT_EQ(c1["target"], c0["target"]);
+  EXPECT_NEAR(glm::length(vec(c1["position"]) - vec(c1["target"])),
+              glm::length(vec(c0["position"]) - vec(c0["target"])), 1e-3);
+
+  v.xdo("keydown w");  // walk: position and target move together
+  sleepS(0.6);
+  v.xdo("keyup w");
+  ASSERT_TRUE(v.sync());
+  const Json c2 = v.stats()["camera"];
+  EXPECT_GT(glm::length(vec(c2["target"]) - vec(c1["target"])), 0.01);
+
+  v.xdo("mousemove --window %W 600 450");  // right drag: look around, the position stays
+  v.xdo("mousedown 3");
+  v.xdo("mousemove --window %W 660 450");
+  sleepS(0.1);
+  v.xdo("mousemove --window %W 700 440");
+  v.xdo("mouseup 3");
+  ASSERT_TRUE(v.sync());
+  EXPECT_NE(v.stats()["camera"]["target"], c2["target"]);
+  EXPECT_EQ(v.stats()["camera"]["position"], c2["position"]);
+
+  ASSERT_TRUE(v.waitFrames(5, 20));
+  Image after = v.screenshot("after");
+  EXPECT_GT(penumbra::test::meanDifference(before, after), 0.01);
+
+  v.xdo("key r");  // reset: back to the scene's camera
+  ASSERT_TRUE(v.waitFor([&](const Json& j) { return j["camera"] == c0; }, 10));
+  EXPECT_EQ(v.quit(), 0);
+}
+
+TEST_F(WindowTest, MovingTheCameraRunsNoPrecomputeChangingNAndTheLightDo) {
+  Viewer v(*x_, scene("boxes.json"), kSmall);
+  ASSERT_TRUE(v.hasWindow());
+  ASSERT_TRUE(v.waitFor(lamComplete, 40));
+  const int starts = v.stats()["precompute_starts"].get<int>();
+  EXPECT_EQ(starts, 1);
+  const Json c0 = v.stats()["camera"];
+
+  orbitDrag(v);
+  v.xdo("keydown d");
+  sleepS(0.4);
+  v.xdo("keyup d");
+  ASSERT_TRUE(v.sync());
+  EXPECT_NE(v.stats()["camera"]["target"], c0["target"]);
+  ASSERT_TRUE(v.waitFrames(5, 20));
+  EXPECT_EQ(v.stats()["precompute_starts"].get<int>(), starts) << "a camera move re-ran the precompute";
+  EXPECT_TRUE(lamComplete(v.stats()));
+
+  v.xdo("key bracketright");  // N x 2
+  ASSERT_TRUE(v.waitFor([](const Json& j) { return j["settings"]["light-samples"] == 32; }, 10));
+  ASSERT_TRUE(v.waitFor(lamComplete, 40));
+  EXPECT_EQ(v.stats()["precompute_starts"].get<int>(), starts + 1);
+
+  ASSERT_TRUE(v.sync());
+  const Json l0 = v.stats()["light"];  // hold L and drag: the light moves in its plane
+  const Json cBefore = v.stats()["camera"];
+  v.xdo("mousemove --window %W 600 450");
+  v.xdo("keydown l");
+  v.xdo("mousedown 1");
+  v.xdo("mousemove --window %W 650 450");
+  sleepS(0.1);
+  v.xdo("mousemove --window %W 700 450");
+  v.xdo("mouseup 1");
+  v.xdo("keyup l");
+  ASSERT_TRUE(v.sync());
+  const Json l1 = v.stats()["light"];
+  EXPECT_NE(l1["position"], l0["position"]);
+  EXPECT_NEAR(vec(l1["position"]).y, vec(l0["position"]).y, 1e-4) << "left the light's (horizontal) plane";
+  EXPECT_EQ(v.stats()["camera"], cBefore) << "the camera moved with the light";
+  ASSERT_TRUE(v.waitFor(lamComplete, 40));
+  EXPECT_GE(v.stats()["precompute_starts"].get<int>(), starts + 2);
+  EXPECT_EQ(v.quit(), 0);
+}
+
+TEST_F(WindowTest, SettingsPersistAcrossRunsAndFlagsOverrideThem) {
+  const std::string config = x_->dir() + "/persist";
+  {
+    Viewer v(*x_, scene("boxes.json"), "--width 640 --height 480 --set light-samples=8 --set exposure=2", config);
+    ASSERT_TRUE(v.hasWindow());
+    ASSERT_TRUE(v.waitFrames(2, 20));
+    EXPECT_EQ(v.quit(), 0);
+  }
+  ASSERT_TRUE(fs::exists(config + "/penumbra/settings.json"));
+  {
+    Viewer v(*x_, scene("boxes.json"), "", config);
+    ASSERT_TRUE(v.hasWindow());
+    ASSERT_TRUE(v.waitFrames(1, 20));
+    Json s = v.stats()["settings"];
+    EXPECT_EQ(s["light-samples"], 8);
+    EXPECT_EQ(s["exposure"], 2.0);
+    EXPECT_EQ(v.stats()["window"], Json::array({640, 480}));
+    EXPECT_EQ(v.quit(), 0);
+  }
+  {
+    Viewer v(*x_, scene("boxes.json"), "--light-samples 4", config);
+    ASSERT_TRUE(v.hasWindow());
+    ASSERT_TRUE(v.waitFrames(1, 20));
+    EXPECT_EQ(v.stats()["settings"]["light-samples"], 4);
+    EXPECT_EQ(v.quit(), 0);
+  }
+}
+
+TEST_F(WindowTest, ABadSceneShowsItsErrorAndTheViewerKeepsRunning) {
+  const std::string bad = x_->dir() + "/broken.json";
+  std::ofstream(bad) << "{ \"models\": [ nope";
+  Viewer v(*x_, scene("boxes.json"), kSmall);
+  ASSERT_TRUE(v.hasWindow());
+  ASSERT_TRUE(v.waitFrames(2, 20));
+  Json rect = v.stats()["widgets"]["scene path"];
+  ASSERT_TRUE(rect.is_array());
+  const int cx = static_cast<int>(rect[0].get<float>() + rect[2].get<float>() / 2);
+  const int cy = static_cast<int>(rect[1].get<float>() + rect[3].get<float>() / 2);
+  v.xdo("mousemove --window %W " + std::to_string(cx) + " " + std::to_string(cy));
+  v.xdo("click 1");
+  sleepS(0.3);
+  // ImGui 1.86 samples key state once a frame (no event queue before 1.87): hold keys across frames.
+  v.xdo("keydown ctrl");
+  v.xdo("keydown a");
+  sleepS(0.3);
+  v.xdo("keyup a");
+  v.xdo("keyup ctrl");
+  v.xdo("type --delay 20 '" + bad + "'");
+  v.xdo("keydown Return");
+  sleepS(0.3);
+  v.xdo("keyup Return");
+  ASSERT_TRUE(v.waitFor([](const Json& j) { return !j["load_error"].get<std::string>().empty(); }, 15));
+  Json s = v.stats();
+  EXPECT_NE(s["load_error"].get<std::string>().find("broken.json"), std::string::npos) << s["load_error"];
+  EXPECT_NE(s["scene"].get<std::string>().find("boxes.json"), std::string::npos);  // the old scene stays
+  EXPECT_TRUE(v.waitFrames(3, 20)) << "the window stopped drawing";
+  v.xdo("mousemove --window %W 780 580");
+  EXPECT_EQ(v.quit(), 0);
+}
+
+TEST_F(WindowTest, F12WritesAPngAndAnExrNextToTheConfiguredFolder) {
+  const std::string shots = x_->dir() + "/shots";
+  Viewer v(*x_, scene("boxes.json"), kSmall + " --set screenshot-dir=" + shots);
+  ASSERT_TRUE(v.hasWindow());
+  ASSERT_TRUE(v.waitFor(lamComplete, 40));
+  v.xdo("key F12");
+  ASSERT_TRUE(v.waitFor([](const Json& j) { return j["screenshots"].size() == 1; }, 10));
+  std::string png = v.stats()["screenshots"][0];
+  EXPECT_EQ(fs::path(png).parent_path(), fs::path(shots));
+  ASSERT_TRUE(fs::exists(png));
+  std::string exr = png.substr(0, png.size() - 4) + ".exr";
+  ASSERT_TRUE(fs::exists(exr));
+  Image p = penumbra::readPng(png);
+  EXPECT_EQ(p.width(), 800);
+  Image e = penumbra::readExr(exr);
+  EXPECT_GE(e.channelIndex("Y"), 0) << "the EXR carries ATT";
+  EXPECT_NE(v.stats()["message"].get<std::string>().find(png), std::string::npos);  // shown in the window
+  EXPECT_EQ(v.quit(), 0);
+}
+
+TEST_F(WindowTest, AStillCancelsRendersAndMatchesTheInteractiveImage) {
+  // First a slow still (4096 Embree rays per pixel), cancelled; then a quick cbrt one.
+  Viewer v(*x_, scene("boxes.json"), kSmall + " --set still-method=raytrace --set light-cells=64");
+  ASSERT_TRUE(v.hasWindow());
+  ASSERT_TRUE(v.waitFor(lamComplete, 40));
+  v.xdo("key space");
+  ASSERT_TRUE(v.waitFor([](const Json& j) { return j["still"]["running"].get<bool>(); }, 10));
+  v.xdo("key space");
+  ASSERT_TRUE(v.waitFor([](const Json& j) { return !j["still"]["running"].get<bool>(); }, 10)) << "cancel ignored";
+  EXPECT_FALSE(v.stats()["still"]["available"].get<bool>());
+  EXPECT_NE(v.stats()["message"].get<std::string>().find("cancelled"), std::string::npos);
+  EXPECT_EQ(v.quit(), 0);
+
+  Viewer w(*x_, scene("boxes.json"), kSmall + " --set still-method=cbrt --set light-cells=8 --set view=error");
+  ASSERT_TRUE(w.hasWindow());
+  ASSERT_TRUE(w.waitFor(lamComplete, 40));
+  w.xdo("key space");
+  ASSERT_TRUE(w.waitFor([](const Json& j) { return j["still"]["available"].get<bool>(); }, 50));
+  ASSERT_TRUE(w.waitFor([](const Json& j) { return j["still"]["error_valid"].get<bool>(); }, 10));
+  Json s = w.stats()["still"];
+  EXPECT_TRUE(s["at_this_view"].get<bool>());
+  EXPECT_LT(s["error_mean"].get<double>(), 0.05) << "LAM N=16 against cbrt K=8";
+  EXPECT_GT(s["error_max"].get<double>(), 0.0);
+  w.xdo("key F9");  // save it: EXR with colour, ATT and rays, and a PNG beside it
+  ASSERT_TRUE(w.waitFor([](const Json& j) { return j["stills_saved"].size() == 1; }, 15));
+  const std::string exr = w.stats()["stills_saved"][0];
+  ASSERT_TRUE(fs::exists(exr));
+  EXPECT_TRUE(fs::exists(exr.substr(0, exr.size() - 4) + ".png"));
+  Image still = penumbra::readExr(exr);
+  EXPECT_EQ(still.width(), 800);
+  EXPECT_GE(still.channelIndex("Y"), 0);
+  EXPECT_GE(still.channelIndex("rays"), 0);
+  EXPECT_EQ(w.quit(), 0);
+}
+
+TEST_F(WindowTest, TheWindowResizesAndTheViewFollows) {
+  Viewer v(*x_, scene("boxes.json"), kSmall);
+  ASSERT_TRUE(v.hasWindow());
+  ASSERT_TRUE(v.waitFrames(2, 20));
+  v.xdo("windowsize --sync %W 640 400");
+  ASSERT_TRUE(v.waitFor([](const Json& j) { return j["window"] == Json::array({640, 400}); }, 15));
+  ASSERT_TRUE(v.waitFor([](const Json& j) { return j["render"] == Json::array({640, 400}); }, 15));
+  Image img = v.screenshot("resized");
+  EXPECT_EQ(img.width(), 640);
+  EXPECT_EQ(img.height(), 400);
+  EXPECT_EQ(v.quit(), 0);
+}
+
+TEST_F(WindowTest, TheQuickBenchRunsInTheBackgroundAndFillsTheTable) {
+  Viewer v(*x_, scene("boxes.json"), kSmall);
+  ASSERT_TRUE(v.hasWindow());
+  ASSERT_TRUE(v.waitFrames(2, 20));
+  v.xdo("key b");
+  ASSERT_TRUE(v.waitFor([](const Json& j) { return j["bench"]["running"].get<bool>(); }, 10));
+  const int frames = v.stats()["frames"];
+  ASSERT_TRUE(v.waitFor([](const Json& j) { return !j["bench"]["running"].get<bool>(); }, 50));
+  Json b = v.stats()["bench"];
+  EXPECT_GT(b["rows"].get<int>(), 3) << b["status"];
+  EXPECT_NE(b["status"].get<std::string>().find("bench done"), std::string::npos) << b["status"];
+  EXPECT_GT(v.stats()["frames"].get<int>(), frames + 10) << "the window froze while the bench ran";
+  EXPECT_EQ(v.quit(), 0);
+}
+
+TEST(ViewCommand, BadSetExitsTwoWithOneLine) {
+  for (const std::string arg : {"nope=1", "light-samples=0", "method=cbrt", "lam-size=abc", "bias"}) {
+    const std::string err = (fs::temp_directory_path() / "penumbra_ui_set_err.txt").string();
+    const std::string cmd = "env -u DISPLAY XDG_CONFIG_HOME=/nonexistent '" PENUMBRA_BINARY_DIR "/penumbra' view '" +
+                            scene("boxes.json") + "' --set " + arg + " >/dev/null 2>'" + err + "'";
+    int status = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 2) << arg;
+    std::ifstream in(err);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
+    EXPECT_NE(text.find("--set " + arg), std::string::npos) << text;
+  }
+}
