@@ -37,48 +37,31 @@ vec3 depthGrey(float d) {
   return vec3(1.0 - 0.85 * sqrt(t));
 }
 
-// p's nearest LAM texel as lamShadow reads it (surfels matched by plane distance, same
-// tolerance): x = the matching layer (-1 none: the resident fallback views answer, -2 outside
-// the LAM's view), y = layers at the texel, z = depth of layer uLayer there (0: empty).
+// p's nearest LAM texel as lamShadow reads it (lamMatch): x = the matching layer (-1 none:
+// the resident fallback views answer, -2 outside the LAM's view), y = layers at the texel,
+// z = depth of layer uLayer there (0: empty).
 vec3 lamTexel(vec3 p, vec3 n) {
   LightViewGpu v = LightViewGpu(uLamViewProj, uLamView, uLamParams, uLamEye);
   vec4 c = v.viewProj * vec4(p, 1.0);
   if (c.w <= 0.0) return vec3(-2.0, 0.0, 0.0);
   vec2 ndc = c.xy / c.w;
   if (any(greaterThan(abs(ndc), vec2(1.0)))) return vec3(-2.0, 0.0, 0.0);
-  float d = c.w;
-  vec3 pv = (uLamView * vec4(p, 1.0)).xyz;
-  vec3 nv = mat3(uLamView) * n;
-  float tol = d * uLamEpsRel + 0.5 * texelFootprint(v, d);
   int res = int(uLamParams.w);
   ivec2 q = clamp(ivec2((0.5 * ndc + 0.5) * float(res)), ivec2(0), ivec2(res - 1));
-  vec2 qn = (vec2(q) + 0.5) / float(res) * 2.0 - 1.0;
-  vec3 ray = vec3((qn.x + uLamProj.z) / uLamProj.x, (qn.y + uLamProj.w) / uLamProj.y, -1.0);
-  float match = -1.0, bestErr = tol, count = 0.0, depthK = 0.0;
-  for (int k = 0; k < uLamLayers; ++k) {
-    vec4 e = texelFetch(uLam, ivec3(q, k), 0);
-    if (e.x == 0.0) break;
-    count = float(k + 1);
-    if (k == uLayer) depthK = e.x;
-    vec3 ne = unpackNormal(e.w);
-    if (dot(ne, nv) < 0.2) continue;  // a surface facing another way
-    float err = abs(dot(ne, pv - ray * e.x));
-    if (err < bestErr) {
-      bestErr = err;
-      match = float(k);
-    }
-  }
-  return vec3(match, count, depthK);
+  float att;
+  int match = lamMatch(q, (uLamView * vec4(p, 1.0)).xyz, mat3(uLamView) * n, lamTolerance(v, c.w), att);
+  int count = lamLayerCount(q);
+  float depthK = uLayer < count ? lamEntry(q, uLayer).depth : 0.0;
+  return vec3(float(match), float(count), depthK);
 }
 
 void main() {
   if (uMode == 3 || uMode == 4) {  // the LAM layer itself, the light centre's view
     int res = int(uLamParams.w);
     ivec2 q = clamp(ivec2(vUv * float(res)), ivec2(0), ivec2(res - 1));
-    vec4 e = texelFetch(uLam, ivec3(q, uLayer), 0);
-    vec3 c = uLayer >= uLamLayers || e.x == 0.0 ? vec3(0.05, 0.05, 0.2)
-             : uMode == 3                     ? vec3(e.z > 0.0 ? e.y / e.z : 0.0)
-                                              : depthGrey(e.x);
+    bool present = uLayer < lamLayerCount(q);
+    LamEntry e = lamEntry(q, min(uLayer, uLamLayers - 1));
+    vec3 c = !present ? vec3(0.05, 0.05, 0.2) : uMode == 3 ? vec3(e.att) : depthGrey(e.depth);
     outColor = vec4(c, 1.0);
     return;
   }
@@ -92,7 +75,7 @@ void main() {
     outColor = vec4(kBackground, 1.0);
     return;
   }
-  vec3 n = facing(geometricNormal(texture(gNormal, vUv)), pos.xyz, uLamEye.xyz);
+  vec3 n = geometricNormal(texture(gNormal, vUv));  // the seen side's, as shade.frag
   vec3 t = lamTexel(pos.xyz, n);
   vec3 c;
   if (t.x == -2.0) c = kOutside;

@@ -46,18 +46,68 @@ float lamDirect(vec3 p, vec3 n, LightViewGpu v) {
   return wsum > 0.0 ? clamp(sum / wsum, 0.0, 1.0) : 0.0;
 }
 
+// One packed LAM entry (lam_finalize.comp), decoded.
+struct LamEntry {
+  float depth;  // metres along the centre view's axis; 0: no entry
+  float att;
+  vec3 normal;  // centre view space
+  bool last;    // the texel's last entry
+};
+
+LamEntry lamEntry(ivec2 q, int k) {
+  uvec2 e = texelFetch(uLam, ivec3(q, k), 0).xy;
+  float depth = uintBitsToFloat(e.x);
+  return LamEntry(abs(depth), float(e.y >> 16) / 65535.0,
+                  octDecode(vec2((e.y >> 8) & 255u, e.y & 255u) / 255.0 * 2.0 - 1.0), depth < 0.0);
+}
+
+// Number of entries texel q holds.
+int lamLayerCount(ivec2 q) {
+  for (int k = 0; k < uLamLayers; ++k) {
+    LamEntry e = lamEntry(q, k);
+    if (e.depth == 0.0) return k;
+    if (e.last) return k + 1;
+  }
+  return uLamLayers;
+}
+
+// The layer of texel q whose surfel plane passes nearest a point at view-space pv with
+// normal nv, within tol (metres), facing the same way; -1 if none. Sets att to its value.
+int lamMatch(ivec2 q, vec3 pv, vec3 nv, float tol, out float att) {
+  int res = int(uLamParams.w);
+  // The texel's centre ray in view space, scaled to unit depth.
+  vec2 qn = (vec2(q) + 0.5) / float(res) * 2.0 - 1.0;
+  vec3 ray = vec3((qn.x + uLamProj.z) / uLamProj.x, (qn.y + uLamProj.w) / uLamProj.y, -1.0);
+  int match = -1;
+  float bestErr = tol;
+  att = 0.0;
+  for (int k = 0; k < uLamLayers; ++k) {
+    LamEntry e = lamEntry(q, k);
+    if (e.depth == 0.0) break;
+    float err = abs(dot(e.normal, pv - ray * e.depth));
+    if (dot(e.normal, nv) >= 0.2 && err < bestErr) {  // not a surface facing another way
+      bestErr = err;
+      match = k;
+      att = e.att;
+    }
+    if (e.last) break;
+  }
+  return match;
+}
+
+// A pixel's surface lies within epsilon of its own surfels' planes (curvature adds
+// ~footprint^2 / radius, far below half a footprint).
+float lamTolerance(LightViewGpu v, float d) { return d * uLamEpsRel + 0.5 * texelFootprint(v, d); }
+
 float lamShadow(vec3 p, vec3 n) {
   LightViewGpu v = LightViewGpu(uLamViewProj, uLamView, uLamParams, uLamEye);
   vec4 c = v.viewProj * vec4(p, 1.0);
   if (c.w <= 0.0) return 1.0;
   vec2 ndc = c.xy / c.w;
   if (any(greaterThan(abs(ndc), vec2(1.0)))) return 1.0;  // outside every view: unshadowed
-  float d = c.w;
   vec3 pv = (uLamView * vec4(p, 1.0)).xyz;
   vec3 nv = mat3(uLamView) * n;
-  // A pixel's surface lies within epsilon of its own surfels' planes (curvature adds
-  // ~footprint^2 / radius, far below half a footprint).
-  float tol = d * uLamEpsRel + 0.5 * texelFootprint(v, d);
+  float tol = lamTolerance(v, c.w);
 
   int res = int(uLamParams.w);
   vec2 st = (0.5 * ndc + 0.5) * float(res) - 0.5;
@@ -68,24 +118,9 @@ float lamShadow(vec3 p, vec3 n) {
     ivec2 o = ivec2(j & 1, j >> 1);
     ivec2 q = clamp(i0 + o, ivec2(0), ivec2(res - 1));
     float w = (o.x == 1 ? f.x : 1.0 - f.x) * (o.y == 1 ? f.y : 1.0 - f.y);
-    // The texel's centre ray in view space, scaled to unit depth.
-    vec2 qn = (vec2(q) + 0.5) / float(res) * 2.0 - 1.0;
-    vec3 ray = vec3((qn.x + uLamProj.z) / uLamProj.x, (qn.y + uLamProj.w) / uLamProj.y, -1.0);
-    float bestErr = tol, bestAtt = -1.0;
-    for (int k = 0; k < uLamLayers; ++k) {
-      uvec2 e = texelFetch(uLam, ivec3(q, k), 0).xy;
-      if (e.x == 0u) break;
-      float depth = uintBitsToFloat(e.x);
-      vec3 ne = octDecode(vec2((e.y >> 8) & 255u, e.y & 255u) / 255.0 * 2.0 - 1.0);
-      float err = abs(dot(ne, pv - ray * abs(depth)));
-      if (dot(ne, nv) >= 0.2 && err < bestErr) {  // not a surface facing another way
-        bestErr = err;
-        bestAtt = float(e.y >> 16) / 65535.0;
-      }
-      if (depth < 0.0) break;  // the texel's last entry
-    }
-    if (bestAtt >= 0.0) {
-      sum += w * bestAtt;
+    float att;
+    if (lamMatch(q, pv, nv, tol, att) >= 0) {
+      sum += w * att;
       wsum += w;
     }
   }
