@@ -4,9 +4,8 @@
 #include "app/progress_bar.h"
 #include "core/error.h"
 #include "core/timer.h"
-#include "raytrace/cbrt.h"
 #include "raytrace/embree_scene.h"
-#include "raytrace/reference.h"
+#include "raytrace/trace_light.h"
 
 namespace penumbra::app {
 
@@ -27,21 +26,7 @@ CpuShadowResult computeCpuShadow(const scene::Scene& scene, render::Renderer& re
   raytrace::ProgressCallback progress = [&](float f) { return bar.update(f); };
   raytrace::VisibilityResult v;
   try {
-    if (s.method == shadow::Method::kRaytrace) {
-      raytrace::ReferenceSettings rs;
-      rs.cells = s.lightCells;
-      rs.seed = s.seed;
-      v = raytrace::traceReference(embree, light, receivers, rs, progress);
-    } else {
-      raytrace::CbrtSettings cs;
-      cs.cells = s.lightCells;
-      cs.depthImages = s.depthImages;
-      cs.depthResolution = s.depthImageSize;
-      cs.tracer = s.embreeTracer ? raytrace::TracerKind::kEmbree : raytrace::TracerKind::kImage;
-      cs.coherence = s.coherence;
-      cs.seed = s.seed;
-      v = raytrace::traceCbrt(embree, scene, light, receivers, cs, progress);
-    }
+    v = raytrace::traceLight(embree, scene, light, receivers, s.method, s, progress);
   } catch (const raytrace::Cancelled&) {
     bar.finish();
     throw Interrupted("interrupted: no file written");
@@ -54,13 +39,8 @@ CpuShadowResult computeCpuShadow(const scene::Scene& scene, render::Renderer& re
   const int cells = s.lightCells * s.lightCells;
   if (compareBruteForce && s.method == shadow::Method::kCbrt && s.coherence) {
     // The speed-up over brute force with the same tracer, measured: the same run, coherence off.
-    raytrace::CbrtSettings bs;
-    bs.cells = s.lightCells;
-    bs.depthImages = s.depthImages;
-    bs.depthResolution = s.depthImageSize;
-    bs.tracer = s.embreeTracer ? raytrace::TracerKind::kEmbree : raytrace::TracerKind::kImage;
+    raytrace::CbrtSettings bs = raytrace::cbrtSettings(s);
     bs.coherence = false;
-    bs.seed = s.seed;
     ProgressBar bruteBar("brute force");
     raytrace::VisibilityResult b;
     try {

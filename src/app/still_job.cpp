@@ -3,8 +3,7 @@
 
 #include "core/error.h"
 #include "core/timer.h"
-#include "raytrace/cbrt.h"
-#include "raytrace/reference.h"
+#include "raytrace/trace_light.h"
 
 namespace penumbra::app {
 
@@ -61,21 +60,7 @@ void StillJob::work(StillRequest req) {
       return !cancel_.load();
     };
     raytrace::VisibilityResult v;
-    if (req.method == shadow::Method::kRaytrace) {
-      raytrace::ReferenceSettings rs;
-      rs.cells = req.settings.lightCells;
-      rs.seed = req.settings.seed;
-      v = raytrace::traceReference(*embree_, req.light, req.receivers, rs, progress);
-    } else {
-      raytrace::CbrtSettings cs;
-      cs.cells = req.settings.lightCells;
-      cs.depthImages = req.settings.depthImages;
-      cs.depthResolution = req.settings.depthImageSize;
-      cs.tracer = req.settings.embreeTracer ? raytrace::TracerKind::kEmbree : raytrace::TracerKind::kImage;
-      cs.coherence = req.settings.coherence;
-      cs.seed = req.settings.seed;
-      v = raytrace::traceCbrt(*embree_, scene_, req.light, req.receivers, cs, progress);
-    }
+    v = raytrace::traceLight(*embree_, scene_, req.light, req.receivers, req.method, req.settings, progress);
     res.attenuation = std::move(v.attenuation);
     res.rays = std::move(v.raysPerPixel);
     res.precomputeMs = bvhMs + v.stats.depthImagesMs;

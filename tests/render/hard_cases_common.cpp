@@ -6,9 +6,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "raytrace/cbrt.h"
+#include "raytrace/trace_light.h"
 #include "raytrace/embree_scene.h"
-#include "raytrace/reference.h"
 #include "render/renderer.h"
 
 namespace penumbra::test::hc {
@@ -44,21 +43,7 @@ Frame renderAny(const scene::Scene& scene, const shadow::ShadowSettings& s, int 
   raytrace::EmbreeScene embree(scene);
   const scene::Light& light = scene.lights.at(0);
   raytrace::VisibilityResult v;
-  if (s.method == shadow::Method::kRaytrace) {
-    raytrace::ReferenceSettings rs;
-    rs.cells = s.lightCells;
-    rs.seed = s.seed;
-    v = raytrace::traceReference(embree, light, receivers, rs);
-  } else {
-    raytrace::CbrtSettings cs;
-    cs.cells = s.lightCells;
-    cs.depthImages = s.depthImages;
-    cs.depthResolution = s.depthImageSize;
-    cs.tracer = s.embreeTracer ? raytrace::TracerKind::kEmbree : raytrace::TracerKind::kImage;
-    cs.coherence = s.coherence;
-    cs.seed = s.seed;
-    v = raytrace::traceCbrt(embree, scene, light, receivers, cs);
-  }
+  v = raytrace::traceLight(embree, scene, light, receivers, s.method, s);
   f.att = v.attenuation;
   return f;
 }

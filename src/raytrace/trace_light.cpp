@@ -1,0 +1,32 @@
+// traceLight: shadow settings to the raytrace integrators.
+#include "raytrace/trace_light.h"
+
+#include "core/error.h"
+
+namespace penumbra::raytrace {
+
+CbrtSettings cbrtSettings(const shadow::ShadowSettings& s) {
+  CbrtSettings c;
+  c.cells = s.lightCells;
+  c.depthImages = s.depthImages;
+  c.depthResolution = s.depthImageSize;
+  c.tracer = s.embreeTracer ? TracerKind::kEmbree : TracerKind::kImage;
+  c.coherence = s.coherence;
+  c.seed = s.seed;
+  return c;
+}
+
+VisibilityResult traceLight(const EmbreeScene& embree, const scene::Scene& scene, const scene::Light& light,
+                            const Receivers& receivers, shadow::Method method, const shadow::ShadowSettings& s,
+                            const ProgressCallback& progress) {
+  PENUMBRA_CHECK(shadow::isCpuMethod(method), "traceLight runs raytrace or cbrt");
+  if (method == shadow::Method::kRaytrace) {
+    ReferenceSettings rs;
+    rs.cells = s.lightCells;
+    rs.seed = s.seed;
+    return traceReference(embree, light, receivers, rs, progress);
+  }
+  return traceCbrt(embree, scene, light, receivers, cbrtSettings(s), progress);
+}
+
+}  // namespace penumbra::raytrace
