@@ -27,6 +27,3 @@ float litFromView(LightViewGpu v, sampler2DArray maps, int layer, vec3 q, float 
   float stored = linearDepthRz(z, v.params.x, v.params.y);
   return c.w <= stored * (1.0 + biasRel) ? 1.0 : 0.0;  // c.w = view depth of q
 }
-
-// The normal n flipped, if needed, to face the point `eye`.
-vec3 facing(vec3 n, vec3 p, vec3 eye) { return dot(n, eye - p) < 0.0 ? -n : n; }

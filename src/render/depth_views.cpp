@@ -38,7 +38,7 @@ void DepthViews::render(const GpuScene& scene, const std::vector<shadow::LightVi
     glClearDepthf(0.0f);
     glClear(GL_DEPTH_BUFFER_BIT);
     glProgramUniformMatrix4fv(program_.id(), loc, 1, GL_FALSE, glm::value_ptr(views[first + i].viewProj));
-    scene.drawDepth();
+    scene.drawAll();
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }

@@ -77,8 +77,6 @@ GpuScene::GpuScene(const scene::Scene& scene) : bounds_(scene.bounds()) {
   }
 }
 
-void GpuScene::drawDepth() const { drawAll(); }
-
 void GpuScene::drawAll() const {
   if (draws_.empty()) return;
   glBindVertexArray(vao_.id());

@@ -14,13 +14,12 @@ class GpuScene {
   // and one index buffer. Requires a current GL 4.5 context.
   explicit GpuScene(const scene::Scene& scene);
 
-  // Draws every mesh with positions only (depth views): one glMultiDrawElementsBaseVertex.
-  void drawDepth() const;
   // Draws every mesh, setting uBaseColor and binding its texture at unit 0; meshes whose
   // material has a texture use `textured`, the rest `untextured` (both already configured
   // with their view uniforms).
   void drawShaded(const gpu::Program& untextured, const gpu::Program& textured) const;
-  // Draws every mesh with one program and no material state (peeling, G-buffer normals).
+  // Draws every mesh with one program and no material state (depth views, peeling): one
+  // glMultiDrawElementsBaseVertex.
   void drawAll() const;
 
   bool hasTextures() const { return !textures_.empty(); }
