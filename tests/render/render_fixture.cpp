@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "core/error.h"
 #include "core/image_io.h"
 #include "platform/context.h"
 #include "scene/shapes.h"
@@ -51,6 +52,20 @@ scene::Camera topDownCamera(float height, float halfWidth, float scale) {
   c.up = glm::vec3(0.0f, 0.0f, -1.0f);
   c.fovY = 2.0f * std::atan(halfWidth / height);
   return c;
+}
+
+scene::Scene planeUnderTiltedLight(float elevationDeg, float s) {
+  scene::Scene sc;
+  sc.meshes.push_back(groundPlane(4.0f, s));
+  scene::Light l = downRectLight(0.8f, 0.0f, s);
+  float e = radians(elevationDeg);
+  l.position = s * glm::vec3(3.0f * std::cos(e), 3.0f * std::sin(e), 0.5f);
+  l.direction = glm::normalize(-l.position);
+  l.up = glm::vec3(0.0f, 1.0f, 0.0f);
+  PENUMBRA_CHECK(l.orthonormalize(), "tilted test light");
+  sc.lights.push_back(l);
+  sc.camera = topDownCamera(6.0f, 2.2f, s);
+  return sc;
 }
 
 RenderResult renderMethod(const scene::Scene& scene, const shadow::ShadowSettings& s, int width, int height) {

@@ -20,6 +20,9 @@ scene::Mesh groundPlane(float size, float scale = 1.0f);
 scene::Mesh squareOccluder(float side, float height, float thickness = 0.02f, float scale = 1.0f);
 // A rect light of the given side at `height`, facing down (y = -1), up = -z.
 scene::Light downRectLight(float side, float height, float scale = 1.0f);
+// An unoccluded 4 m plane (times `scale`) under a 0.8 m rect light 3 m away at elevation
+// `elevationDeg`, aimed at the origin; camera straight above. The no-acne scene.
+scene::Scene planeUnderTiltedLight(float elevationDeg, float scale);
 // Camera straight above the origin looking down, framing a square of half-width `halfWidth`.
 scene::Camera topDownCamera(float height, float halfWidth, float scale = 1.0f);
 

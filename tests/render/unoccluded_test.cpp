@@ -17,16 +17,8 @@ class Unoccluded : public ::testing::TestWithParam<UnoccludedCase> {};
 TEST_P(Unoccluded, PlaneIsExactlyOne) {
   const UnoccludedCase c = GetParam();
   const float s = c.scale;
-  scene::Scene sc;
-  sc.meshes.push_back(groundPlane(4.0f, s));
-  scene::Light l = downRectLight(0.8f, 0.0f, s);
-  float e = radians(c.elevationDeg);
-  l.position = s * glm::vec3(3.0f * std::cos(e), 3.0f * std::sin(e), 0.5f);
-  l.direction = glm::normalize(-l.position);
-  l.up = glm::vec3(0.0f, 1.0f, 0.0f);
-  ASSERT_TRUE(l.orthonormalize());
-  sc.lights.push_back(l);
-  sc.camera = topDownCamera(6.0f, 2.2f, s);
+  scene::Scene sc = planeUnderTiltedLight(c.elevationDeg, s);
+  const scene::Light& l = sc.lights[0];
   shadow::ShadowSettings st;
   st.method = c.method;
   st.lightSamples = 16;
