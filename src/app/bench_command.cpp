@@ -142,7 +142,7 @@ class Steps {
   int total_, done_ = 0;
 };
 
-constexpr int kReferenceSteps = 2;  // its ATT and its irradiance ratio
+constexpr int kReferenceSteps = 3;  // its ATT, a second ATT (its own error), its irradiance ratio
 constexpr int kRatioSteps = 6;      // none, lam 64/256, accum 64/256, one depth view
 
 SpeedRatios measureRatios(render::Renderer& r, const scene::Scene& scene, const std::string& name, bool quick,
@@ -254,6 +254,15 @@ int runBench() {
     const Image refAtt = std::move(refRun.factor);
     info.referenceMs.emplace_back(names[si], refRun.traceMs);
     steps.done();
+    // The reference checks itself: a second one with independent jitter.
+    ShadowSettings ref2 = ref;
+    ref2.seed = ref.seed + 1;
+    renderer.setSettings(ref2);
+    const Image refAtt2 = computeCpuShadow(scene, renderer, ref2, cam, o.width, o.height, false).factor;
+    const double refMae = referenceErrorEstimate(computeErrors(refAtt2, refAtt, refAtt).mae);
+    info.referenceError.emplace_back(names[si], refMae);
+    renderer.setSettings(ref);
+    steps.done();
     const Image refIrr = computeCpuShadow(scene, renderer, ref, cam, o.width, o.height, true).factor;
     steps.done();
 
@@ -292,6 +301,8 @@ int runBench() {
       }
       if (!factor.allFinite()) throw InternalError(row.method + " " + row.params + ": a non-finite shadow factor");
       row.err = computeErrors(factor, refAtt, refIrr);
+      row.refMae = refMae;
+      row.resolved = row.err.mae > kResolvedFactor * refMae;
       row.diff = "diff/" + row.scene + "__" + row.method + "_" + slug(row.params) + ".png";
       writePng((out / row.diff).string(), differenceImage(factor, refAtt, 4.0f), PngEncoding::kLinearGrey);
       rows.push_back(row);

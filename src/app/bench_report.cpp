@@ -99,23 +99,28 @@ std::vector<size_t> paretoFront(const std::vector<BenchRow>& rows) {
 
 int bestWithinBudget(const std::vector<BenchRow>& rows, double budgetMs) {
   int best = -1;
-  for (size_t i = 0; i < rows.size(); ++i)
-    if (rows[i].frameMs <= budgetMs && (best < 0 || rows[i].err.mae < rows[best].err.mae))
+  // Unresolved rows score as the reference's error itself: no better than each other.
+  auto score = [&](size_t i) { return rows[i].resolved ? rows[i].err.mae : kResolvedFactor * rows[i].refMae; };
+  for (size_t i = 0; i < rows.size(); ++i) {
+    if (rows[i].frameMs > budgetMs) continue;
+    if (best < 0 || score(i) < score(best) || (score(i) == score(best) && rows[i].frameMs < rows[best].frameMs))
       best = static_cast<int>(i);
+  }
   return best;
 }
 
 std::string formatCsv(const std::vector<BenchRow>& rows) {
   std::ostringstream o;
   o << "scene,method,params,samples,width,height,frames,precompute_ms,frame_ms,total_ms,mae,rmse,p99,"
-       "penumbra_mae,irr_mae,pixels,penumbra_pixels,layers_mean,device,clock,diff\n";
+       "penumbra_mae,irr_mae,pixels,penumbra_pixels,layers_mean,ref_mae,resolved,device,clock,diff\n";
   for (const BenchRow& r : rows) {
     o << csvField(r.scene) << ',' << csvField(r.method) << ',' << csvField(r.params) << ',' << r.samples << ','
       << r.width << ',' << r.height << ',' << r.frames << ',' << csvNumber(r.precomputeMs) << ','
       << csvNumber(r.frameMs) << ',' << csvNumber(r.totalMs) << ',' << csvNumber(r.err.mae) << ','
       << csvNumber(r.err.rmse) << ',' << csvNumber(r.err.p99) << ',' << csvNumber(r.err.penumbraMae) << ','
       << csvNumber(r.err.irrMae) << ',' << r.err.pixels << ',' << r.err.penumbraPixels << ','
-      << csvNumber(r.layersMean) << ',' << csvField(r.device) << ',' << csvField(r.clock) << ','
+      << csvNumber(r.layersMean) << ',' << csvNumber(r.refMae) << ',' << (r.resolved ? 1 : 0) << ','
+      << csvField(r.device) << ',' << csvField(r.clock) << ','
       << csvField(r.diff) << '\n';
   }
   return o.str();
@@ -166,13 +171,20 @@ std::string formatMarkdown(const std::vector<BenchRow>& rows, const std::vector<
     std::stable_sort(sr.begin(), sr.end(), [](const BenchRow& a, const BenchRow& b) { return a.frameMs < b.frameMs; });
     o << "## " << scene << "\n\n";
     for (const auto& [name, ms] : info.referenceMs)
-      if (name == scene) o << "Reference: " << info.reference << ", traced in " << fmtMs(ms) << " ms.\n\n";
+      if (name == scene) o << "Reference: " << info.reference << ", traced in " << fmtMs(ms) << " ms.";
+    for (const auto& [name, e] : info.referenceError)
+      if (name == scene)
+        o << " Its own error, estimated from a second reference with independent jitter: mae " << fmtErr(e)
+          << "; runs within " << printf1("%.0f", kResolvedFactor) << "x of it are marked \"within reference error\" "
+          << "and not ranked against each other.";
+    o << "\n\n";
     o
       << "| method | params | frame ms | precompute ms | total ms | mae | rmse | p99 | penumbra mae | irr mae |\n"
       << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
     for (const BenchRow& r : sr)
       o << "| " << r.method << " | " << r.params << " | " << fmtMs(r.frameMs) << " | " << fmtMs(r.precomputeMs)
-        << " | " << fmtMs(r.totalMs) << " | " << fmtErr(r.err.mae) << " | " << fmtErr(r.err.rmse) << " | "
+        << " | " << fmtMs(r.totalMs) << " | " << fmtErr(r.err.mae) << (r.resolved ? "" : " (within reference error)")
+        << " | " << fmtErr(r.err.rmse) << " | "
         << fmtErr(r.err.p99) << " | " << fmtErr(r.err.penumbraMae) << " | " << fmtErr(r.err.irrMae) << " |\n";
     o << "\nBest method per frame budget (lowest mae whose frame fits):\n\n";
     int previous = -1;
@@ -185,8 +197,11 @@ std::string formatMarkdown(const std::vector<BenchRow>& rows, const std::vector<
         continue;
       }
       const BenchRow& r = sr[b];
-      o << runName(r) << " (mae " << fmtErr(r.err.mae) << ", " << fmtMs(r.frameMs) << " ms)";
-      if (previous >= 0 && previous != b)
+      o << runName(r) << " (mae " << fmtErr(r.err.mae) << (r.resolved ? "" : ", within reference error") << ", "
+        << fmtMs(r.frameMs) << " ms)";
+      if (previous >= 0 && previous != b && !r.resolved && !sr[previous].resolved)
+        o << "; as accurate as the reference can tell, like the " << fmtMs(previousBudget) << " ms pick";
+      else if (previous >= 0 && previous != b)
         o << "; " << fmtRatio(sr[previous].err.mae, r.err.mae) << " lower mae than the " << fmtMs(previousBudget)
           << " ms pick";
       else if (previous == b)

@@ -1,5 +1,6 @@
 // `penumbra bench`'s outputs: results.csv, results.md, ratios.md and plot_<scene>.svg.
 #pragma once
+#include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,6 +22,11 @@ struct BenchRow {
   double totalMs = 0.0;       // precompute + one frame (or the trace)
   double layersMean = 0.0;    // LAM layers per covered texel (lam), else 0
   ErrorMetrics err;
+  // The reference's own error on this scene (BenchInfo::referenceError), and whether this
+  // run's mae is clearly above it (more than kResolvedFactor times): an unresolved run is as
+  // close to the truth as the reference can tell, and is not ranked.
+  double refMae = 0.0;
+  bool resolved = true;
   std::string device, clock;
   std::string diff;  // the difference image, relative to the output folder
 };
@@ -44,7 +50,16 @@ struct BenchInfo {
   int width = 0, height = 0, frames = 0;
   std::string reference;  // e.g. "raytrace K=32 (1024 Embree rays per pixel)"
   std::vector<std::pair<std::string, double>> referenceMs;  // per scene: the reference's ATT trace, ms
+  // Per scene: the reference's estimated mean error, from two references with independent
+  // cell jitter (seeds 1 and 2): mae(ref1, ref2) / sqrt(2), the mean error of one of them when
+  // their errors are independent and alike.
+  std::vector<std::pair<std::string, double>> referenceError;
 };
+
+// A run is ranked only when its mae exceeds this many times the reference's own error.
+inline constexpr double kResolvedFactor = 2.0;
+// The reference's error estimated from two independent references' mean difference.
+inline double referenceErrorEstimate(double maeBetweenReferences) { return maeBetweenReferences / std::sqrt(2.0); }
 
 // Numbers as the CSV writes them (6 significant digits), and the value read back from that.
 std::string csvNumber(double v);
@@ -56,7 +71,8 @@ std::vector<size_t> paretoFront(const std::vector<BenchRow>& rows);
 
 // The budgets the "best method per frame budget" list answers, ms.
 inline const std::vector<double> kFrameBudgetsMs = {1.0, 10.0, 100.0, 1000.0};
-// The lowest-mae row whose frame_ms fits `budgetMs`, or -1.
+// The lowest-mae row whose frame_ms fits `budgetMs`, or -1. Unresolved rows (within the
+// reference's error) tie with each other: among them the fastest wins.
 int bestWithinBudget(const std::vector<BenchRow>& rows, double budgetMs);
 
 std::string formatCsv(const std::vector<BenchRow>& rows);

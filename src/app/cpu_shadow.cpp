@@ -5,10 +5,10 @@
 #include "core/error.h"
 #include "core/timer.h"
 #include "raytrace/embree_scene.h"
+#include "raytrace/primary_hits.h"
 #include "raytrace/trace_light.h"
 
 namespace penumbra::app {
-
 
 CpuShadowResult computeCpuShadow(const scene::Scene& scene, render::Renderer& renderer,
                                  const shadow::ShadowSettings& s, const scene::Camera& camera, int width,
@@ -20,6 +20,7 @@ CpuShadowResult computeCpuShadow(const scene::Scene& scene, render::Renderer& re
   Stopwatch bvh;
   raytrace::EmbreeScene embree(scene);
   double bvhMs = bvh.elapsedMs();
+  raytrace::refineReceivers(embree, camera, receivers);  // exact points and their error bounds
 
   const scene::Light& light = scene.lights.at(0);
   ProgressBar bar(s.method == shadow::Method::kRaytrace ? "raytrace" : "cbrt");

@@ -3,6 +3,7 @@
 
 #include "core/error.h"
 #include "core/timer.h"
+#include "raytrace/primary_hits.h"
 #include "raytrace/trace_light.h"
 
 namespace penumbra::app {
@@ -59,6 +60,7 @@ void StillJob::work(StillRequest req) {
       progress_ = f;
       return !cancel_.load();
     };
+    raytrace::refineReceivers(*embree_, req.camera, req.receivers);
     raytrace::VisibilityResult v;
     v = raytrace::traceLight(*embree_, scene_, req.light, req.receivers, req.method, req.settings, progress);
     res.attenuation = std::move(v.attenuation);

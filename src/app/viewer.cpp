@@ -91,6 +91,7 @@ bool Viewer::openScene(const std::string& path, bool keepView, std::unique_ptr<s
   info_.loadError.clear();
   info_.scenePath = path;
   info_.triangles = scene.triangleCount();
+  info_.sceneOrigin = scene.origin;
   state_.openPath = path;
   if (!keepView) {
     state_.camera = scene.camera;

@@ -28,6 +28,7 @@ VisibilityResult traceCbrt(const EmbreeScene& embree, const scene::Scene& scene,
     ds.nearFraction = settings.depthNearFraction;
     ds.continuityTolerance = settings.continuityTolerance;
     ds.seed = settings.seed;
+    ds.offsetScale = settings.offsetScale;
     tracer = std::make_unique<ImageTracer>(
         buildDepthImages(embree, scene, light, receivers, ds, {&progress, 0.0f, split}), settings.image);
   } else {
@@ -43,7 +44,7 @@ VisibilityResult traceCbrt(const EmbreeScene& embree, const scene::Scene& scene,
   cs.boundaryStride = settings.boundaryStride;
   cs.tileSize = settings.tileSize;
   clock.reset();
-  sampleLight(*tracer, cells, receivers, embree.epsilon(), cs, out, {&progress, split, 1.0f});
+  sampleLight(*tracer, cells, receivers, settings.offsetScale, cs, out, {&progress, split, 1.0f});
   out.stats.tracingMs = clock.elapsedMs();
   return out;
 }

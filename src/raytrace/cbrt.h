@@ -21,6 +21,7 @@ struct CbrtSettings {
   bool coherence = true;         // false: every cell of every pixel (brute force)
   BorderRule borderRule = BorderRule::kStrided;
   uint32_t seed = 1;             // cell jitter (and extra depth viewpoints)
+  float offsetScale = 1.0f;      // multiplies each ray origin's error-bound offset
   // Finer controls; the defaults are the tested ones. The paper's sampler is borderRule =
   // kAll with twoNeighbourPrediction = false (about 60-85 rays per pixel instead of 18-37 on
   // the test scenes at the same error).

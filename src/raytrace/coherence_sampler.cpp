@@ -39,22 +39,38 @@ class PixelSampler {
     queue_.reserve(8 * n_);
   }
 
-  // Every cell; returns the rays traced.
-  int full(const glm::vec3& origin) {
-    tracer_.occludedMany(origin, cells_.points(), occ_);
-    for (int y = 0; y < c_; ++y) {
-      CellRow r = 0;
-      for (int x = 0; x < c_; ++x)
-        if (!occ_[x + c_ * y]) r |= CellRow(1) << x;
-      vis_[y] = r;
-    }
-    return n_;
+  // The receiver the next full() or coherent() samples: its surface point and seen-side normal
+  // (cells on or below its tangent plane are blocked by the receiver itself, with no ray) and
+  // the shadow rays' offset origin.
+  void setReceiver(const glm::vec3& p, const glm::vec3& n, const glm::vec3& origin) {
+    origin_ = origin;
+    above_.assign(c_, 0);
+    const std::vector<glm::vec3>& pts = cells_.points();
+    for (int c = 0; c < n_; ++c)
+      if (!belowSurface(p, n, pts[c])) above_[c / c_] |= CellRow(1) << (c % c_);
+  }
+
+  // Every cell above the receiver's plane; returns the rays traced.
+  int full() {
+    const std::vector<glm::vec3>& pts = cells_.points();
+    targets_.clear();
+    targetCells_.clear();
+    for (int y = 0; y < c_; ++y)
+      forEachBit(above_[y], [&](int x) {
+        targets_.push_back(pts[x + c_ * y]);
+        targetCells_.push_back(x + c_ * y);
+      });
+    tracer_.occludedMany(origin_, targets_, occ_);
+    std::fill(vis_.begin(), vis_.end(), 0);
+    for (size_t i = 0; i < targetCells_.size(); ++i)
+      if (!occ_[i]) vis_[targetCells_[i] / c_] |= CellRow(1) << (targetCells_[i] % c_);
+    return static_cast<int>(targets_.size());
   }
 
   // Predicts from visibility image a (required), b (optional second neighbour) and d (the
   // pixel diagonally between them, optional); returns the rays traced. `step` rotates the
   // strided subsets from pixel to pixel.
-  int coherent(const glm::vec3& origin, int step, const CellRow* a, const CellRow* b, const CellRow* d) {
+  int coherent(int step, const CellRow* a, const CellRow* b, const CellRow* d) {
     rays_ = 0;
     queue_.clear();
     std::vector<CellRow>& candidates = occRows_;
@@ -78,12 +94,12 @@ class PixelSampler {
     const std::vector<CellRow>& border = borderMasks_[step % borderMasks_.size()];
     const std::vector<CellRow>& subset = boundaryMasks_[step % boundaryMasks_.size()];
     for (int y = 0; y < c_; ++y) candidates[y] |= border[y] | (boundaryRow(pred_.data(), c_, y) & subset[y]);
-    for (int y = 0; y < c_; ++y) forEachBit(candidates[y], [&](int x) { trace(origin, x, y); });
+    for (int y = 0; y < c_; ++y) forEachBit(candidates[y], [&](int x) { trace(x, y); });
     // 3. Propagate contradictions.
     while (!queue_.empty()) {
       int c = queue_.back();
       queue_.pop_back();
-      trace(origin, c % c_, c / c_);
+      trace(c % c_, c / c_);
     }
     return rays_;
   }
@@ -91,12 +107,15 @@ class PixelSampler {
   const CellRow* visibility() const { return vis_.data(); }
 
  private:
-  void trace(const glm::vec3& origin, int x, int y) {
+  void trace(int x, int y) {
     const CellRow bit = CellRow(1) << x;
     if (traced_[y] & bit) return;
     traced_[y] |= bit;
-    ++rays_;
-    const bool visible = !tracer_.occluded(origin, cells_.points()[x + c_ * y]);
+    bool visible = false;  // below the receiver's plane: blocked by the receiver, no ray
+    if (above_[y] & bit) {
+      ++rays_;
+      visible = !tracer_.occluded(origin_, cells_.points()[x + c_ * y]);
+    }
     if (visible == ((pred_[y] & bit) != 0)) return;
     vis_[y] ^= bit;
     // All 8 neighbours: a thin occluder's shadow is a broken line of single blocked cells
@@ -112,8 +131,11 @@ class PixelSampler {
   const ShadowTracer& tracer_;
   const LightCells& cells_;
   const int c_, n_;
-  std::vector<CellRow> vis_, pred_, traced_, occRows_;
+  std::vector<CellRow> vis_, pred_, traced_, occRows_, above_;
   std::vector<uint8_t> occ_;
+  std::vector<glm::vec3> targets_;
+  std::vector<int> targetCells_;
+  glm::vec3 origin_{0.0f};
   std::vector<std::vector<CellRow>> borderMasks_, boundaryMasks_;
   std::vector<int> queue_;
   int rays_ = 0;
@@ -121,7 +143,7 @@ class PixelSampler {
 
 }  // namespace
 
-void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Receivers& receivers, float epsilon,
+void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Receivers& receivers, float offsetScale,
                  const CoherenceSettings& settings, VisibilityResult& out, const ProgressSpan& progress) {
   receivers.validate();
   if (settings.tileSize < 1) throw InputError("coherence tile size must be at least 1");
@@ -149,8 +171,8 @@ void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Rece
     out.attenuation.at(x, y, 1) = 1.0f;
     out.irradianceRatio.at(x, y, 1) = 1.0f;
   };
-  auto originOf = [&](size_t k) {
-    return shadowRayOrigin(receivers.position[k], receivers.normal[k], light.position, epsilon);
+  auto setReceiver = [&](PixelSampler& sampler, size_t k) {
+    sampler.setReceiver(receivers.position[k], receivers.normal[k], shadowRayOrigin(receivers, k, offsetScale));
   };
 
   if (!settings.enabled) {
@@ -161,7 +183,8 @@ void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Rece
         if (!covered(x, y)) continue;
         size_t k = receivers.index(x, y);
         if (!inFrontOfLight(light, receivers.position[k])) { writeDark(x, y); continue; }
-        int n = sampler.full(originOf(k));
+        setReceiver(sampler, k);
+        int n = sampler.full();
         write(x, y, sampler.visibility(), n);
       }
     }, progress);
@@ -206,7 +229,7 @@ void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Rece
           const int xi = x - x0;
           if (!covered(x, y)) { px = -1; continue; }
           if (!valid(x, y)) { writeDark(x, y); px = -1; continue; }
-          const glm::vec3 origin = originOf(receivers.index(x, y));
+          setReceiver(sampler, receivers.index(x, y));
           // Predictors: the previous pixel in scan order (beside, or above at a row turn) and,
           // with two-neighbour prediction, the one above when that is a different pixel.
           const CellRow* a = px >= 0 && coherentStep(px, py, x, y) ? prevVis : nullptr;
@@ -218,7 +241,7 @@ void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Rece
           if (a && b && doneAbove[px - x0] && coherentStep(px, y - 1, px, y) && coherentStep(px, y - 1, x, y - 1))
             d = &rowAbove[(px - x0) * n];
           if (!a) std::swap(a, b);
-          int rays = a ? sampler.coherent(origin, step, a, b, d) : sampler.full(origin);
+          int rays = a ? sampler.coherent(step, a, b, d) : sampler.full();
           write(x, y, sampler.visibility(), rays);
           std::copy(sampler.visibility(), sampler.visibility() + n, &rowHere[xi * n]);
           doneHere[xi] = 1;

@@ -40,8 +40,9 @@ struct CoherenceSettings {
 
 // Samples every covered receiver's visibility of `cells` with `tracer`, writing attenuation,
 // irradiance ratio, rays per pixel and the ray statistics into `out` (which it allocates).
-// Shadow rays start at shadowRayOrigin(p, n, light centre, epsilon). Points on or behind the
-// light's plane get 0 and no rays; uncovered pixels get Y = A = 0.
+// Shadow rays start at shadowRayOrigin(receivers, k, offsetScale); cells on or below a
+// receiver's tangent plane are blocked without a ray. Points on or behind the light's plane
+// get 0 and no rays; uncovered pixels get Y = A = 0.
 //
 // Brute force runs parallel over rows. Coherent sampling runs parallel over tiles, each
 // scanned in serpentine order (left to right, then back) so that consecutive pixels touch:
@@ -57,7 +58,7 @@ struct CoherenceSettings {
 // A neighbour serves as a predictor only if coherent with the pixel (no position jump, normal
 // within maxNormalAngle, both covered and lit); with none, the pixel is traced in full.
 // Each tile depends only on its pixels, so output is identical for any thread count.
-void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Receivers& receivers, float epsilon,
+void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Receivers& receivers, float offsetScale,
                  const CoherenceSettings& settings, VisibilityResult& out, const ProgressSpan& progress);
 
 }  // namespace penumbra::raytrace

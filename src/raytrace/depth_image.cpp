@@ -203,15 +203,19 @@ std::vector<DepthImage> buildDepthImages(const EmbreeScene& embree, const scene:
   // 1. Ray origins exactly as the tracers offset them, and their depth range.
   std::vector<glm::vec3> origins;
   float zMax = 0.0f;
+  glm::vec3 slack(0.0f);  // the largest offset of an origin from its receiver, per axis
   for (size_t k = 0; k < receivers.pixelCount(); ++k) {
     if (!receivers.covered[k] || !inFrontOfLight(light, receivers.position[k])) continue;
-    glm::vec3 o = shadowRayOrigin(receivers.position[k], receivers.normal[k], light.position, embree.epsilon());
+    glm::vec3 o = shadowRayOrigin(receivers, k, settings.offsetScale);
     origins.push_back(o);
+    slack = glm::max(slack, glm::abs(o - receivers.position[k]));
     zMax = std::max(zMax, glm::dot(o - light.position, light.direction));
   }
   if (origins.empty() || !(zMax > 0.0f)) return views;  // all empty: nothing is lit anyway
+  // Margins from what the test needs (the origins' own offsets and float rounding of the
+  // depths), never a fraction of the scene.
   const float zNear = settings.nearFraction * zMax;
-  const float zFar = zMax * (1.0f + 1e-3f) + embree.epsilon();
+  const float zFar = zMax * (1.0f + 1e-3f) + 2.0f * glm::length(slack);
 
   // 2. H's bounding box: receivers and the light (its lateral extent, as a box), padded.
   Bounds3 box;
@@ -220,8 +224,13 @@ std::vector<DepthImage> buildDepthImages(const EmbreeScene& embree, const scene:
   const float lu = light.type == scene::LightType::kRect ? 0.5f * light.size.y : light.extentRadius();
   for (int c = 0; c < 4; ++c)
     box.extend(light.position + ((c & 1) ? lr : -lr) * light.right() + ((c & 2) ? lu : -lu) * light.upOrtho());
-  box.lo -= glm::vec3(2.0f * embree.epsilon());
-  box.hi += glm::vec3(2.0f * embree.epsilon());
+  // Padded by two texels of the images' resolution over the box (geometry that touches H only
+  // within a texel is still rasterized where the tracer can see it; more geometry is always
+  // safe, it only costs window) and by the origins' offsets.
+  const glm::vec3 pad = glm::vec3(2.0f * glm::length(box.extent()) / static_cast<float>(settings.resolution) +
+                                  2.0f * glm::length(slack));
+  box.lo -= pad;
+  box.hi += pad;
   std::vector<Rect> geometry = geometryBounds(scene, box, light, zNear, views);
 
   // 3. Per view: receivers' projections, H's projection (segments from each origin o to the

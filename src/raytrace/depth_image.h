@@ -21,6 +21,7 @@ struct DepthImageSettings {
   // differs by 1.7%). Only sure crossings use it (see ImageTracer).
   float continuityTolerance = 5e-3f;
   uint32_t seed = 1;         // places viewpoints beyond the first four
+  float offsetScale = 1.0f;  // the shadow rays' origin offset scale (shadowRayOrigin)
 };
 
 // Perspective view from `viewpoint` (in the light's plane, see depthViewpoints) along the

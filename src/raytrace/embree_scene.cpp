@@ -13,11 +13,10 @@ struct EmbreeScene::Impl {
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
   Bounds3 bounds;
-  float epsilon = 0.0f;
   size_t triangles = 0;
   std::vector<int> geometryToMesh;  // Embree geometry id -> mesh index
-  // Copies of what shadingNormal() needs, per mesh.
-  std::vector<std::vector<glm::vec3>> normals;
+  // Copies of what shadingNormal() and surfacePoint() need, per mesh.
+  std::vector<std::vector<glm::vec3>> positions, normals;
   std::vector<std::vector<uint32_t>> indices;
 
   ~Impl() {
@@ -44,6 +43,7 @@ EmbreeScene::EmbreeScene(const std::vector<scene::Mesh>& meshes) : impl_(std::ma
   m.scene = rtcNewScene(m.device);
   rtcSetSceneFlags(m.scene, RTC_SCENE_FLAG_ROBUST);
   rtcSetSceneBuildQuality(m.scene, RTC_BUILD_QUALITY_HIGH);
+  m.positions.resize(meshes.size());
   m.normals.resize(meshes.size());
   m.indices.resize(meshes.size());
   for (size_t mi = 0; mi < meshes.size(); ++mi) {
@@ -68,16 +68,12 @@ EmbreeScene::EmbreeScene(const std::vector<scene::Mesh>& meshes) : impl_(std::ma
     if (m.geometryToMesh.size() <= id) m.geometryToMesh.resize(id + 1, -1);
     m.geometryToMesh[id] = static_cast<int>(mi);
     m.triangles += mesh.triangleCount();
-    if (mesh.normals.size() == mesh.positions.size()) {
-      m.normals[mi] = mesh.normals;
-      m.indices[mi] = mesh.indices;
-    }
+    m.positions[mi] = mesh.positions;
+    m.indices[mi] = mesh.indices;
+    if (mesh.normals.size() == mesh.positions.size()) m.normals[mi] = mesh.normals;
   }
   rtcCommitScene(m.scene);
   checkDevice(m.device, "building the scene");
-  m.epsilon = 1e-4f * m.bounds.diagonal();
-  // A single point (or no geometry): any positive offset works; keep it representable.
-  if (!(m.epsilon > 0.0f)) m.epsilon = 1e-30f;
 }
 
 EmbreeScene::~EmbreeScene() = default;
@@ -85,7 +81,6 @@ EmbreeScene::EmbreeScene(EmbreeScene&&) noexcept = default;
 EmbreeScene& EmbreeScene::operator=(EmbreeScene&&) noexcept = default;
 
 const Bounds3& EmbreeScene::bounds() const { return impl_->bounds; }
-float EmbreeScene::epsilon() const { return impl_->epsilon; }
 size_t EmbreeScene::triangleCount() const { return impl_->triangles; }
 
 bool EmbreeScene::intersect(const glm::vec3& o, const glm::vec3& d, float tnear, float tfar, Hit& hit) const {
@@ -120,6 +115,25 @@ glm::vec3 EmbreeScene::shadingNormal(const Hit& hit) const {
                 hit.barycentric.x * normals[idx[t + 1]] + hit.barycentric.y * normals[idx[t + 2]];
   float len = glm::length(n);
   return len > 0.0f && std::isfinite(len) ? n / len : hit.geometricNormal;
+}
+
+void EmbreeScene::triangle(int mesh, int tri, glm::vec3& v0, glm::vec3& v1, glm::vec3& v2) const {
+  const auto& p = impl_->positions[mesh];
+  const auto& idx = impl_->indices[mesh];
+  size_t t = 3 * static_cast<size_t>(tri);
+  v0 = p[idx[t]];
+  v1 = p[idx[t + 1]];
+  v2 = p[idx[t + 2]];
+}
+
+SurfacePoint EmbreeScene::surfacePoint(const Hit& hit, const glm::dvec3& origin, const glm::dvec3& dir) const {
+  glm::vec3 v0, v1, v2;
+  triangle(hit.mesh, hit.triangle, v0, v1, v2);
+  if (auto c = crossTrianglePlane(v0, v1, v2, origin, dir)) return pointOnTriangle(v0, v1, v2, c->b);
+  SurfacePoint sp;
+  sp.p = glm::vec3(origin + static_cast<double>(hit.t) * dir);
+  sp.error = conservativeError(sp.p);
+  return sp;
 }
 
 bool EmbreeScene::occluded(const glm::vec3& o, const glm::vec3& target) const {

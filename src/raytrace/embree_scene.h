@@ -4,6 +4,7 @@
 #include <span>
 #include <vector>
 
+#include "core/ray_offset.h"
 #include "scene/scene.h"
 
 namespace penumbra::raytrace {
@@ -23,10 +24,6 @@ class EmbreeScene {
 
   // Bounds of every vertex.
   const Bounds3& bounds() const;
-  // Shadow-ray origin offset in metres: 1e-4 * bounds diagonal, so that the bias is the same
-  // fraction of the scene at any scale (float positions carry ~1e-7 relative error, Embree's
-  // robust triangle test a little more; 1e-4 is three orders of magnitude above both).
-  float epsilon() const;
   size_t triangleCount() const;
 
   struct Hit {
@@ -40,10 +37,17 @@ class EmbreeScene {
   bool intersect(const glm::vec3& origin, const glm::vec3& direction, float tnear, float tfar, Hit& hit) const;
   // Interpolated vertex normal at a hit (the geometric normal when the mesh has none).
   glm::vec3 shadingNormal(const Hit& hit) const;
+  // The vertices of a hit's triangle (mesh, triangle as in Hit).
+  void triangle(int mesh, int triangle, glm::vec3& v0, glm::vec3& v1, glm::vec3& v2) const;
+  // The hit point of the ray origin + t dir on the hit's triangle, re-intersected in double
+  // (Embree's float t is off by ulps of the ray's length, far more than the point's own
+  // rounding), with its error bound (core/ray_offset.h). Falls back to origin + hit.t dir with
+  // a conservative bound when the ray is parallel to the triangle's plane.
+  SurfacePoint surfacePoint(const Hit& hit, const glm::dvec3& origin, const glm::dvec3& dir) const;
 
   // Is anything hit on the segment from origin towards target? The segment ends just short of
   // the target (at (1 - 1e-4) of the distance) so geometry at the target itself, such as a
-  // light's own quad, does not count. The caller offsets the origin (see shadowRayOrigin()).
+  // light's own quad, does not count. The caller offsets the origin (core/ray_offset.h).
   bool occluded(const glm::vec3& origin, const glm::vec3& target) const;
   // occluded(origin, targets[i]) for every i into out[i] (1 = occluded), traced as packets.
   void occluded(const glm::vec3& origin, std::span<const glm::vec3> targets, std::span<uint8_t> out) const;

@@ -8,8 +8,8 @@ namespace penumbra::raytrace {
 void Receivers::validate() const {
   if (width <= 0 || height <= 0) throw InputError("receivers: empty image");
   size_t n = pixelCount();
-  if (position.size() != n || normal.size() != n || covered.size() != n)
-    throw InputError("receivers: position, normal and covered need width * height entries");
+  if (position.size() != n || normal.size() != n || covered.size() != n || (!error.empty() && error.size() != n))
+    throw InputError("receivers: position, normal, covered (and error) need width * height entries");
 }
 
 Receivers receiversFromImages(const Image& pos, const Image& nrm) {

@@ -6,26 +6,34 @@
 
 #include "core/image.h"
 #include "core/math.h"
+#include "core/ray_offset.h"
 
 namespace penumbra::raytrace {
 
 // Per pixel, row-major, row 0 at the top: the world-space surface point (metres) and unit
-// normal seen through the pixel centre. covered[i] = 0 where no surface is seen (the other two
-// entries are then ignored). The normal serves twice: shadow rays leave along it (flipped to
-// the light's side, see shadowRayOrigin) and it is cos_i in the irradiance ratio; a geometric
-// normal keeps interpolated normals from shadowing their own surface. The GPU renderer fills
-// this from its G-buffer; primaryHits() fills it from Embree camera rays.
+// normal seen through the pixel centre. covered[i] = 0 where no surface is seen (the other
+// entries are then ignored). The normal serves twice: shadow rays leave along it (the seen
+// side, see shadowRayOrigin) and it is cos_i in the irradiance ratio; a geometric normal keeps
+// interpolated normals from shadowing their own surface. `error` bounds each position's
+// rounding error per component (metres, core/ray_offset.h): what the shadow ray's origin is
+// offset by. Empty means unknown: conservativeError() of the position is used. The GPU
+// renderer fills positions from its G-buffer (refineReceivers() then re-intersects them);
+// primaryHits() fills them from Embree camera rays.
 struct Receivers {
   int width = 0;
   int height = 0;
   std::vector<glm::vec3> position;
   std::vector<glm::vec3> normal;
   std::vector<uint8_t> covered;
+  std::vector<glm::vec3> error;  // empty or one per pixel
 
   size_t pixelCount() const { return static_cast<size_t>(width) * static_cast<size_t>(height); }
   size_t index(int x, int y) const { return static_cast<size_t>(y) * width + x; }
-  // Throws InputError unless the three arrays hold width * height entries (width, height > 0).
+  // Throws InputError unless the arrays hold width * height entries (width, height > 0; error
+  // may be empty).
   void validate() const;
+  // The error bound of pixel k's position (error[k], or conservativeError(position[k])).
+  glm::vec3 errorAt(size_t k) const { return error.empty() ? conservativeError(position[k]) : error[k]; }
 };
 
 // Receivers from G-buffer images (row 0 at the top): `positions` with channels X, Y, Z, A

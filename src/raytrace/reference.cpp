@@ -15,7 +15,7 @@ VisibilityResult traceReference(const EmbreeScene& scene, const scene::Light& li
   bruteForce.enabled = false;
   VisibilityResult out;
   Stopwatch clock;
-  sampleLight(tracer, cells, receivers, scene.epsilon(), bruteForce, out, {&progress, 0.0f, 1.0f});
+  sampleLight(tracer, cells, receivers, settings.offsetScale, bruteForce, out, {&progress, 0.0f, 1.0f});
   out.stats.tracingMs = clock.elapsedMs();
   return out;
 }

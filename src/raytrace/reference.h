@@ -9,10 +9,11 @@ namespace penumbra::raytrace {
 struct ReferenceSettings {
   int cells = 32;     // K: the light is split into K x K cells, one shadow ray each
   uint32_t seed = 1;  // jitter of the cell samples (the same for every pixel; see LightCells)
+  float offsetScale = 1.0f;  // multiplies each ray origin's error-bound offset (tests sweep it)
 };
 
-// For each covered pixel, a shadow ray from the receiver (offset by EmbreeScene::epsilon()
-// along its normal, towards the light) to the jittered sample of each of the K x K cells,
+// For each covered pixel, a shadow ray from the receiver (offset along its normal by its own
+// error bound, shadowRayOrigin) to the jittered sample of each of the K x K cells above its plane,
 // traced with Embree; parallel over rows. Identical, bit for bit, to traceCbrt with the Embree
 // tracer, coherence off and cells = K for the same seed. Throws Cancelled when progress
 // returns false.

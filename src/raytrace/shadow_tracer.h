@@ -3,6 +3,7 @@
 #include <span>
 
 #include "raytrace/embree_scene.h"
+#include "raytrace/receivers.h"
 
 namespace penumbra::raytrace {
 
@@ -34,13 +35,18 @@ class EmbreeTracer final : public ShadowTracer {
   const EmbreeScene& scene_;
 };
 
-// Shadow-ray origin for a receiver at p with unit normal n (facing the viewer: the side of
-// the surface that is seen): p moved by eps (metres, use EmbreeScene::epsilon()) along n, so
-// rays to light points below the seen side's tangent plane go into the surface and are
-// blocked by it, as they are for an opaque surface; a surface seen from its unlit side is
-// dark. lightCentre is unused and kept for the callers' convenience.
-inline glm::vec3 shadowRayOrigin(const glm::vec3& p, const glm::vec3& n, const glm::vec3& /*lightCentre*/, float eps) {
-  return p + eps * n;
+// Shadow-ray origin for receiver k: its position offset along its normal (the seen side) by
+// its own error bound (offsetRayOrigin, core/ray_offset.h), times `offsetScale` (1 = the bound;
+// tests sweep it). Only the receiver's own rounding sets the offset, never the scene's size.
+// Rays to light points on or below the seen side's tangent plane are not traced: the opaque
+// receiver blocks them (see belowSurface), so a surface seen from its unlit side is dark.
+inline glm::vec3 shadowRayOrigin(const Receivers& r, size_t k, float offsetScale = 1.0f) {
+  return offsetRayOrigin(r.position[k], r.errorAt(k), r.normal[k], offsetScale);
+}
+
+// True when lightPoint is on or below the plane through p with unit normal n.
+inline bool belowSurface(const glm::vec3& p, const glm::vec3& n, const glm::vec3& lightPoint) {
+  return !(glm::dot(lightPoint - p, n) > 0.0f);
 }
 
 }  // namespace penumbra::raytrace

@@ -50,7 +50,17 @@ struct Camera {
   }
 };
 
+// A scene farther than this from the world origin (metres) is stored relative to a local
+// origin near it (Scene::origin), chosen in double when the file is read.
+inline constexpr double kLocalOriginDistance = 1000.0;
+
+// Every position in a Scene (meshes, lights, camera) is local: world = local + origin. The
+// origin is zero for scenes near the world origin; for one far from it (a site 20 km out) it
+// is the scene's anchor rounded to metres, so that float32 positions, on the CPU and the GPU
+// alike, keep their precision (0.1 mm at 1 km) wherever the scene is. Scene files and glTF
+// keep world coordinates; nothing the user writes changes.
 struct Scene {
+  glm::dvec3 origin{0.0};  // metres, world coordinates of the local origin
   std::vector<Mesh> meshes;
   std::vector<Material> materials;
   std::vector<Texture> textures;

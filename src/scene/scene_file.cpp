@@ -3,6 +3,7 @@
 
 #include <cfloat>
 #include <filesystem>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -55,12 +56,23 @@ class Reader {
     return *it;
   }
 
-  float number(const json& v, const std::string& at) const {
+  float number(const json& v, const std::string& at) const { return static_cast<float>(numberD(v, at)); }
+  double numberD(const json& v, const std::string& at) const {
     if (!v.is_number()) fail(at, std::string("expected a number, got ") + v.type_name());
     double d = v.get<double>();
     if (!std::isfinite(d) || std::abs(d) > FLT_MAX) fail(at, "must be a finite number");
-    return static_cast<float>(d);
+    return d;
   }
+
+  // A position in world coordinates (3 numbers), read in double and returned relative to the
+  // scene's local origin (Scene::origin), so float keeps its precision near the scene.
+  glm::vec3 point(const json& v, const std::string& at) const {
+    if (!v.is_array() || v.size() != 3) fail(at, "expected an array of 3 numbers");
+    glm::dvec3 w(0.0);
+    for (int i = 0; i < 3; ++i) w[i] = numberD(v[i], at + "[" + std::to_string(i) + "]");
+    return glm::vec3(w - origin);
+  }
+  glm::dvec3 origin{0.0};
 
   template <int N>
   glm::vec<N, float> vec(const json& v, const std::string& at) const {
@@ -129,7 +141,11 @@ glm::mat4 readPlacement(const Reader& r, const json& o, const std::string& at) {
     std::string mat = sub(at, "matrix");
     if (!v.is_array() || v.size() != 16) r.fail(mat, "expected an array of 16 numbers (column-major)");
     float a[16];
-    for (int i = 0; i < 16; ++i) a[i] = r.number(v[i], mat + "[" + std::to_string(i) + "]");
+    for (int i = 0; i < 16; ++i) {
+      double e = r.numberD(v[i], mat + "[" + std::to_string(i) + "]");
+      if (i >= 12 && i <= 14) e -= r.origin[i - 12];  // the translation, made local
+      a[i] = static_cast<float>(e);
+    }
     if (std::abs(a[3]) > 1e-6f || std::abs(a[7]) > 1e-6f || std::abs(a[11]) > 1e-6f || std::abs(a[15] - 1.0f) > 1e-6f)
       r.fail(mat, "must be affine: elements 3, 7 and 11 must be 0 and element 15 must be 1 (column-major: "
                   "the translation is elements 12-14)");
@@ -147,7 +163,8 @@ glm::mat4 readPlacement(const Reader& r, const json& o, const std::string& at) {
     if (scale.x == 0.0f || scale.y == 0.0f || scale.z == 0.0f) r.fail(s, "must be non-zero, got " + show(scale));
   }
   if (auto it = o.find("rotation_deg"); it != o.end()) rot = r.vec<3>(*it, sub(at, "rotation_deg"));
-  if (auto it = o.find("translation"); it != o.end()) t = r.vec<3>(*it, sub(at, "translation"));
+  if (auto it = o.find("translation"); it != o.end()) t = r.point(*it, sub(at, "translation"));
+  else t = glm::vec3(-r.origin);
   return placementMatrix(scale, rot, t);
 }
 
@@ -224,7 +241,7 @@ Light readLight(const Reader& r, const json& o, const std::string& at) {
   } else {
     r.fail(sub(at, "type"), "unknown light type \"" + type + "\" (expected \"rect\", \"disk\" or \"point\")");
   }
-  l.position = r.vec<3>(r.require(o, "position", at), sub(at, "position"));
+  l.position = r.point(r.require(o, "position", at), sub(at, "position"));
   if (l.isArea()) {
     l.direction = r.vec<3>(r.require(o, "direction", at), sub(at, "direction"));
     if (!(glm::length(l.direction) > 0.0f)) r.fail(sub(at, "direction"), "must be non-zero");
@@ -258,8 +275,8 @@ Camera readCamera(const Reader& r, const json& o) {
   const std::string at = "camera";
   r.keys(o, at, {"position", "target", "up", "fov_y_deg"});
   Camera c;
-  c.position = r.vec<3>(r.require(o, "position", at), sub(at, "position"));
-  c.target = r.vec<3>(r.require(o, "target", at), sub(at, "target"));
+  c.position = r.point(r.require(o, "position", at), sub(at, "position"));
+  c.target = r.point(r.require(o, "target", at), sub(at, "target"));
   if (auto it = o.find("up"); it != o.end()) c.up = r.vec<3>(*it, sub(at, "up"));
   float fov = 45.0f;
   if (auto it = o.find("fov_y_deg"); it != o.end()) fov = r.number(*it, sub(at, "fov_y_deg"));
@@ -273,6 +290,38 @@ Camera readCamera(const Reader& r, const json& o) {
   if (!(glm::length(glm::cross(glm::normalize(view), c.up)) > 1e-6f))
     r.fail(sub(at, "up"), "is parallel to the view direction");
   return c;
+}
+
+// Where the scene is: the camera's target, else the first light's position, else the first
+// model's translation, in double (malformed values are reported later, by the readers).
+std::optional<glm::dvec3> sceneAnchor(const json& root) {
+  auto at = [](const json& o, const char* key) -> const json* {
+    if (!o.is_object()) return nullptr;
+    auto it = o.find(key);
+    return it == o.end() ? nullptr : &*it;
+  };
+  auto asPoint = [](const json* v) -> std::optional<glm::dvec3> {
+    if (!v || !v->is_array() || v->size() != 3) return std::nullopt;
+    glm::dvec3 p(0.0);
+    for (int i = 0; i < 3; ++i) {
+      if (!(*v)[i].is_number()) return std::nullopt;
+      p[i] = (*v)[i].get<double>();
+      if (!std::isfinite(p[i]) || std::abs(p[i]) > FLT_MAX) return std::nullopt;
+    }
+    return p;
+  };
+  if (const json* c = at(root, "camera")) return asPoint(at(*c, "target"));
+  if (const json* l = at(root, "lights"); l && l->is_array() && !l->empty()) return asPoint(at((*l)[0], "position"));
+  if (const json* m = at(root, "models"); m && m->is_array() && !m->empty()) return asPoint(at((*m)[0], "translation"));
+  return std::nullopt;
+}
+
+// The local origin: zero for a scene within kLocalOriginDistance of the world origin (float
+// is then precise to 0.1 mm everywhere in it), else its anchor rounded to whole metres.
+glm::dvec3 localOrigin(const json& root) {
+  std::optional<glm::dvec3> a = sceneAnchor(root);
+  if (!a || glm::length(*a) <= kLocalOriginDistance) return glm::dvec3(0.0);
+  return glm::round(*a);
 }
 
 // The array root[key], required and non-empty.
@@ -300,6 +349,7 @@ Scene parseSceneFile(const std::string& text, const std::string& path) {
   r.keys(root, "", {"models", "lights", "camera", "ambient"});
   Scene scene;
   scene.path = path;
+  r.origin = scene.origin = localOrigin(root);
   const json& models = entries(r, root, "models");
   const json& lights = entries(r, root, "lights");
   for (size_t i = 0; i < lights.size(); ++i)

@@ -52,6 +52,7 @@ struct FrameInfo {
   std::string scenePath;
   std::string loadError;      // the last failed open or reload, empty if none
   size_t triangles = 0;
+  glm::dvec3 sceneOrigin{0.0};  // world coordinates of the scene's local origin (scene::Scene::origin)
   double frameMs = 0.0;       // interval since the previous frame
   double workMs = 0.0;        // CPU time of this frame's work, swap excluded
   double precomputeFrameMs = 0.0, renderMs = 0.0;  // the parts of workMs

@@ -9,6 +9,9 @@ namespace penumbra::ui {
 void drawScenePanel(ViewerState& s, const FrameInfo& info, PanelChanges& c, WidgetRects& rects) {
   if (!ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) return;
   ImGui::TextWrapped("%s  (%zu triangles)", info.scenePath.c_str(), info.triangles);
+  if (info.sceneOrigin != glm::dvec3(0.0))
+    ImGui::TextWrapped("far from the world origin: positions shown are local, world = local + (%.3f, %.3f, %.3f) m",
+                       info.sceneOrigin.x, info.sceneOrigin.y, info.sceneOrigin.z);
   ImGui::SetNextItemWidth(-60.0f);
   if (ImGui::InputText("##path", &s.openPath, ImGuiInputTextFlags_EnterReturnsTrue)) c.open = true;
   recordItemRect(rects, "scene path");

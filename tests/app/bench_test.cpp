@@ -135,6 +135,12 @@ TEST(Bench, QuickRunWritesConsistentResults) {
     EXPECT_LE(v["p99"], 1.0);
     EXPECT_GE(v["rmse"], v["mae"] * (1.0 - 1e-5)) << key.first << " " << key.second;
     EXPECT_FALSE(r[col["device"]].empty());
+    // The reference's own error was measured (two independent references differ in the
+    // penumbra) and each run is marked resolved exactly when its mae is clearly above it.
+    const double refMae = std::strtod(r[col.at("ref_mae")].c_str(), nullptr);
+    EXPECT_GT(refMae, 0.0);
+    EXPECT_LT(refMae, 0.05);
+    EXPECT_EQ(r[col.at("resolved")] == "1", v["mae"] > app::kResolvedFactor * refMae) << key.first << " " << key.second;
     mae[key] = v["mae"];
     app::BenchRow b;
     b.frameMs = v["frame_ms"];
@@ -240,4 +246,35 @@ TEST(BenchReport, ParetoFrontAndBudgets) {
   EXPECT_EQ(countOf(svg, "<circle"), 3u);
   std::string csv = app::formatCsv(rows);
   EXPECT_EQ(countOf(csv, "\n"), rows.size() + 1);
+}
+
+TEST(BenchReport, RunsWithinTheReferenceErrorAreNotRanked) {
+  // The reference's own error is 0.004: c (0.001) and d (0.006) cannot be told apart from the
+  // truth or from each other, so the faster one wins the budget and both are marked.
+  auto row = [](const char* params, double ms, double mae) {
+    app::BenchRow r;
+    r.scene = "s";
+    r.method = "raytrace";
+    r.params = params;
+    r.frameMs = ms;
+    r.err.mae = mae;
+    r.refMae = 0.004;
+    r.resolved = mae > app::kResolvedFactor * r.refMae;
+    return r;
+  };
+  std::vector<app::BenchRow> rows = {row("a", 1.0, 0.05), row("c", 50.0, 0.001), row("d", 20.0, 0.006)};
+  EXPECT_TRUE(rows[0].resolved);
+  EXPECT_FALSE(rows[1].resolved);
+  EXPECT_FALSE(rows[2].resolved);
+  EXPECT_EQ(app::bestWithinBudget(rows, 10.0), 0);
+  EXPECT_EQ(app::bestWithinBudget(rows, 100.0), 2);  // not c: 0.001 vs 0.006 is reference noise
+  app::BenchInfo info;
+  info.referenceError = {{"s", 0.004}};
+  std::string md = app::formatMarkdown(rows, {}, info);
+  EXPECT_EQ(countOf(md, "(within reference error)"), 2u);
+  EXPECT_NE(md.find("Its own error, estimated from a second reference"), std::string::npos);
+  std::string csv = app::formatCsv(rows);
+  EXPECT_NE(csv.find("ref_mae,resolved"), std::string::npos);
+  // An independent pair of references: their mean difference is sqrt(2) times one's error.
+  EXPECT_NEAR(app::referenceErrorEstimate(0.004 * std::sqrt(2.0)), 0.004, 1e-12);
 }

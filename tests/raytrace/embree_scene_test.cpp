@@ -15,7 +15,6 @@ TEST(EmbreeScene, SegmentsAreBlockedOnlyByWhatLiesBetween) {
   std::vector<scene::Mesh> meshes = {scene::makeBox({1, 1, 1}, translate(0, 1, 0))};
   EmbreeScene s(meshes);
   EXPECT_EQ(s.triangleCount(), 12u);
-  EXPECT_NEAR(s.epsilon(), 1e-4f * std::sqrt(3.0f), 1e-9f);
   EXPECT_TRUE(s.occluded({0, -1, 0}, {0, 3, 0}));
   EXPECT_FALSE(s.occluded({2, -1, 0}, {2, 3, 0}));
   // Ends just short of the target: a target on the box's surface is not blocked by it.

@@ -70,8 +70,9 @@ TEST(ImageTracer, LightLeaksAgainstEmbree) {
     long rays = 0, blocked = 0, leaks = 0, falseBlocks = 0;
     for (size_t k = 0; k < t.receivers.pixelCount(); ++k) {
       if (!t.receivers.covered[k] || !inFrontOfLight(t.light, t.receivers.position[k])) continue;
-      glm::vec3 o = shadowRayOrigin(t.receivers.position[k], t.receivers.normal[k], t.light.position, embree.epsilon());
+      glm::vec3 o = shadowRayOrigin(t.receivers, k);
       for (const glm::vec3& l : cells.points()) {
+        if (belowSurface(t.receivers.position[k], t.receivers.normal[k], l)) continue;  // never traced
         bool e = exact.occluded(o, l), i = image.occluded(o, l);
         ++rays;
         blocked += e;

@@ -13,3 +13,18 @@ penumbra_add_test(hard_cases_test
   LIBS penumbra_render penumbra_platform penumbra_shadow penumbra_raytrace
   LABELS render)
 add_dependencies(hard_cases_test penumbra_shaders)
+
+# Small detail in a big world and scenes far from the origin, every method.
+penumbra_add_test(stability_render_test
+  SOURCES render_fixture.cpp hard_cases_common.cpp stability_render_test.cpp
+  LIBS penumbra_render penumbra_platform penumbra_shadow penumbra_raytrace raytrace_test_scenes
+  LABELS render)
+add_dependencies(stability_render_test penumbra_shaders)
+
+# Not a test: prints the README's stability table (run by hand on scenes/hard/*.json).
+add_executable(stability_table stability_table.cpp render_fixture.cpp hard_cases_common.cpp)
+target_link_libraries(stability_table PRIVATE penumbra_render penumbra_platform penumbra_shadow penumbra_raytrace
+  raytrace_test_scenes GTest::gtest penumbra_warnings)
+add_dependencies(stability_table penumbra_shaders)
+target_compile_definitions(stability_table PRIVATE
+  PENUMBRA_SOURCE_DIR="${CMAKE_SOURCE_DIR}" PENUMBRA_BINARY_DIR="${CMAKE_BINARY_DIR}")

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "raytrace/primary_hits.h"
 #include "raytrace/trace_light.h"
 #include "raytrace/embree_scene.h"
 #include "render/renderer.h"
@@ -41,6 +42,7 @@ Frame renderAny(const scene::Scene& scene, const shadow::ShadowSettings& s, int 
   }
   raytrace::Receivers receivers = raytrace::receiversFromImages(f.positions, f.normals);  // geometric normals
   raytrace::EmbreeScene embree(scene);
+  raytrace::refineReceivers(embree, scene.camera, receivers);
   const scene::Light& light = scene.lights.at(0);
   raytrace::VisibilityResult v;
   v = raytrace::traceLight(embree, scene, light, receivers, s.method, s);

@@ -235,3 +235,46 @@ TEST(SceneFileGood, ShapeColourBecomesAMaterial) {
 
 }  // namespace
 }  // namespace penumbra::scene
+
+namespace penumbra::scene {
+namespace {
+
+// A scene 20 km out: stored relative to a local origin (its camera target rounded to metres),
+// subtracted in double, so local positions carry float's precision near the scene.
+TEST(SceneFileOrigin, FarScenesAreStoredRelativeToALocalOrigin) {
+  const std::string far = R"({"models": [{"shape": "box", "size": [1, 1, 1], "translation": [20000.25, 0.5, -19999.625]}],
+    "lights": [{"type": "rect", "position": [20000.9, 3, -19999.6], "direction": [0, -1, 0], "up": [0, 0, -1], "size": [1, 1]}],
+    "camera": {"position": [19998.0, 3.0, -19996.0], "target": [20000.4, 0.2, -19999.7]}})";
+  Scene s = parseSceneFile(far, kPath);
+  EXPECT_EQ(s.origin, glm::dvec3(20000.0, 0.0, -20000.0));
+  // world = local + origin, and the local values are what double arithmetic gives, rounded
+  // once to float (world coordinates in float would be 2 mm apart here).
+  EXPECT_EQ(s.lights[0].position, glm::vec3(glm::dvec3(20000.9, 3, -19999.6) - s.origin));
+  EXPECT_EQ(s.camera.target, glm::vec3(glm::dvec3(20000.4, 0.2, -19999.7) - s.origin));
+  Bounds3 b;
+  for (const glm::vec3& p : s.meshes[0].positions) b.extend(p);
+  EXPECT_FLOAT_EQ(b.lo.x, -0.25f);
+  EXPECT_FLOAT_EQ(b.hi.z, 0.875f);
+  // Without a camera the first light anchors the scene; a matrix's translation is made local.
+  Scene m = parseSceneFile(R"({"models": [{"shape": "box", "size": [1, 1, 1], "matrix":
+    [1,0,0,0, 0,1,0,0, 0,0,1,0, 5000.5,0,0,1]}], "lights": [{"type": "point", "position": [5001, 2, 0]}]})", kPath);
+  EXPECT_EQ(m.origin, glm::dvec3(5001.0, 2.0, 0.0));
+  Bounds3 mb;
+  for (const glm::vec3& p : m.meshes[0].positions) mb.extend(p);
+  EXPECT_FLOAT_EQ(mb.centre().x, -0.5f);
+  EXPECT_FLOAT_EQ(mb.centre().y, -2.0f);
+}
+
+TEST(SceneFileOrigin, ScenesNearTheOriginKeepWorldCoordinates) {
+  Scene s = parseSceneFile(sceneText(std::string("[") + kBox + "]"), kPath);
+  EXPECT_EQ(s.origin, glm::dvec3(0.0));
+  EXPECT_EQ(s.lights[0].position, glm::vec3(0, 3, 0));
+  // 999 m out is still near (float keeps 0.06 mm there).
+  Scene n = parseSceneFile(R"({"models": [{"shape": "box", "size": [1, 1, 1], "translation": [999, 0, 0]}],
+    "lights": [{"type": "point", "position": [999, 2, 0]}]})", kPath);
+  EXPECT_EQ(n.origin, glm::dvec3(0.0));
+  EXPECT_EQ(n.lights[0].position, glm::vec3(999, 2, 0));
+}
+
+}  // namespace
+}  // namespace penumbra::scene

@@ -98,3 +98,26 @@ TEST(Scenes, TexturedIsBoxTexturedOnTheGround) {
 
 }  // namespace
 }  // namespace penumbra::scene
+
+namespace penumbra::scene {
+namespace {
+
+// scenes/hard: the stability cases (README, Numerical stability) hold what their names say.
+TEST(Scenes, HardScenesHoldTheirCases) {
+  auto groundSide = [](const Scene& s) {
+    Bounds3 b;
+    for (const glm::vec3& p : s.meshes.at(0).positions) b.extend(p);
+    return b.extent().x;
+  };
+  EXPECT_NEAR(groundSide(loadScene(test::sceneFile("hard/cube-10m-ground.json"))), 10.0f, 1e-4f);
+  EXPECT_NEAR(groundSide(loadScene(test::sceneFile("hard/cube-2km-ground.json"))), 2000.0f, 1e-2f);
+  EXPECT_NEAR(groundSide(loadScene(test::sceneFile("hard/engine-400m-ground.json"))), 400.0f, 1e-3f);
+  Scene far = loadScene(test::sceneFile("hard/cube-20km-out.json"));
+  EXPECT_GT(glm::length(far.origin), 2.8e4);
+  EXPECT_LT(glm::length(far.camera.target), 1.0f);  // local: near its own origin
+  Scene engine = loadScene(test::sceneFile("hard/engine-10m-ground.json"));
+  EXPECT_GT(engine.triangleCount(), 100000u);
+}
+
+}  // namespace
+}  // namespace penumbra::scene

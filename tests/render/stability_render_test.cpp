@@ -1,0 +1,92 @@
+// Numerical stability of every method through the renderer (the CPU tracers from the G-buffer
+// as `penumbra render` runs them): the cube on a ground 10,000x its size and 10 to 100 km from
+// the origin gives the image it gives near the origin on a small ground, and an unoccluded
+// plane far out stays exactly lit.
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "../raytrace/test_scenes.h"
+#include "hard_cases_common.h"
+#include "scene/scene_file.h"
+
+namespace penumbra::test {
+namespace {
+
+constexpr int kW = 160, kH = 120;
+using shadow::Method;
+
+scene::Scene cubeScene(double ground, const glm::dvec3& offset) {
+  return scene::parseSceneFile(raytrace::testing::cubeOnGroundJson(ground, offset), "stability.json");
+}
+
+shadow::ShadowSettings settings(Method m) {
+  shadow::ShadowSettings s = hc::settingsFor(m);
+  s.lightSamples = 64;
+  s.keepSamples = true;
+  s.lightCells = 16;
+  return s;
+}
+
+// Every method's image of the hard scene against its own image of the easy one, and the GPU
+// soft methods against raytrace on the hard scene.
+void expectStable(const std::string& name, const scene::Scene& hard, const scene::Scene& easy) {
+  hc::Frame ref = hc::renderAny(hard, settings(Method::kRaytrace), kW, kH);
+  // cbrt shares raytrace's receivers and offsets (tests/raytrace/stability_test.cpp holds it).
+  for (Method m : {Method::kLam, Method::kAccum, Method::kHard, Method::kPcss, Method::kRaytrace}) {
+    hc::Frame a = m == Method::kRaytrace ? ref : hc::renderAny(hard, settings(m), kW, kH);
+    hc::Frame b = hc::renderAny(easy, settings(m), kW, kH);
+    std::string why;
+    EXPECT_EQ(hc::countInvalid(a.att, &why), 0) << why;
+    hc::Diff d = hc::diffImages(a.att, b.att);
+    const double limit = m == Method::kRaytrace ? 0.003 : 0.005;
+    std::ostringstream line;
+    line << name << " " << hc::name(m) << ": mean |diff| against the easy scene " << d.mean << " over " << d.pixels
+         << " px";
+    if (m == Method::kLam || m == Method::kAccum) line << "; against raytrace " << hc::diffImages(a.att, ref.att).mean;
+    hc::report("stability", line.str());
+    EXPECT_GT(d.pixels, kW * kH / 2);
+    EXPECT_LE(d.mean, limit) << name << " " << hc::name(m) << hc::diagnose("stability_" + name + "_" + hc::name(m), a.att, b.att);
+    if (m == Method::kLam || m == Method::kAccum) {
+      EXPECT_LE(hc::diffImages(a.att, ref.att).mean, 0.02) << name << " " << hc::name(m);
+    }
+  }
+}
+
+TEST(StabilityRender, SmallDetailOnABigGround) {
+  const scene::Scene easy = cubeScene(10.0, glm::dvec3(0.0));
+  for (double ground : {1e4}) expectStable("ground" + std::to_string(int(ground)), cubeScene(ground, {}), easy);
+}
+
+TEST(StabilityRender, FarFromTheOrigin) {
+  const scene::Scene easy = cubeScene(10.0, glm::dvec3(0.0));
+  for (double far : {1e4, 1e5})
+    expectStable("far" + std::to_string(int(far)), cubeScene(10.0, glm::dvec3(far + 0.37, 0.0, far - 0.61)), easy);
+}
+
+TEST(StabilityRender, UnoccludedPlaneFarOutIsExactlyLit) {
+  for (double far : {1e5 + 0.37}) {
+    std::ostringstream j;
+    j.precision(17);
+    j << R"({"models": [{"shape": "plane", "size": [40, 40], "translation": [)" << far << ", 0, " << far
+      << R"(]}], "lights": [{"type": "rect", "position": [)" << far + 1 << ", 5, " << far
+      << R"(], "direction": [-0.2, -1, 0], "up": [0, 0, 1], "size": [1, 1]}], "camera": {"position": [)" << far - 3
+      << ", 5, " << far + 4 << R"(], "target": [)" << far << ", 0, " << far << "]}}";
+    const scene::Scene s = scene::parseSceneFile(j.str(), "plane.json");
+    for (Method m : {Method::kLam, Method::kAccum, Method::kHard, Method::kPcss, Method::kRaytrace}) {
+      hc::Frame f = hc::renderAny(s, settings(m), 64, 48);
+      int covered = 0, dark = 0;
+      for (int y = 0; y < 48; ++y)
+        for (int x = 0; x < 64; ++x) {
+          if (f.att.at(x, y, 1) <= 0.0f) continue;
+          ++covered;
+          dark += f.att.at(x, y, 0) != 1.0f;
+        }
+      EXPECT_GT(covered, 1000);
+      EXPECT_EQ(dark, 0) << hc::name(m) << " at " << far << hc::diagnose(std::string("far_plane_") + hc::name(m), f.att);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace penumbra::test
