@@ -6,11 +6,11 @@
 #include "sample_views.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 
-layout(binding = 0) uniform sampler2D gPosition;
-layout(binding = 1) uniform sampler2D gNormal;
-layout(binding = 3) uniform sampler2DArray uViewMaps;
-layout(std430, binding = 0) readonly buffer Views { LightViewGpu views[]; };
-layout(rg32f, binding = 0) uniform image2D uAccum;
+layout(binding = BIND_TEX_GBUFFER_POSITION) uniform sampler2D gPosition;
+layout(binding = BIND_TEX_GBUFFER_NORMAL) uniform sampler2D gNormal;
+layout(binding = BIND_TEX_VIEW_MAPS) uniform sampler2DArray uViewMaps;
+layout(std430, binding = BIND_SSBO_VIEWS) readonly buffer Views { LightViewGpu views[]; };
+layout(rg32f, binding = BIND_IMAGE_OUTPUT) uniform image2D uAccum;
 
 uniform ivec2 uSize;
 uniform int uViewFirst;

@@ -1,5 +1,6 @@
 // Shared GLSL: light views, reversed-Z depth, the light list, Lambert's polygon irradiance.
 // World space is metres, y up. Depth views use reversed Z with clip z in [0, 1].
+#include "bindings.h"
 
 // A view from a point on a light (shadow/light_view.h). params = (near, far, texelAngle,
 // resolution); eye = the view's position (world).

@@ -8,10 +8,10 @@
 #include "lam_lookup.glsl"
 
 in vec2 vUv;
-layout(binding = 0) uniform sampler2D gPosition;  // xyz world (metres), w = coverage
-layout(binding = 1) uniform sampler2D gNormal;    // octahedral shading, geometric normals
-layout(binding = 2) uniform sampler2D uShadowA;   // interactive: R = ATT, G = coverage
-layout(binding = 3) uniform sampler2D uShadowB;   // the still: R = ATT, G = coverage
+layout(binding = BIND_TEX_GBUFFER_POSITION) uniform sampler2D gPosition;  // xyz world (metres), w = coverage
+layout(binding = BIND_TEX_GBUFFER_NORMAL) uniform sampler2D gNormal;    // octahedral shading, geometric normals
+layout(binding = BIND_TEX_DEBUG_SHADOW_A) uniform sampler2D uShadowA;   // interactive: R = ATT, G = coverage
+layout(binding = BIND_TEX_DEBUG_SHADOW_B) uniform sampler2D uShadowB;   // the still: R = ATT, G = coverage
 uniform int uMode;     // 0 layer index, 1 layer count, 2 layer depth, 3 LAM ATT, 4 LAM depth, 5 error
 uniform int uLayer;    // the layer shown by modes 2..4
 uniform float uScale;  // mode 5: |dATT| * uScale = 1 is red

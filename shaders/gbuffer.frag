@@ -7,7 +7,7 @@ in vec2 vUv;
 uniform vec4 uBaseColor;  // linear RGBA
 uniform vec3 uEye;        // camera position, world space
 #ifdef HAS_TEXTURE
-layout(binding = 0) uniform sampler2D uBaseColorTex;  // SRGB8_ALPHA8: decoded on sampling
+layout(binding = BIND_TEX_PASS_INPUT) uniform sampler2D uBaseColorTex;  // SRGB8_ALPHA8: decoded on sampling
 #endif
 layout(location = 0) out vec4 outPosition;
 layout(location = 1) out vec4 outNormal;

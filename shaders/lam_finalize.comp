@@ -7,8 +7,8 @@
 #include "common.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 
-layout(binding = 0) uniform sampler2DArray uEntries;  // (depth, sum wV, sum w, entry normal)
-layout(rg32ui, binding = 0) uniform writeonly uimage2DArray uDisplay;
+layout(binding = BIND_TEX_PASS_INPUT) uniform sampler2DArray uEntries;  // (depth, sum wV, sum w, entry normal)
+layout(rg32ui, binding = BIND_IMAGE_OUTPUT) uniform writeonly uimage2DArray uDisplay;
 uniform int uResolution;
 uniform int uLayers;
 

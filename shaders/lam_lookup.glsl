@@ -15,7 +15,7 @@
 // normal in the centre's view space. Each entry is a surfel: the surface point on its texel's
 // centre ray and its plane, so a pixel matches an entry by its distance to the entry's plane,
 // which is exact for planes at any slope (a floor under grazing light).
-layout(binding = 5) uniform usampler2DArray uLam;
+layout(binding = BIND_TEX_LAM) uniform usampler2DArray uLam;
 uniform mat4 uLamViewProj;
 uniform mat4 uLamView;
 uniform vec4 uLamParams;   // near, far, texelAngle, resolution
@@ -23,7 +23,7 @@ uniform vec4 uLamEye;      // light centre
 uniform vec4 uLamProj;     // P00, P11, P20, P21 of the centre view's projection
 uniform int uLamLayers;
 uniform float uLamEpsRel;  // layer epsilon as a fraction of the centre-view depth
-layout(binding = 6) uniform sampler2DArray uLamFallback;  // the resident sample views
+layout(binding = BIND_TEX_LAM_FALLBACK) uniform sampler2DArray uLamFallback;  // the resident sample views
 uniform int uLamFallbackCount;
 uniform int uLamWeighted;  // 1: irradiance-weighted votes
 uniform vec3 uLamLightDir;

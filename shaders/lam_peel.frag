@@ -1,4 +1,5 @@
 #version 450
+#include "bindings.h"
 // LAM precompute, step 1: depth-peel the light-centre view. Layer k keeps the nearest
 // surface farther than layer k-1 by more than epsilon. Peeling the centre view, rather than
 // forward-warping the sample views' pixels, gives every covered LAM texel its surfaces with
@@ -9,7 +10,7 @@ uniform vec3 uEye;      // light centre
 uniform vec3 uAxis;     // light direction (the view axis)
 uniform int uLayer;
 uniform float uEpsRel;  // epsilon as a fraction of depth
-layout(binding = 0) uniform sampler2D uPrevious;  // layer k-1: (depth, normal); depth 0 = empty
+layout(binding = BIND_TEX_PASS_INPUT) uniform sampler2D uPrevious;  // layer k-1: (depth, normal); depth 0 = empty
 layout(location = 0) out vec4 outLayer;           // (depth in metres, normal facing the eye)
 void main() {
   float d = dot(vPosition - uEye, uAxis);

@@ -9,10 +9,10 @@
 #include "sample_views.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 
-layout(binding = 0) uniform sampler2DArray uPeel;      // (depth, normal) per layer
-layout(binding = 3) uniform sampler2DArray uViewMaps;  // the batch's depth views
-layout(std430, binding = 0) readonly buffer Views { LightViewGpu views[]; };  // for eyes and offsets
-layout(rgba32f, binding = 0) uniform image2DArray uLamImage;
+layout(binding = BIND_TEX_PASS_INPUT) uniform sampler2DArray uPeel;      // (depth, normal) per layer
+layout(binding = BIND_TEX_VIEW_MAPS) uniform sampler2DArray uViewMaps;  // the batch's depth views
+layout(std430, binding = BIND_SSBO_VIEWS) readonly buffer Views { LightViewGpu views[]; };  // for eyes and offsets
+layout(rgba32f, binding = BIND_IMAGE_OUTPUT) uniform image2DArray uLamImage;
 
 uniform mat4 uCentreInvView;
 uniform vec4 uCentreProj;  // P00, P11, P20, P21 of the centre view's projection

@@ -1,7 +1,8 @@
 #version 450
+#include "bindings.h"
 // Presents a linear HDR image on the window: exposure, clamp, sRGB encode.
 in vec2 vUv;
-layout(binding = 0) uniform sampler2D uImage;
+layout(binding = BIND_TEX_PASS_INPUT) uniform sampler2D uImage;
 uniform float uExposure;
 uniform int uGrey;  // 1: show channel R as grey (attenuation views)
 out vec4 outColor;

@@ -4,7 +4,7 @@
 
 // Per view: (eye offset from the light centre along the views' x and y axes in metres,
 // projection shear P20, P21).
-layout(std140, binding = 1) uniform SampleViews { vec4 uSampleShear[1024]; };
+layout(std140, binding = BIND_UBO_SAMPLE_VIEWS) uniform SampleViews { vec4 uSampleShear[1024]; };
 uniform mat4 uSampleFrame;  // world -> the light centre's view space (the shared rotation)
 uniform vec4 uSampleProj;   // P00, P11, near, far of every sample view
 uniform float uSampleRes;   // texels per side

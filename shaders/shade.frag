@@ -7,12 +7,12 @@
 #include "shadow_lookup.glsl"
 
 in vec2 vUv;
-layout(binding = 0) uniform sampler2D gPosition;  // xyz world, w = coverage
-layout(binding = 1) uniform sampler2D gNormal;
-layout(binding = 2) uniform sampler2D gAlbedo;
+layout(binding = BIND_TEX_GBUFFER_POSITION) uniform sampler2D gPosition;  // xyz world, w = coverage
+layout(binding = BIND_TEX_GBUFFER_NORMAL) uniform sampler2D gNormal;
+layout(binding = BIND_TEX_GBUFFER_ALBEDO) uniform sampler2D gAlbedo;
 
-layout(std430, binding = 1) readonly buffer Lights { LightGpu lights[]; };
-layout(std430, binding = 2) readonly buffer Outlines { vec4 outlineVertices[]; };
+layout(std430, binding = BIND_SSBO_LIGHTS) readonly buffer Lights { LightGpu lights[]; };
+layout(std430, binding = BIND_SSBO_OUTLINES) readonly buffer Outlines { vec4 outlineVertices[]; };
 uniform int uLightCount;
 uniform vec3 uAmbient;
 

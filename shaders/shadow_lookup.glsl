@@ -2,13 +2,13 @@
 // other lights use hard shadow maps (slot in lights[l].outline.z, -1 for none).
 #include "light_views.glsl"
 
-layout(binding = 3) uniform sampler2DArray uHardMaps;
-layout(std430, binding = 3) readonly buffer HardViews { LightViewGpu hardViews[]; };
+layout(binding = BIND_TEX_VIEW_MAPS) uniform sampler2DArray uHardMaps;
+layout(std430, binding = BIND_SSBO_HARD_VIEWS) readonly buffer HardViews { LightViewGpu hardViews[]; };
 uniform float uBiasRel;  // shadow-test depth tolerance, fraction of view depth
 
 #if defined(SHADOW_TEXTURE)
 // Precomputed per pixel (accumulated shadow maps, or a CPU tracer): RG = (sum, weight).
-layout(binding = 4) uniform sampler2D uShadowTexture;
+layout(binding = BIND_TEX_SHADOW_INPUT) uniform sampler2D uShadowTexture;
 #elif defined(SHADOW_LAM)
 #include "lam_lookup.glsl"
 #elif defined(SHADOW_PCSS)

@@ -1,5 +1,6 @@
 // DebugView: one fullscreen-triangle program with a mode uniform.
 #include "render/debug_view.h"
+#include "gpu/bindings.h"
 
 #include <algorithm>
 
@@ -26,8 +27,8 @@ void DebugView::drawLam(const Renderer& r, DebugMode mode, int layer, int x, int
   lam->bindForDisplay(program_);
   program_.set("uMode", static_cast<int>(mode));
   program_.set("uLayer", layer);
-  glBindTextureUnit(0, r.positionTexture());
-  glBindTextureUnit(1, r.normalTexture());
+  glBindTextureUnit(BIND_TEX_GBUFFER_POSITION, r.positionTexture());
+  glBindTextureUnit(BIND_TEX_GBUFFER_NORMAL, r.normalTexture());
   if (mode == DebugMode::kLamAtt || mode == DebugMode::kLamDepth) {
     int side = std::min(width, height);
     draw(x + (width - side) / 2, y + (height - side) / 2, side, side);
@@ -39,8 +40,8 @@ void DebugView::drawLam(const Renderer& r, DebugMode mode, int layer, int x, int
 void DebugView::drawError(GLuint shadowA, GLuint shadowB, float scale, int x, int y, int width, int height) const {
   program_.set("uMode", static_cast<int>(DebugMode::kError));
   program_.set("uScale", scale);
-  glBindTextureUnit(2, shadowA);
-  glBindTextureUnit(3, shadowB);
+  glBindTextureUnit(BIND_TEX_DEBUG_SHADOW_A, shadowA);
+  glBindTextureUnit(BIND_TEX_DEBUG_SHADOW_B, shadowB);
   draw(x, y, width, height);
 }
 

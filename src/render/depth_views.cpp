@@ -1,5 +1,6 @@
 // DepthViews: batched depth-only rendering from light samples.
 #include "render/depth_views.h"
+#include "gpu/bindings.h"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -69,7 +70,7 @@ SampleViewsUniforms::SampleViewsUniforms(const std::vector<shadow::LightView>& v
 }
 
 void SampleViewsUniforms::bind(const gpu::Program& p) const {
-  glBindBufferBase(GL_UNIFORM_BUFFER, 1, ubo_.id());
+  glBindBufferBase(GL_UNIFORM_BUFFER, BIND_UBO_SAMPLE_VIEWS, ubo_.id());
   p.set("uSampleFrame", frame_);
   p.set("uSampleProj", proj_);
   p.set("uSampleRes", resolution_);

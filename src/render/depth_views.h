@@ -5,19 +5,13 @@
 
 #include "gpu/program.h"
 #include "gpu/resources.h"
+#include "render/gpu_layouts.h"
 #include "render/gpu_scene.h"
 #include "shadow/light_view.h"
 
 namespace penumbra::render {
 
-// std430 image of shadow::LightView (shaders/common.glsl).
-struct LightViewGpu {
-  glm::mat4 viewProj;
-  glm::mat4 view;
-  glm::vec4 params;  // near, far, texelAngle, resolution
-  glm::vec4 eye;
-};
-static_assert(sizeof(LightViewGpu) == 160);
+// The std430 image of a view (render/gpu_layouts.h).
 LightViewGpu toGpu(const shadow::LightView& v);
 
 class DepthViews {

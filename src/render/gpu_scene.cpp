@@ -1,5 +1,6 @@
 // GpuScene: upload and draw.
 #include "render/gpu_scene.h"
+#include "gpu/bindings.h"
 
 namespace penumbra::render {
 
@@ -91,7 +92,7 @@ void GpuScene::drawShaded(const gpu::Program& untextured, const gpu::Program& te
     const gpu::Program& prog = tex ? textured : untextured;
     prog.use();
     glProgramUniform4fv(prog.id(), prog.location("uBaseColor"), 1, &d.baseColor[0]);
-    if (tex) glBindTextureUnit(0, textures_[d.texture].id());
+    if (tex) glBindTextureUnit(BIND_TEX_PASS_INPUT, textures_[d.texture].id());
     glDrawElementsBaseVertex(GL_TRIANGLES, d.count, GL_UNSIGNED_INT,
                              reinterpret_cast<const void*>(d.firstIndex * sizeof(uint32_t)), d.baseVertex);
   }

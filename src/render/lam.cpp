@@ -1,5 +1,6 @@
 // Lam: GPU precompute (peel + batched votes) and display binding.
 #include "render/lam.h"
+#include "gpu/bindings.h"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -95,7 +96,7 @@ void Lam::peel(const GpuScene& scene) {
   peelProgram_.set("uAxis", light_.direction);
   peelProgram_.set("uEpsRel", config_.epsilonRel);
   peelProgram_.use();
-  glBindTextureUnit(0, previous_.id());
+  glBindTextureUnit(BIND_TEX_PASS_INPUT, previous_.id());
   GLuint query = 0;
   glCreateQueries(GL_ANY_SAMPLES_PASSED, 1, &query);
   stats_.layersUsed = 0;
@@ -159,10 +160,10 @@ bool Lam::build(const GpuScene& scene, int maxViews) {
       p.set("uLightDir", light_.direction);
       sampleUniforms_->bind(p);
       p.use();
-      glBindTextureUnit(0, peel_.id());
-      glBindTextureUnit(3, batch_->texture());
-      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, viewsSsbo_.id());
-      glBindImageTexture(0, lam_.id(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_RGBA32F);
+      glBindTextureUnit(BIND_TEX_PASS_INPUT, peel_.id());
+      glBindTextureUnit(BIND_TEX_VIEW_MAPS, batch_->texture());
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BIND_SSBO_VIEWS, viewsSsbo_.id());
+      glBindImageTexture(BIND_IMAGE_OUTPUT, lam_.id(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_RGBA32F);
       glDispatchCompute((r + 7) / 8, (r + 7) / 8, 1);
       glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     });
@@ -179,8 +180,8 @@ void Lam::finalize() {
   finalizeProgram_.set("uResolution", r);
   finalizeProgram_.set("uLayers", std::max(stats_.layersUsed, 1));
   finalizeProgram_.use();
-  glBindTextureUnit(0, lam_.id());
-  glBindImageTexture(0, display_.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RG32UI);
+  glBindTextureUnit(BIND_TEX_PASS_INPUT, lam_.id());
+  glBindImageTexture(BIND_IMAGE_OUTPUT, display_.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RG32UI);
   glDispatchCompute((r + 7) / 8, (r + 7) / 8, 1);
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
 }
@@ -206,7 +207,7 @@ void Lam::computeLayerStats() {
 }
 
 void Lam::bindForDisplay(const gpu::Program& p) const {
-  glBindTextureUnit(5, display_.id());
+  glBindTextureUnit(BIND_TEX_LAM, display_.id());
   p.set("uLamViewProj", centre_.viewProj);
   p.set("uLamView", centre_.view);
   p.set("uLamParams", glm::vec4(centre_.nearPlane, centre_.farPlane, centre_.texelAngle, float(config_.resolution)));
@@ -214,7 +215,7 @@ void Lam::bindForDisplay(const gpu::Program& p) const {
   p.set("uLamProj", glm::vec4(centre_.proj[0][0], centre_.proj[1][1], centre_.proj[2][0], centre_.proj[2][1]));
   p.set("uLamLayers", std::max(stats_.layersUsed, 1));
   p.set("uLamEpsRel", config_.epsilonRel);
-  glBindTextureUnit(6, fallbackMaps_.id());
+  glBindTextureUnit(BIND_TEX_LAM_FALLBACK, fallbackMaps_.id());
   fallbackUniforms_->bind(p);
   p.set("uLamFallbackCount", fallbackDone_);
   p.set("uLamWeighted", config_.weighted ? 1 : 0);

@@ -1,5 +1,6 @@
 // Presenter: fullscreen triangle over a texture.
 #include "render/present.h"
+#include "gpu/bindings.h"
 
 namespace penumbra::render {
 
@@ -16,7 +17,7 @@ void Presenter::draw(GLuint texture, int x, int y, int width, int height, float 
   program_.set("uExposure", exposure);
   program_.set("uGrey", grey ? 1 : 0);
   program_.use();
-  glBindTextureUnit(0, texture);
+  glBindTextureUnit(BIND_TEX_PASS_INPUT, texture);
   glBindVertexArray(vao_.id());
   glDrawArrays(GL_TRIANGLES, 0, 3);
 }

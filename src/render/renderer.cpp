@@ -1,5 +1,7 @@
 // Renderer: pass orchestration, targets, read-back.
 #include "render/renderer.h"
+#include "gpu/bindings.h"
+#include "render/gpu_layouts.h"
 
 #include <algorithm>
 
@@ -14,14 +16,6 @@ namespace penumbra::render {
 namespace {
 
 using shadow::Method;
-
-struct LightGpu {
-  glm::vec4 position;   // w: 0 point, 1 rect, 2 disk
-  glm::vec4 direction;  // w: 1 shadowed
-  glm::vec4 radiance;
-  glm::ivec4 outline;   // first vertex, count, hard slot, 0
-};
-static_assert(sizeof(LightGpu) == 64);
 
 constexpr int kAccumBatch = 32;
 
@@ -218,11 +212,11 @@ void Renderer::runAccumulation() {
     p.set("uWeighted", settings_.weighting == shadow::LamWeighting::kIrradiance ? 1 : 0);
     accumUniforms_->bind(p);
     p.use();
-    glBindTextureUnit(0, position_.id());
-    glBindTextureUnit(1, normal_.id());
-    glBindTextureUnit(3, accumBatch_->texture());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, accumViewsSsbo_.id());
-    glBindImageTexture(0, shadowInput_.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RG32F);
+    glBindTextureUnit(BIND_TEX_GBUFFER_POSITION, position_.id());
+    glBindTextureUnit(BIND_TEX_GBUFFER_NORMAL, normal_.id());
+    glBindTextureUnit(BIND_TEX_VIEW_MAPS, accumBatch_->texture());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BIND_SSBO_VIEWS, accumViewsSsbo_.id());
+    glBindImageTexture(BIND_IMAGE_OUTPUT, shadowInput_.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RG32F);
     glDispatchCompute((width_ + 7) / 8, (height_ + 7) / 8, 1);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
   }
@@ -301,15 +295,15 @@ void Renderer::renderFrame(const scene::Camera& camera, int width, int height) {
   if (settings_.method == Method::kPcss && !lights_.empty())
     shade.set("uPcssLightSize", lights_[0].type == scene::LightType::kDisk ? 2.0f * lights_[0].radius
                                                                             : std::sqrt(lights_[0].area()));
-  glBindTextureUnit(0, position_.id());
-  glBindTextureUnit(1, normal_.id());
-  glBindTextureUnit(2, albedo_.id());
-  if (hardMaps_) glBindTextureUnit(3, hardMaps_->texture());
-  glBindTextureUnit(4, shadowInput_.id());
+  glBindTextureUnit(BIND_TEX_GBUFFER_POSITION, position_.id());
+  glBindTextureUnit(BIND_TEX_GBUFFER_NORMAL, normal_.id());
+  glBindTextureUnit(BIND_TEX_GBUFFER_ALBEDO, albedo_.id());
+  if (hardMaps_) glBindTextureUnit(BIND_TEX_VIEW_MAPS, hardMaps_->texture());
+  glBindTextureUnit(BIND_TEX_SHADOW_INPUT, shadowInput_.id());
   if (lam_) lam_->bindForDisplay(shade);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, lightsSsbo_.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, outlinesSsbo_.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, hardViewsSsbo_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BIND_SSBO_LIGHTS, lightsSsbo_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BIND_SSBO_OUTLINES, outlinesSsbo_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BIND_SSBO_HARD_VIEWS, hardViewsSsbo_.id());
   shade.use();
   glBindVertexArray(emptyVao_.id());
   glDrawArrays(GL_TRIANGLES, 0, 3);

@@ -1,0 +1,32 @@
+// Binding points shared by the engine and the shaders: the only place their numbers are
+// written. C++ includes this file through src/gpu/bindings.h; GLSL through #include.
+// Plain #define lines only: the one preprocessor syntax both languages read.
+#ifndef PENUMBRA_BINDINGS_H
+#define PENUMBRA_BINDINGS_H
+
+// Texture units of the frame passes (shade, accumulation, debug views).
+#define BIND_TEX_GBUFFER_POSITION 0  // RGBA32F: xyz (metres, scene-local), w = coverage
+#define BIND_TEX_GBUFFER_NORMAL 1    // RGBA16F: octahedral shading and geometric normals
+#define BIND_TEX_GBUFFER_ALBEDO 2    // SRGB8_ALPHA8
+#define BIND_TEX_VIEW_MAPS 3         // DEPTH32F arrays: hard shadow maps, a batch of sample views
+#define BIND_TEX_SHADOW_INPUT 4      // RG32F: a shadow factor computed elsewhere (CPU, accumulation)
+#define BIND_TEX_LAM 5               // RG32UI array: the LAM's packed entries
+#define BIND_TEX_LAM_FALLBACK 6      // DEPTH32F array: the LAM's resident sample views
+#define BIND_TEX_DEBUG_SHADOW_A 2    // debug views: the interactive shadow factor
+#define BIND_TEX_DEBUG_SHADOW_B 3    // debug views: the still's
+// Single-input passes (present, LAM peel, vote and finalize, the G-buffer's base colour).
+#define BIND_TEX_PASS_INPUT 0
+
+// Image units.
+#define BIND_IMAGE_OUTPUT 0  // the compute passes' target (accumulation, LAM votes, finalize)
+
+// Shader storage buffers (std430; layouts in src/render/gpu_layouts.h and shaders/common.glsl).
+#define BIND_SSBO_VIEWS 0       // LightViewGpu[]: the sample views being voted
+#define BIND_SSBO_LIGHTS 1      // LightGpu[]
+#define BIND_SSBO_OUTLINES 2    // vec4[]: lights' outline vertices
+#define BIND_SSBO_HARD_VIEWS 3  // LightViewGpu[]: the hard shadow maps' views
+
+// Uniform buffers (std140).
+#define BIND_UBO_SAMPLE_VIEWS 1  // vec4[1024]: the sample views' shears (sample_views.glsl)
+
+#endif

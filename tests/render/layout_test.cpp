@@ -1,0 +1,71 @@
+// The std430 structs of render/gpu_layouts.h against the driver's own layout of the shaders'
+// declarations (shaders/common.glsl, compiled in shaders/layout_probe.comp), and the binding
+// points the shaders declare against shaders/bindings.h.
+#include <gtest/gtest.h>
+
+#include <cstddef>
+
+#include "gpu/bindings.h"
+#include "gpu/program.h"
+#include "render/gpu_layouts.h"
+#include "render_fixture.h"
+
+namespace penumbra::render {
+namespace {
+
+GLint resourceProperty(GLuint program, GLenum interface, const char* name, GLenum property) {
+  GLuint index = glGetProgramResourceIndex(program, interface, name);
+  EXPECT_NE(index, GL_INVALID_INDEX) << name;
+  if (index == GL_INVALID_INDEX) return -1;
+  GLint value = -1;
+  glGetProgramResourceiv(program, interface, index, 1, &property, 1, nullptr, &value);
+  return value;
+}
+
+GLint offsetOf(GLuint p, const char* name) { return resourceProperty(p, GL_BUFFER_VARIABLE, name, GL_OFFSET); }
+
+TEST(GpuLayouts, Std430StructsMatchTheShaders) {
+  test::ensureContext();
+  gpu::Program probe = gpu::Program::compute("layout_probe.comp");
+  const GLuint p = probe.id();
+  EXPECT_EQ(offsetOf(p, "lights[0].position"), static_cast<GLint>(offsetof(LightGpu, position)));
+  EXPECT_EQ(offsetOf(p, "lights[0].direction"), static_cast<GLint>(offsetof(LightGpu, direction)));
+  EXPECT_EQ(offsetOf(p, "lights[0].radiance"), static_cast<GLint>(offsetof(LightGpu, radiance)));
+  EXPECT_EQ(offsetOf(p, "lights[0].outline"), static_cast<GLint>(offsetof(LightGpu, outline)));
+  EXPECT_EQ(resourceProperty(p, GL_BUFFER_VARIABLE, "lights[0].position", GL_TOP_LEVEL_ARRAY_STRIDE),
+            static_cast<GLint>(sizeof(LightGpu)));
+  EXPECT_EQ(offsetOf(p, "views[0].viewProj"), static_cast<GLint>(offsetof(LightViewGpu, viewProj)));
+  EXPECT_EQ(offsetOf(p, "views[0].view"), static_cast<GLint>(offsetof(LightViewGpu, view)));
+  EXPECT_EQ(offsetOf(p, "views[0].params"), static_cast<GLint>(offsetof(LightViewGpu, params)));
+  EXPECT_EQ(offsetOf(p, "views[0].eye"), static_cast<GLint>(offsetof(LightViewGpu, eye)));
+  EXPECT_EQ(resourceProperty(p, GL_BUFFER_VARIABLE, "views[0].viewProj", GL_TOP_LEVEL_ARRAY_STRIDE),
+            static_cast<GLint>(sizeof(LightViewGpu)));
+  // Column-major mat4: 16 bytes between columns, as glm stores them.
+  EXPECT_EQ(resourceProperty(p, GL_BUFFER_VARIABLE, "views[0].view", GL_MATRIX_STRIDE), 16);
+  // The blocks sit at the binding points the header names.
+  EXPECT_EQ(resourceProperty(p, GL_SHADER_STORAGE_BLOCK, "Lights", GL_BUFFER_BINDING), BIND_SSBO_LIGHTS);
+  EXPECT_EQ(resourceProperty(p, GL_SHADER_STORAGE_BLOCK, "Views", GL_BUFFER_BINDING), BIND_SSBO_VIEWS);
+}
+
+TEST(GpuLayouts, ShadersBindWhereTheHeaderSays) {
+  // The shade pass's samplers and buffers, read back from the linked program.
+  test::ensureContext();
+  gpu::Program shade = gpu::Program::graphics("fullscreen.vert", "shade.frag", {"SHADOW_LAM"});
+  const GLuint p = shade.id();
+  auto unit = [&](const char* name) {
+    GLint loc = glGetUniformLocation(p, name);
+    EXPECT_GE(loc, 0) << name;
+    GLint v = -1;
+    if (loc >= 0) glGetUniformiv(p, loc, &v);
+    return v;
+  };
+  EXPECT_EQ(unit("gPosition"), BIND_TEX_GBUFFER_POSITION);
+  EXPECT_EQ(unit("gNormal"), BIND_TEX_GBUFFER_NORMAL);
+  EXPECT_EQ(unit("gAlbedo"), BIND_TEX_GBUFFER_ALBEDO);
+  EXPECT_EQ(unit("uLam"), BIND_TEX_LAM);
+  EXPECT_EQ(resourceProperty(p, GL_SHADER_STORAGE_BLOCK, "Lights", GL_BUFFER_BINDING), BIND_SSBO_LIGHTS);
+  EXPECT_EQ(resourceProperty(p, GL_SHADER_STORAGE_BLOCK, "Outlines", GL_BUFFER_BINDING), BIND_SSBO_OUTLINES);
+}
+
+}  // namespace
+}  // namespace penumbra::render
