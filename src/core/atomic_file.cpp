@@ -1,4 +1,4 @@
-// writeAtomically: temp name + rename.
+// writeAtomically and writeAllAtomically: temporary names, then renames.
 #include "core/atomic_file.h"
 
 #include <unistd.h>
@@ -7,27 +7,53 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "core/interrupt.h"
 
 namespace penumbra {
 
-void writeAtomically(const std::string& path, const std::function<void(const std::string&)>& write) {
-  // Keep the extension last: some writers pick the format from it.
+namespace {
+
+// Keep the extension last: some writers pick the format from it.
+std::string temporaryName(const std::string& path) {
   std::filesystem::path p(path);
-  std::string tmp = (p.parent_path() / ("." + p.stem().string() + ".tmp" +
-                                        std::to_string(::getpid()) + p.extension().string()))
-                        .string();
+  return (p.parent_path() /
+          ("." + p.stem().string() + ".tmp" + std::to_string(::getpid()) + p.extension().string()))
+      .string();
+}
+
+void removeTemporary(const std::string& tmp) {
+  std::remove(tmp.c_str());
+  unregisterTemporary(tmp);
+}
+
+}  // namespace
+
+void writeAllAtomically(const std::vector<FileWrite>& files) {
+  std::vector<std::string> tmps;
   try {
-    write(tmp);
+    for (const FileWrite& f : files) {
+      tmps.push_back(temporaryName(f.path));
+      registerTemporary(tmps.back());
+      f.write(tmps.back());
+    }
   } catch (...) {
-    std::remove(tmp.c_str());
+    for (const std::string& t : tmps) removeTemporary(t);
     throw;
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw InputError(path + ": cannot write: " + ec.message());
+  SignalsHeld held;  // the renames finish together or a signal waits for them
+  for (size_t i = 0; i < files.size(); ++i) {
+    std::error_code ec;
+    std::filesystem::rename(tmps[i], files[i].path, ec);
+    unregisterTemporary(tmps[i]);
+    if (ec) {
+      for (size_t j = i; j < files.size(); ++j) removeTemporary(tmps[j]);
+      throw InputError(files[i].path + ": cannot write: " + ec.message());
+    }
   }
+}
+
+void writeAtomically(const std::string& path, const std::function<void(const std::string&)>& write) {
+  writeAllAtomically({FileWrite{path, write}});
 }
 
 }  // namespace penumbra

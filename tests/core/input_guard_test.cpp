@@ -1,0 +1,143 @@
+// core's guards against hostile input: printable text, the JSON depth scan, signals while writing.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/interrupt.h"
+#include "core/json_depth.h"
+#include "core/text.h"
+
+namespace fs = std::filesystem;
+using namespace penumbra;
+
+TEST(Printable, EscapesControlBytesAndInvalidUtf8) {
+  EXPECT_EQ(printable("plain text"), "plain text");
+  EXPECT_EQ(printable("a\nb\rc\td"), "a\\nb\\rc\\td");
+  EXPECT_EQ(printable("\x1b[31mred"), "\\x1b[31mred");
+  EXPECT_EQ(printable(std::string("nul\0x", 5)), "nul\\x00x");
+  EXPECT_EQ(printable("del\x7f"), "del\\x7f");
+  EXPECT_EQ(printable("bad\xff\xfe"), "bad\\xff\\xfe");
+  EXPECT_EQ(printable("cut\xe2\x82"), "cut\\xe2\\x82");          // a truncated sequence
+  EXPECT_EQ(printable("over\xc0\xaf"), "over\\xc0\\xaf");        // an overlong '/'
+  EXPECT_EQ(printable("c1\xc2\x9b"), "c1\\xc2\\x9b");            // U+009B, a C1 control
+  EXPECT_EQ(printable("caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x98\x80"), "caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x98\x80");
+}
+
+TEST(Printable, CutsLongTextInTheMiddle) {
+  std::string s = "head:" + std::string(10000, 'x') + ":tail";
+  std::string p = printable(s, 100);
+  EXPECT_LE(p.size(), 100u);
+  EXPECT_EQ(p.rfind("head:", 0), 0u);
+  EXPECT_EQ(p.substr(p.size() - 5), ":tail");
+  EXPECT_NE(p.find("..."), std::string::npos);
+  EXPECT_EQ(printable(std::string(100, 'y'), 100), std::string(100, 'y'));
+  // The cut never splits a UTF-8 character.
+  std::string euros;
+  for (int i = 0; i < 1000; ++i) euros += "\xe2\x82\xac";
+  std::string q = printable(euros, 101);
+  EXPECT_EQ(printable(q, 100000), q);  // still valid UTF-8: nothing to escape
+}
+
+TEST(JsonDepth, CountsBracketsOutsideStrings) {
+  EXPECT_EQ(jsonDepth("3").depth, 0);
+  EXPECT_EQ(jsonDepth("{}").depth, 1);
+  EXPECT_EQ(jsonDepth(R"({"a": [1, {"b": [[]]}]})").depth, 5);
+  EXPECT_EQ(jsonDepth(R"({"a": "[[[[{{{{"})").depth, 1);
+  EXPECT_EQ(jsonDepth(R"({"a\"[[[": "\\"})").depth, 1);
+  EXPECT_EQ(jsonDepth(R"(["\"", [["\\\"[["]]])").depth, 3);
+}
+
+TEST(JsonDepth, RefusesPastTheLimitNamingWhere) {
+  std::string ok = std::string(kMaxJsonDepth, '[') + std::string(kMaxJsonDepth, ']');
+  EXPECT_NO_THROW(checkJsonDepth("f.json", ok));
+  std::string deep = "{\"a\":\n  " + std::string(30000, '[') + std::string(30000, ']') + "}";
+  try {
+    checkJsonDepth("f.json", deep);
+    FAIL() << "not refused";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "f.json: JSON nested deeper than 256 levels (line 2, column 258)");
+  }
+}
+
+namespace {
+fs::path scratch(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("penumbra_guard_test_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d / name;
+}
+
+bool onlyFileIs(const fs::path& dir, const std::vector<std::string>& names) {
+  std::vector<std::string> seen;
+  for (const auto& e : fs::directory_iterator(dir)) seen.push_back(e.path().filename().string());
+  std::sort(seen.begin(), seen.end());
+  return seen == names;
+}
+}  // namespace
+
+TEST(WriteAll, AFailingWriteLeavesNoTargetAndNoTemporary) {
+  fs::path a = scratch("all_a.txt"), b = scratch("all_b.txt");
+  fs::remove_all(a.parent_path());
+  fs::create_directories(a.parent_path());
+  std::ofstream(b) << "old";
+  auto text = [](const char* s) { return [s](const std::string& tmp) { std::ofstream(tmp) << s; }; };
+  EXPECT_THROW(writeAllAtomically({{a.string(), text("new a")},
+                                   {b.string(), [](const std::string& tmp) {
+                                      std::ofstream(tmp) << "half";
+                                      throw InputError("disk full");
+                                    }}}),
+               InputError);
+  EXPECT_TRUE(onlyFileIs(a.parent_path(), {"all_b.txt"}));
+  std::ifstream in(b);
+  std::string got((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(got, "old");
+  writeAllAtomically({{a.string(), text("A")}, {b.string(), text("B")}});
+  EXPECT_TRUE(onlyFileIs(a.parent_path(), {"all_a.txt", "all_b.txt"}));
+  fs::remove_all(a.parent_path());
+}
+
+// A signal while a file is being written: the temporary is removed and the exit is 128 + signal.
+TEST(WriteAll, ASignalDuringTheWriteRemovesTheTemporary) {
+  fs::path dir = scratch("x").parent_path();
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const auto& sc : {std::pair{SIGINT, 130}, std::pair{SIGTERM, 143}, std::pair{SIGHUP, 129}}) {
+    const int sig = sc.first, code = sc.second;
+    pid_t pid = ::fork();
+    if (pid == 0) {
+      installInterruptHandlers();
+      writeAtomically((dir / "image.exr").string(), [sig](const std::string& tmp) {
+        std::ofstream(tmp) << "partial";
+        ::raise(sig);
+        ::_exit(0);  // not reached: the handler exits
+      });
+      ::_exit(1);
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), code);
+    EXPECT_TRUE(onlyFileIs(dir, {}));
+  }
+  fs::remove_all(dir);
+}
+
+// Inside a CancellableScope the signal is only recorded, for the work to poll.
+TEST(WriteAll, ACancellableScopeRecordsTheSignal) {
+  pid_t pid = ::fork();
+  if (pid == 0) {
+    installInterruptHandlers();
+    CancellableScope scope;
+    ::raise(SIGTERM);
+    ::_exit(interruptSignal() == SIGTERM && interruptExitCode() == 143 ? 0 : 1);
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+}
