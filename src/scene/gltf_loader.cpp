@@ -1,7 +1,10 @@
 // appendGltf and loadGltfScene: tinygltf reads the file, then a validated walk of its nodes.
 #include "scene/gltf_loader.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cfloat>
 #include <climits>
 #include <filesystem>
@@ -445,6 +448,37 @@ class Flattener {
   std::vector<int> images_;                 // glTF image -> scene texture, -1 until made
 };
 
+// tinygltf's file access for buffer and image uris, through readInputFile: only regular files
+// are read (a FIFO would block its fopen), and the first failure is kept word for word.
+struct UriReads {
+  std::string error;
+  std::vector<std::string> files;
+};
+
+bool uriExists(const std::string& path, void*) {
+  struct stat st {};
+  // Anything but "not there" counts as there, so that reading it reports what is wrong.
+  return ::stat(path.c_str(), &st) == 0 || (errno != ENOENT && errno != ENOTDIR);
+}
+
+std::string uriExpand(const std::string& path, void*) { return path; }
+
+bool uriRead(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+  auto* reads = static_cast<UriReads*>(user);
+  try {
+    std::string bytes = readInputFile(path);
+    out->assign(bytes.begin(), bytes.end());
+    reads->files.push_back(path);
+    return true;
+  } catch (const InputError& e) {
+    if (reads->error.empty()) reads->error = e.what();
+    if (err) *err += e.what();
+    return false;
+  }
+}
+
+bool uriWrite(std::string*, const std::string&, const std::vector<unsigned char>&, void*) { return false; }
+
 }  // namespace
 
 GltfExtras appendGltf(const std::string& path, const glm::mat4& placement, Scene& scene) {
@@ -456,6 +490,8 @@ GltfExtras appendGltf(const std::string& path, const glm::mat4& placement, Scene
   checkGltfSchema(path, bytes, binary);
   if (bytes.size() > UINT_MAX) throw InputError(path + ": larger than 4 GiB");
   tinygltf::TinyGLTF loader;
+  UriReads reads;
+  loader.SetFsCallbacks({uriExists, uriExpand, uriRead, uriWrite, &reads});
   tinygltf::Model model;
   std::string err, warn;
   std::string base = std::filesystem::path(path).parent_path().string();
@@ -463,8 +499,11 @@ GltfExtras appendGltf(const std::string& path, const glm::mat4& placement, Scene
   bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn,
                                                  reinterpret_cast<const unsigned char*>(bytes.data()), size, base)
                    : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), size, base);
+  if (!reads.error.empty()) throw InputError(reads.error + " (a uri of " + path + ")");
   // tinygltf can report an error yet return true (a texture info without "index"): fail then too.
   if (!ok || !err.empty()) throw InputError(path + ": " + oneLine(err.empty() ? "could not be read" : err));
+  scene.files.push_back(path);
+  scene.files.insert(scene.files.end(), reads.files.begin(), reads.files.end());
   size_t before = scene.triangleCount();
   GltfExtras extras = Flattener(model, path, scene).run(glm::dmat4(placement));
   if (scene.triangleCount() == before) throw InputError(path + ": has no triangles to draw");

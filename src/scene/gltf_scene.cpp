@@ -72,6 +72,7 @@ Scene loadGltfScene(const std::string& path) {
   } else {
     s.camera = s.framingCamera();
   }
+  validateScene(s);
   return s;
 }
 

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/json_depth.h"
 
 namespace penumbra::scene {
 
@@ -254,8 +255,11 @@ std::string glbJson(const Schema& s, const std::string& bytes) {
 void checkGltfSchema(const std::string& path, const std::string& bytes, bool binary) {
   Schema s(path);
   json root;
+  std::string chunk;
+  std::string_view text = binary ? std::string_view(chunk = glbJson(s, bytes)) : std::string_view(bytes);
+  checkJsonDepth(path, text);  // before nlohmann, and before tinygltf converts extras recursively
   try {
-    root = json::parse(binary ? glbJson(s, bytes) : bytes);
+    root = json::parse(text.begin(), text.end());
   } catch (const json::exception& e) {
     std::string what = e.what();
     if (auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);

@@ -59,6 +59,7 @@ struct Scene {
   bool hasCamera = false;  // false: camera was framed from the bounds
   glm::vec3 ambient{0.0f}; // ambient irradiance-like term: colour = albedo * ambient + ...
   std::string path;        // the file this scene came from
+  std::vector<std::string> files;  // every file read to make it: scene file, glTF, buffers, images
 
   size_t triangleCount() const;
   // Bounds of every mesh, world space. Valid after load (recomputed on each call).
@@ -68,5 +69,13 @@ struct Scene {
   // Near and far planes (metres) for a camera at `eye`, covering the bounds with margin.
   glm::vec2 nearFar(const glm::vec3& eye) const;
 };
+
+// Limits past which a value is hostile or broken rather than big (docs/scene-format.md).
+constexpr double kMaxCoordinate = 1e12;  // metres: |x| of every position, light size and radius
+constexpr double kMaxRadiance = 1e30;    // colour * intensity of a light, and ambient
+
+// Throws InputError "<path>: <what>: <problem>" when a position, light size, light emission or
+// the ambient term is beyond the limits above (so every later product stays finite).
+void validateScene(const Scene& s);
 
 }  // namespace penumbra::scene

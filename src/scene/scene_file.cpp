@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/json_depth.h"
 #include "scene/gltf_loader.h"
 #include "scene/load.h"
 #include "scene/shapes.h"
@@ -108,6 +109,7 @@ std::string positionOf(const std::string& text, const std::string& token) {
 }
 
 json parseJson(const Reader& r, const std::string& text) {
+  checkJsonDepth(r.path(), text);
   try {
     return json::parse(text);
   } catch (const json::exception& e) {
@@ -265,12 +267,13 @@ Camera readCamera(const Reader& r, const json& o) {
   if (auto it = o.find("fov_y_deg"); it != o.end()) fov = r.number(*it, sub(at, "fov_y_deg"));
   if (!(fov > 0.0f && fov < 180.0f)) r.fail(sub(at, "fov_y_deg"), "must be in (0, 180) degrees");
   c.fovY = radians(fov);
-  glm::vec3 view = c.target - c.position;
-  if (!(glm::length(view) > 1e-6f * std::max(1.0f, glm::length(c.position))))
+  // In double: far-apart points must not overflow into "equal" (validateScene rejects them).
+  glm::dvec3 view = glm::dvec3(c.target) - glm::dvec3(c.position);
+  if (!(glm::length(view) > 1e-6 * std::max(1.0, glm::length(glm::dvec3(c.position)))))
     r.fail(at, "position equals target");
   if (!(glm::length(c.up) > 0.0f)) r.fail(sub(at, "up"), "must be non-zero");
   c.up = glm::normalize(c.up);
-  if (!(glm::length(glm::cross(glm::normalize(view), c.up)) > 1e-6f))
+  if (!(glm::length(glm::cross(glm::normalize(view), glm::dvec3(c.up))) > 1e-6))
     r.fail(sub(at, "up"), "is parallel to the view direction");
   return c;
 }
@@ -300,6 +303,7 @@ Scene parseSceneFile(const std::string& text, const std::string& path) {
   r.keys(root, "", {"models", "lights", "camera", "ambient"});
   Scene scene;
   scene.path = path;
+  scene.files.push_back(path);
   const json& models = entries(r, root, "models");
   const json& lights = entries(r, root, "lights");
   for (size_t i = 0; i < lights.size(); ++i)
@@ -315,6 +319,7 @@ Scene parseSceneFile(const std::string& text, const std::string& path) {
   // Models last: the cheap checks above fail fast before any glTF file is read.
   for (size_t i = 0; i < models.size(); ++i) readModel(r, models[i], "models[" + std::to_string(i) + "]", scene);
   if (!scene.hasCamera) scene.camera = scene.framingCamera();
+  validateScene(scene);
   return scene;
 }
 

@@ -11,6 +11,8 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/json_depth.h"
+#include "scene/load.h"
 
 namespace penumbra::ui {
 
@@ -240,10 +242,16 @@ std::string defaultSettingsPath() {
 }
 
 std::vector<std::string> loadSettingsFile(const std::string& path, ViewerSettings& s) {
-  if (path.empty() || !std::filesystem::exists(path)) return {};
-  std::ifstream in(path);
-  if (!in) return {path + ": cannot read; using defaults"};
-  Json j = Json::parse(in, nullptr, false);
+  std::error_code ec;
+  if (path.empty() || !std::filesystem::exists(std::filesystem::symlink_status(path, ec))) return {};
+  std::string text;
+  try {
+    text = scene::readInputFile(path);  // regular files only: a FIFO must not block the start
+    checkJsonDepth(path, text);
+  } catch (const InputError& e) {
+    return {std::string(e.what()) + "; using defaults"};
+  }
+  Json j = Json::parse(text, nullptr, false);
   if (j.is_discarded()) return {path + ": not valid JSON; using defaults"};
   std::vector<std::string> w = applyJson(s, j);
   for (std::string& m : w) m = path + ": " + m;

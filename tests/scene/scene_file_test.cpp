@@ -235,3 +235,38 @@ TEST(SceneFileGood, ShapeColourBecomesAMaterial) {
 
 }  // namespace
 }  // namespace penumbra::scene
+
+namespace penumbra::scene {
+namespace {
+
+// Values past the documented limits (kMaxCoordinate, kMaxRadiance) are refused at load, each
+// naming the value; values just inside load.
+TEST(SceneFileLimits, PositionsSizesAndEmissionBeyondTheLimits) {
+  EXPECT_CONTAINS(lightError(R"({"type": "point", "position": [0, 1e20, 0]})"),
+                  "lights[0].position is [0, 1e+20, 0], beyond the 1e+12 m limit on coordinates");
+  EXPECT_CONTAINS(lightError(R"({"type": "rect", "position": [0, 3, 0], "direction": [0, -1, 0], "up": [0, 0, -1], "size": [1e19, 1]})"),
+                  "lights[0].size[0] is 1e+19, beyond the 1e+12 m limit on sizes");
+  EXPECT_CONTAINS(lightError(R"({"type": "disk", "position": [0, 3, 0], "direction": [0, -1, 0], "radius": 2e12})"),
+                  "lights[0].radius is 2e+12");
+  EXPECT_CONTAINS(lightError(R"({"type": "point", "position": [0, 3, 0], "color": [1e20, 1, 1], "intensity": 1e20})"),
+                  "lights[0]: color * intensity = 1e+40 overflows");
+  EXPECT_CONTAINS(errorOf(sceneText(R"([{"shape": "box", "size": [1, 1, 1], "translation": [3e38, 3e38, 0]}])")),
+                  "beyond the 1e+12 m limit on coordinates");
+  EXPECT_CONTAINS(errorOf(sceneText(std::string("[") + kBox + "]", std::string("[") + kLight + "]",
+                                    R"(, "camera": {"position": [1e20, 1e20, 1e20], "target": [-7e19, 0, 0]})")),
+                  "camera.position is [1e+20, 1e+20, 1e+20], beyond");
+  EXPECT_CONTAINS(errorOf(sceneText(std::string("[") + kBox + "]", std::string("[") + kLight + "]",
+                                    R"(, "ambient": [1e31, 0, 0])")),
+                  "ambient");
+  EXPECT_NO_THROW(parseSceneFile(sceneText(R"([{"shape": "box", "size": [1, 1, 1], "translation": [9e11, 0, 0]}])",
+                                           R"([{"type": "point", "position": [0, 9e11, 0], "intensity": 1e29}])"),
+                                 kPath));
+}
+
+TEST(SceneFileLimits, DeepNestingIsRefusedBeforeParsing) {
+  EXPECT_CONTAINS(errorOf("{\"models\": " + std::string(100000, '[') + std::string(100000, ']') + "}"),
+                  "JSON nested deeper than 256 levels (line 1, column 267)");
+}
+
+}  // namespace
+}  // namespace penumbra::scene
