@@ -1,5 +1,7 @@
 // `penumbra bench`: every method over its accuracy knobs against a ray-traced reference, with
 // timings, error metrics, speed ratios, tables, plots and difference images.
+#include <unistd.h>
+
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -133,8 +135,7 @@ class Steps {
   Steps(ProgressBar& bar, int total) : bar_(bar), total_(total) { bar_.update(0.0f); }
   void done() {
     ++done_;
-    if (!bar_.update(static_cast<float>(done_) / static_cast<float>(total_)))
-      throw InputError("interrupted: results of the scenes finished so far are written");
+    if (!bar_.update(static_cast<float>(done_) / static_cast<float>(total_))) throw Interrupted("interrupted");
   }
 
  private:
@@ -190,6 +191,19 @@ std::vector<std::string> sceneNames(const std::vector<std::string>& paths) {
   return names;
 }
 
+// --out must be a folder (or one that can be made): checked before any scene is loaded.
+void checkOutputFolder(const std::string& out) {
+  std::error_code ec;
+  if (out.empty()) throw InputError("--out: is empty");
+  if (fs::exists(out, ec) && !fs::is_directory(out, ec)) throw InputError(out + ": --out is a file, not a folder");
+  fs::path existing = fs::absolute(out, ec);
+  while (!fs::exists(existing, ec) && existing.has_parent_path() && existing != existing.parent_path())
+    existing = existing.parent_path();
+  if (!fs::is_directory(existing, ec)) throw InputError(out + ": --out is inside " + existing.string() + ", not a folder");
+  if (::access(existing.c_str(), W_OK | X_OK) != 0)
+    throw InputError(out + ": --out cannot be written: " + existing.string() + " is not writable");
+}
+
 }  // namespace
 
 CLI::App* addBenchCommand(CLI::App& cli) {
@@ -199,11 +213,11 @@ CLI::App* addBenchCommand(CLI::App& cli) {
   c->add_option("--out", o.out, "output folder: results.csv, results.md, ratios.md, plots, diff/")
       ->capture_default_str();
   o.widthOpt = c->add_option("--width", o.width, "image width (pixels; --quick: 160)")
-                   ->check(CLI::Range(1, 16384))->capture_default_str();
+                   ->check(integerIn(1, 16384))->capture_default_str();
   o.heightOpt = c->add_option("--height", o.height, "image height (pixels; --quick: 90)")
-                    ->check(CLI::Range(1, 16384))->capture_default_str();
+                    ->check(integerIn(1, 16384))->capture_default_str();
   c->add_option("--frames", o.frames, "timed frames per GPU run (after one warm-up); the median is reported")
-      ->check(CLI::Range(1, 1000))->capture_default_str();
+      ->check(integerIn(1, 1000))->capture_default_str();
   c->add_flag("--quick", o.quick, "a small subset of runs at 160x90 and a K=16 reference, for smoke tests");
   return c;
 }
@@ -214,11 +228,13 @@ int runBench() {
     if (o.widthOpt->count() == 0) o.width = 160;
     if (o.heightOpt->count() == 0) o.height = 90;
   }
-  // Bad input fails before any work: every scene loads, the folders can be made.
+  // Bad input fails before any work: the output folder can be made, every scene loads.
+  checkOutputFolder(o.out);
   std::vector<scene::Scene> scenes;
   for (const std::string& p : o.scenes) scenes.push_back(scene::loadScene(p));
   const std::vector<std::string> names = sceneNames(o.scenes);
   std::error_code ec;
+  const bool madeOut = !fs::exists(o.out), madeDiff = !fs::exists(fs::path(o.out) / "diff");
   fs::create_directories(fs::path(o.out) / "diff", ec);
   if (ec) throw InputError(o.out + ": cannot create the output folder: " + ec.message());
 
@@ -244,7 +260,20 @@ int runBench() {
   };
   ProgressBar bar("bench");
   Steps steps(bar, static_cast<int>(scenes.size()) * (kReferenceSteps + static_cast<int>(runs.size()) + kRatioSteps));
-  for (size_t si = 0; si < scenes.size(); ++si) {
+  std::vector<std::string> sceneFiles;  // this scene's difference images, removed if it is cut short
+  // An interrupted bench keeps the scenes it finished (written after each) and nothing else.
+  auto interrupted = [&](size_t finished) {
+    for (const std::string& f : sceneFiles) fs::remove(f, ec);
+    if (finished == 0) {
+      if (madeDiff) fs::remove(out / "diff", ec);
+      if (madeOut) fs::remove(out, ec);
+      return Interrupted("interrupted: no scene finished, nothing written");
+    }
+    return Interrupted("interrupted: " + std::to_string(finished) + " of " + std::to_string(scenes.size()) +
+                       " scenes finished; their results are in " + o.out);
+  };
+  for (size_t si = 0; si < scenes.size(); ++si) try {
+    sceneFiles.clear();
     const scene::Scene& scene = scenes[si];
     const scene::Camera& cam = scene.camera;
     render::Renderer renderer(scene);
@@ -293,7 +322,8 @@ int runBench() {
       if (!factor.allFinite()) throw InternalError(row.method + " " + row.params + ": a non-finite shadow factor");
       row.err = computeErrors(factor, refAtt, refIrr);
       row.diff = "diff/" + row.scene + "__" + row.method + "_" + slug(row.params) + ".png";
-      writePng((out / row.diff).string(), differenceImage(factor, refAtt, 4.0f), PngEncoding::kLinearGrey);
+      sceneFiles.push_back((out / row.diff).string());
+      writePng(sceneFiles.back(), differenceImage(factor, refAtt, 4.0f), PngEncoding::kLinearGrey);
       rows.push_back(row);
       sceneRows.push_back(row);
       steps.done();
@@ -301,6 +331,9 @@ int runBench() {
     ratios.push_back(measureRatios(renderer, scene, names[si], o.quick, o.frames, steps));
     writeTextFile((out / ("plot_" + names[si] + ".svg")).string(), formatSvgPlot(names[si], sceneRows));
     writeAll();  // after every scene, so a long run keeps what it finished
+  } catch (const Interrupted&) {
+    bar.finish();
+    throw interrupted(si);
   }
   bar.finish();
   std::printf("%s", formatRatios(ratios, info).c_str());

@@ -1,6 +1,6 @@
 // penumbra: soft shadows from area lights. Dispatches to the modes; maps errors to exit codes
 // (0 success, 2 bad input with one line on stderr naming the file and problem, 1 internal,
-// 130 interrupted by Ctrl-C).
+// 130/143/129 interrupted by SIGINT/SIGTERM/SIGHUP).
 #include <cstdio>
 #include <string>
 
@@ -8,9 +8,28 @@
 
 #include "app/commands.h"
 #include "core/error.h"
+#include "core/interrupt.h"
+#include "core/text.h"
+
+namespace {
+
+// Every message is one printable line, however hostile the file, key or path it quotes.
+void report(const char* prefix, const char* what) {
+  std::fprintf(stderr, "penumbra: %s%s\n", prefix, penumbra::printable(what).c_str());
+}
+
+// A signal recorded while the run could not stop (it finished first) still sets the exit code.
+int finished(int code) {
+  if (penumbra::interruptSignal() == 0) return code;
+  report("", "interrupted");
+  return penumbra::interruptExitCode();
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace penumbra;
+  installInterruptHandlers();
   CLI::App cli{"penumbra: soft shadows from area lights (layered attenuation maps, coherence-based ray tracing)"};
   cli.require_subcommand(0, 1);
   app::ViewOptions view;
@@ -30,28 +49,28 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return cli.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "penumbra: %s\n", e.what());
+    report("", e.what());
     return 2;
   }
   try {
-    if (renderCmd->parsed()) return app::runRender(render);
-    if (viewCmd->parsed()) return app::runView(view);
-    if (planCmd->parsed()) return app::runPlan(plan);
-    if (benchCmd->parsed()) return app::runBench();
+    if (renderCmd->parsed()) return finished(app::runRender(render));
+    if (viewCmd->parsed()) return finished(app::runView(view));
+    if (planCmd->parsed()) return finished(app::runPlan(plan));
+    if (benchCmd->parsed()) return finished(app::runBench());
     if (!bareScene.empty()) {
       view.scene = bareScene;
-      return app::runView(view);
+      return finished(app::runView(view));
     }
     std::printf("%s", cli.help().c_str());
     return 0;
   } catch (const Interrupted& e) {
-    std::fprintf(stderr, "penumbra: %s\n", e.what());
-    return 130;
+    report("", e.what());
+    return interruptExitCode();
   } catch (const InputError& e) {
-    std::fprintf(stderr, "penumbra: %s\n", e.what());
+    report("", e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "penumbra: internal error: %s\n", e.what());
+    report("internal error: ", e.what());
     return 1;
   }
 }

@@ -1,9 +1,50 @@
 // Shadow-method flags.
 #include "app/options.h"
 
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
 #include "core/error.h"
 
 namespace penumbra::app {
+
+namespace {
+template <typename T>
+std::string rangeText(T lo, T hi) {
+  std::ostringstream o;
+  o << lo << ".." << hi;
+  return o.str();
+}
+}  // namespace
+
+CLI::Validator integerIn(long long lo, long long hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& v) -> std::string {
+        errno = 0;
+        char* end = nullptr;
+        long long x = std::strtoll(v.c_str(), &end, 10);
+        if (v.empty() || *end != '\0' || errno == ERANGE) return "'" + v + "' is not an integer";
+        if (x < lo || x > hi) return v + " is outside " + rangeText(lo, hi);
+        return "";
+      },
+      "INT in " + rangeText(lo, hi));
+}
+
+CLI::Validator numberIn(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& v) -> std::string {
+        errno = 0;
+        char* end = nullptr;
+        double x = std::strtod(v.c_str(), &end);
+        if (v.empty() || *end != '\0') return "'" + v + "' is not a number";
+        if (!std::isfinite(x) || errno == ERANGE) return "'" + v + "' is not a finite number";
+        if (x < lo || x > hi) return v + " is outside " + rangeText(lo, hi);
+        return "";
+      },
+      "NUMBER in " + rangeText(lo, hi));
+}
 
 OutputKind RenderOptions::output() const {
   if (outputName == "attenuation") return OutputKind::kAttenuation;
@@ -16,21 +57,21 @@ void addShadowOptions(CLI::App& cmd, RenderOptions& o) {
       ->check(CLI::IsMember({"none", "hard", "pcss", "lam", "accum", "raytrace", "cbrt"}))
       ->capture_default_str();
   cmd.add_option("--light-samples", o.shadow.lightSamples, "N light samples (lam, accum), 1..1024")
-      ->check(CLI::Range(1, 1024))->capture_default_str();
+      ->check(integerIn(1, 1024))->capture_default_str();
   cmd.add_option("--lam-size", o.shadow.lamSize, "resolution of light views: LAM, shadow maps (texels)")
-      ->check(CLI::Range(16, 8192))->capture_default_str();
+      ->check(integerIn(16, 8192))->capture_default_str();
   cmd.add_option("--bias", o.shadow.bias, "epsilon in metres (default: derived from scene scale and texel size)")
-      ->check(CLI::Range(0.0f, 1e9f));
+      ->check(numberIn(0.0, 1e9));
   cmd.add_option("--max-layers", o.shadow.maxLayers, "LAM layers per texel, 1..16")
-      ->check(CLI::Range(1, 16))->capture_default_str();
+      ->check(integerIn(1, 16))->capture_default_str();
   cmd.add_option("--lam-weighting", o.weightingName, "uniform (the paper's ATT) | irradiance")
       ->check(CLI::IsMember({"uniform", "irradiance"}))->capture_default_str();
   cmd.add_option("--light-cells", o.shadow.lightCells, "K: K x K light cells (raytrace, cbrt)")
-      ->check(CLI::Range(1, 64))->capture_default_str();
+      ->check(integerIn(1, 64))->capture_default_str();
   cmd.add_option("--depth-images", o.shadow.depthImages, "cbrt depth images")
-      ->check(CLI::Range(1, 16))->capture_default_str();
+      ->check(integerIn(1, 16))->capture_default_str();
   cmd.add_option("--depth-image-size", o.shadow.depthImageSize, "cbrt depth image resolution")
-      ->check(CLI::Range(16, 8192))->capture_default_str();
+      ->check(integerIn(16, 8192))->capture_default_str();
   cmd.add_option("--tracer", o.tracerName, "cbrt tracer: image|embree")
       ->check(CLI::IsMember({"image", "embree"}))->capture_default_str();
   cmd.add_option("--coherence", o.coherenceName, "cbrt coherence sampler: on|off")

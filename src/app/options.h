@@ -27,6 +27,12 @@ struct RenderOptions {
   OutputKind output() const;
 };
 
+// Validators for numeric flags, with messages that say what is wrong: "'abc' is not an
+// integer", "5000 is outside 1..1024", "'nan' is not a finite number" (CLI::Range lets NaN
+// through and calls "abc" out of range).
+CLI::Validator integerIn(long long lo, long long hi);
+CLI::Validator numberIn(double lo, double hi);
+
 // Adds the shadow-method flags (--method, --light-samples, --lam-size, --bias, --max-layers,
 // --lam-weighting, --light-cells, --depth-images, --depth-image-size, --tracer, --coherence,
 // --seed) to `cmd`, writing into `o`.

@@ -1,38 +1,27 @@
 // ProgressBar.
 #include "app/progress_bar.h"
 
-#include <unistd.h>
-
-#include <atomic>
-#include <csignal>
 #include <cstdio>
+
+#include "core/interrupt.h"
 
 namespace penumbra::app {
 
 namespace {
-std::atomic<bool> gInterrupted{false};
-void onSigint(int) { gInterrupted = true; }
-using Handler = void (*)(int);
-Handler gPrevious = SIG_DFL;
-int gDepth = 0;  // bars alive; only the outermost draws and owns the SIGINT handler
+int gDepth = 0;  // bars alive; only the outermost draws
 }  // namespace
 
-ProgressBar::ProgressBar(std::string label) : label_(std::move(label)) {
-  nested_ = gDepth++ > 0;
-  if (nested_) return;
-  gInterrupted = false;
-  gPrevious = std::signal(SIGINT, onSigint);
-}
+ProgressBar::ProgressBar(std::string label) : label_(std::move(label)) { nested_ = gDepth++ > 0; }
 
 ProgressBar::~ProgressBar() {
   finish();
-  if (--gDepth == 0) std::signal(SIGINT, gPrevious);
+  --gDepth;
 }
 
-bool ProgressBar::interrupted() { return gInterrupted; }
+bool ProgressBar::interrupted() { return interruptSignal() != 0; }
 
 bool ProgressBar::update(float fraction) {
-  if (gInterrupted) return false;
+  if (interrupted()) return false;
   if (nested_) return true;  // the outer bar shows the overall progress
   const int width = 30;
   int filled = static_cast<int>(fraction * width + 0.5f);

@@ -2,19 +2,20 @@
 #pragma once
 #include <string>
 
+#include "core/interrupt.h"
 #include "core/timer.h"
 
 namespace penumbra::app {
 
 class ProgressBar {
  public:
-  // Draws on stderr; installs a SIGINT handler for its lifetime (Ctrl-C cancels). A bar
-  // created while another lives draws nothing and shares the outer one's handler.
+  // Draws on stderr; while it lives, SIGINT/SIGTERM/SIGHUP cancel (core/interrupt.h) instead
+  // of ending the run at once. A bar created while another lives draws nothing.
   explicit ProgressBar(std::string label);
   ~ProgressBar();
   ProgressBar(const ProgressBar&) = delete;
   ProgressBar& operator=(const ProgressBar&) = delete;
-  // Redraws at `fraction` in [0, 1]; returns false once Ctrl-C was pressed.
+  // Redraws at `fraction` in [0, 1]; returns false once a signal asked the run to stop.
   bool update(float fraction);
   void finish();
   static bool interrupted();
@@ -24,6 +25,7 @@ class ProgressBar {
   Stopwatch clock_;
   bool drawn_ = false;
   bool nested_ = false;  // another bar is already showing: report Ctrl-C only
+  CancellableScope cancellable_;
 };
 
 }  // namespace penumbra::app

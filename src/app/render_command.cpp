@@ -4,7 +4,9 @@
 
 #include "app/commands.h"
 #include "app/cpu_shadow.h"
+#include "app/output_paths.h"
 #include "app/stats_json.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image_io.h"
 #include "core/timer.h"
@@ -22,10 +24,10 @@ CLI::App* addRenderCommand(CLI::App& cli, RenderOptions& o) {
   c->add_option("--out", o.out, "output image: FILE.exr or FILE.png")->required();
   c->add_option("--output", o.outputName, "color | attenuation (ATT of light 0) | irradiance-ratio")
       ->check(CLI::IsMember({"color", "attenuation", "irradiance-ratio"}))->capture_default_str();
-  c->add_option("--width", o.width, "image width (pixels)")->check(CLI::Range(1, 16384))->capture_default_str();
-  c->add_option("--height", o.height, "image height (pixels)")->check(CLI::Range(1, 16384))->capture_default_str();
+  c->add_option("--width", o.width, "image width (pixels)")->check(integerIn(1, 16384))->capture_default_str();
+  c->add_option("--height", o.height, "image height (pixels)")->check(integerIn(1, 16384))->capture_default_str();
   c->add_option("--frames", o.frames, "frames to render; timings report their median")
-      ->check(CLI::Range(1, 10000))->capture_default_str();
+      ->check(integerIn(1, 10000))->capture_default_str();
   c->add_option("--stats", o.statsPath, "write timings and passes as JSON");
   addShadowOptions(*c, o);
   return c;
@@ -48,10 +50,14 @@ int runRender(RenderOptions& o) {
   finishShadowOptions(o);
   std::string ext = std::filesystem::path(o.out).extension().string();
   if (ext != ".exr" && ext != ".png") throw InputError(o.out + ": --out must end in .exr or .png");
-  // Fail before rendering, not after: the output's folder must exist.
-  std::filesystem::path outDir = std::filesystem::path(o.out).parent_path();
-  if (!outDir.empty() && !std::filesystem::is_directory(outDir))
-    throw InputError(o.out + ": no such directory " + outDir.string());
+  // Offline stills in EXR get a PNG preview beside them.
+  const bool preview = shadow::isCpuMethod(o.shadow.method) && ext == ".exr";
+  const std::string previewPath = std::filesystem::path(o.out).replace_extension(".preview.png").string();
+  std::vector<OutputFile> outputs = {{"--out", o.out}};
+  if (preview) outputs.push_back({"the preview beside --out", previewPath});
+  if (!o.statsPath.empty()) outputs.push_back({"--stats", o.statsPath});
+  // Fail before any work, not after: every output can be written and clobbers nothing.
+  checkOutputFiles(outputs, {o.scene});
   Stopwatch total;
   RunStats stats;
   stats.method = o.methodName;
@@ -64,6 +70,7 @@ int runRender(RenderOptions& o) {
   stats.loadMs = load.elapsedMs();
   stats.triangles = scene.triangleCount();
   stats.lights = scene.lights.size();
+  checkOutputFiles(outputs, scene.files);  // nor any model, buffer or image it read
 
   auto context = platform::createHeadlessContext();
   gpu::enableDebugOutputIfRequested();
@@ -119,14 +126,18 @@ int runRender(RenderOptions& o) {
     out = std::move(full);
   }
   if (!out.allFinite()) throw InternalError("the rendered image holds a non-finite value");
-  writeImage(o.out, out, kind);
-  if (raysImage.width() > 0 && ext == ".exr") {  // offline stills get a PNG preview beside the EXR
-    std::filesystem::path preview = std::filesystem::path(o.out).replace_extension(".preview.png");
-    writePng(preview.string(), kind == OutputKind::kColor ? renderer.readColor() : out,
-             kind == OutputKind::kColor ? PngEncoding::kSrgbColor : PngEncoding::kLinearGrey);
+  std::vector<FileWrite> files = {{o.out, [&](const std::string& tmp) { writeImage(tmp, out, kind); }}};
+  Image previewImage;
+  if (preview) {
+    previewImage = kind == OutputKind::kColor ? renderer.readColor() : out;
+    files.push_back({previewPath, [&](const std::string& tmp) {
+                       writePng(tmp, previewImage,
+                                kind == OutputKind::kColor ? PngEncoding::kSrgbColor : PngEncoding::kLinearGrey);
+                     }});
   }
   stats.totalMs = total.elapsedMs();
-  if (!o.statsPath.empty()) writeStats(o.statsPath, stats);
+  if (!o.statsPath.empty()) files.push_back({o.statsPath, [&](const std::string& tmp) { writeStats(tmp, stats); }});
+  writeAllAtomically(files);  // all of them or none
   std::printf("%s\n", o.out.c_str());
   return 0;
 }

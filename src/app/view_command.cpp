@@ -8,6 +8,7 @@
 #include "app/commands.h"
 #include "app/viewer.h"
 #include "core/error.h"
+#include "core/text.h"
 #include "ui/key_bindings.h"
 #include "ui/settings_store.h"
 
@@ -80,10 +81,17 @@ int renderHeadless(const ViewOptions& o, const ui::ViewerSettings& s) {
   r.coherenceName = s.shadow.coherence ? "on" : "off";
   r.width = s.width;
   r.height = s.height;
-  r.out = (std::filesystem::temp_directory_path() /
-           ("penumbra-" + std::filesystem::path(o.scene).stem().string() + ".png")).string();
-  std::fprintf(stderr, "penumbra: no display; rendering the view headless\n");
-  return runRender(r);
+  std::error_code ec;
+  std::filesystem::path tmp = std::filesystem::temp_directory_path(ec);
+  if (ec) {
+    const char* env = std::getenv("TMPDIR");
+    throw InputError(std::string(env ? env : "the temporary folder") +
+                     ": no display, and the headless view cannot be written there: " + ec.message());
+  }
+  r.out = (tmp / ("penumbra-" + std::filesystem::path(o.scene).stem().string() + ".png")).string();
+  int code = runRender(r);  // its errors are the one line: say "no display" only on success
+  std::fprintf(stderr, "penumbra: no display; rendered the view headless\n");
+  return code;
 }
 
 }  // namespace
@@ -93,8 +101,8 @@ CLI::App* addViewCommand(CLI::App& cli, ViewOptions& o) {
   CLI::App* c = cli.add_subcommand("view", "the previewer: a window with the scene lit, panels, cameras, stills");
   e.command = c;
   c->add_option("scene", o.scene, "scene file (.json, .gltf, .glb)")->required();
-  c->add_option("--width", o.render.width, "window width (pixels)")->check(CLI::Range(16, 16384));
-  c->add_option("--height", o.render.height, "window height (pixels)")->check(CLI::Range(16, 16384));
+  c->add_option("--width", o.render.width, "window width (pixels)")->check(integerIn(16, 16384));
+  c->add_option("--height", o.render.height, "window height (pixels)")->check(integerIn(16, 16384));
   c->add_option("--set", o.sets, "set a previewer setting: key=value (repeatable; keys below)");
   c->add_option("--settings", e.settingsFile,
                 "settings file (default: $XDG_CONFIG_HOME/penumbra/settings.json or ~/.config/penumbra/...)");
@@ -115,7 +123,7 @@ int runView(ViewOptions& o) {
   ui::ViewerSettings settings;
   const std::string settingsPath = e.noSettings ? "" : e.settingsFile.empty() ? ui::defaultSettingsPath() : e.settingsFile;
   for (const std::string& w : ui::loadSettingsFile(settingsPath, settings))
-    std::fprintf(stderr, "penumbra: %s\n", w.c_str());
+    std::fprintf(stderr, "penumbra: %s\n", printable(w).c_str());
   applyExplicitFlags(o, settings);
   for (const std::string& arg : o.sets) ui::applySetArgument(settings, arg);  // InputError: exit 2
 

@@ -50,7 +50,13 @@ std::string readInputFile(const std::string& path) {
   if (path.empty()) throw InputError("(empty path): no such file");
   // O_NONBLOCK: opening a FIFO must not wait for a writer; fstat then refuses it.
   int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) throw InputError(path + ": " + openError(errno));
+  if (fd < 0) {
+    int err = errno;
+    struct stat st {};
+    if (err != ENOENT && ::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))  // a socket: ENXIO
+      throw InputError(path + ": " + kindOf(st.st_mode));
+    throw InputError(path + ": " + openError(err));
+  }
   Fd guard{fd};
   struct stat st {};
   if (::fstat(fd, &st) != 0) throw InputError(path + ": " + openError(errno));

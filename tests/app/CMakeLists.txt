@@ -7,3 +7,6 @@ penumbra_add_test(bench_test SOURCES bench_test.cpp
   ${PROJECT_SOURCE_DIR}/src/app/bench_metrics.cpp ${PROJECT_SOURCE_DIR}/src/app/bench_report.cpp
   LIBS penumbra_core LABELS app)
 add_dependencies(bench_test penumbra)
+# Hostile and careless input against the binary: exit codes, one clean line, no file clobbered.
+penumbra_add_test(hostile_input_test SOURCES hostile_input_test.cpp LIBS penumbra_core LABELS app)
+add_dependencies(hostile_input_test penumbra)
