@@ -7,9 +7,11 @@
 #include <cerrno>
 #include <cfloat>
 #include <climits>
+#include <cstring>
 #include <filesystem>
 
 #include <glm/gtc/quaternion.hpp>
+#include <stb_image.h>
 #include <tiny_gltf.h>
 
 #include "core/error.h"
@@ -26,6 +28,7 @@ namespace {
 constexpr size_t kMaxTriangles = 20'000'000;
 constexpr size_t kMaxNodeVisits = 1'000'000;
 constexpr int kMaxDepth = 1000;
+constexpr int kMaxImageSide = 16384;  // pixels, a texture's width or height (GL's limit on llvmpipe)
 
 std::string oneLine(std::string s) {
   for (char& c : s)
@@ -451,7 +454,8 @@ class Flattener {
 // tinygltf's file access for buffer and image uris, through readInputFile: only regular files
 // are read (a FIFO would block its fopen), and the first failure is kept word for word.
 struct UriReads {
-  std::string error;
+  const std::string& gltf;  // the file whose uris these are
+  std::string error;        // the first failure, one line naming the file
   std::vector<std::string> files;
 };
 
@@ -471,10 +475,43 @@ bool uriRead(std::vector<unsigned char>* out, std::string* err, const std::strin
     reads->files.push_back(path);
     return true;
   } catch (const InputError& e) {
-    if (reads->error.empty()) reads->error = e.what();
+    if (reads->error.empty()) reads->error = std::string(e.what()) + " (a uri of " + reads->gltf + ")";
     if (err) *err += e.what();
     return false;
   }
+}
+
+// Width and height from an image's header: PNG's IHDR read here (stb refuses to even look at
+// a huge one), other formats through stb; false if neither knows the format.
+bool imageSize(const unsigned char* bytes, int size, int& w, int& h) {
+  static const unsigned char kPng[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (size >= 24 && std::memcmp(bytes, kPng, 8) == 0 && std::memcmp(bytes + 12, "IHDR", 4) == 0) {
+    auto be32 = [&](int at) {
+      return (uint32_t(bytes[at]) << 24) | (uint32_t(bytes[at + 1]) << 16) | (uint32_t(bytes[at + 2]) << 8) | bytes[at + 3];
+    };
+    w = static_cast<int>(std::min<uint32_t>(be32(16), INT_MAX));
+    h = static_cast<int>(std::min<uint32_t>(be32(20), INT_MAX));
+    return true;
+  }
+  int c = 0;
+  return stbi_info_from_memory(bytes, size, &w, &h, &c) != 0;
+}
+
+// tinygltf's image decoder, after a look at the header: past kMaxImageSide, refused by name.
+bool imageLoad(tinygltf::Image* image, const int index, std::string* err, std::string* warn, int reqWidth,
+               int reqHeight, const unsigned char* bytes, int size, void* user) {
+  auto* reads = static_cast<UriReads*>(user);
+  int w = 0, h = 0;
+  if (imageSize(bytes, size, w, h) && (w > kMaxImageSide || h > kMaxImageSide)) {
+    std::string what = reads->gltf + ": " + at("images", index) + ": " + std::to_string(w) + " x " + std::to_string(h) +
+                       " pixels, past the " + std::to_string(kMaxImageSide) + " x " + std::to_string(kMaxImageSide) +
+                       " limit on textures";
+    if (reads->error.empty()) reads->error = what;
+    if (err) *err += what;
+    return false;
+  }
+  // No user data: the decoder's defaults, as tinygltf's own call gives them (channels to RGBA).
+  return tinygltf::LoadImageData(image, index, err, warn, reqWidth, reqHeight, bytes, size, nullptr);
 }
 
 bool uriWrite(std::string*, const std::string&, const std::vector<unsigned char>&, void*) { return false; }
@@ -490,8 +527,9 @@ GltfExtras appendGltf(const std::string& path, const glm::mat4& placement, Scene
   checkGltfSchema(path, bytes, binary);
   if (bytes.size() > UINT_MAX) throw InputError(path + ": larger than 4 GiB");
   tinygltf::TinyGLTF loader;
-  UriReads reads;
+  UriReads reads{path, {}, {}};
   loader.SetFsCallbacks({uriExists, uriExpand, uriRead, uriWrite, &reads});
+  loader.SetImageLoader(imageLoad, &reads);
   tinygltf::Model model;
   std::string err, warn;
   std::string base = std::filesystem::path(path).parent_path().string();
@@ -499,7 +537,7 @@ GltfExtras appendGltf(const std::string& path, const glm::mat4& placement, Scene
   bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn,
                                                  reinterpret_cast<const unsigned char*>(bytes.data()), size, base)
                    : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), size, base);
-  if (!reads.error.empty()) throw InputError(reads.error + " (a uri of " + path + ")");
+  if (!reads.error.empty()) throw InputError(reads.error);
   // tinygltf can report an error yet return true (a texture info without "index"): fail then too.
   if (!ok || !err.empty()) throw InputError(path + ": " + oneLine(err.empty() ? "could not be read" : err));
   scene.files.push_back(path);

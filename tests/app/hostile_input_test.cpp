@@ -367,6 +367,18 @@ TEST_F(Hostile, HugePositionsAreExitTwoWithAClearLine) {
   EXPECT_EQ(r.err.find("equals target"), std::string::npos) << r.err;
 }
 
+TEST_F(Hostile, HugeImagesSayTheSizeLimit) {
+  // A PNG header claiming 100000 x 100000 RGB pixels (the decoder would need 30 GB).
+  auto be32 = [](uint32_t v) {
+    return std::string{char(v >> 24), char(v >> 16), char(v >> 8), char(v)};
+  };
+  write("huge.png", std::string("\x89PNG\r\n\x1a\n", 8) + be32(13) + "IHDR" + be32(100000) + be32(100000) +
+                        std::string("\x08\x02\x00\x00\x00", 5) + be32(0));
+  std::string g = triangleGltf("img", 1.0f, R"(, "images": [{"uri": "huge.png"}])");
+  EXPECT_REFUSED(penumbra({"plan", g}, 20), "images[0]: 100000 x 100000 pixels, past the 16384 x 16384 limit",
+                 (std::vector<std::string>{"huge.png", "img.bin", "img.gltf"}));
+}
+
 // --- Error text ----------------------------------------------------------------------------
 
 TEST_F(Hostile, ControlCharactersAndInvalidUtf8AreEscaped) {
