@@ -1,6 +1,7 @@
 // shadowRegion: casters and their shadow footprints.
 #include "shadow/shadow_region.h"
 
+#include <algorithm>
 #include <vector>
 
 namespace penumbra::shadow {
@@ -29,17 +30,93 @@ Bounds3 meshBounds(const scene::Mesh& m) {
   return b;
 }
 
-// Signed distances of the box's corners to the plane: all >= -tol, or all <= tol.
-int sideOf(const Bounds3& b, const glm::vec3& n, float d, float tol) {
-  bool pos = false, neg = false;
+// The corner of box b nearest to -inf (sign < 0) or +inf (sign > 0) along the plane's normal:
+// min or max over the 8 corners of dot(n, c) - d. For a box inside another, the outer one's
+// value is never further in (float products and sums are monotone), so it bounds its contents.
+float extremeOf(const Bounds3& b, const glm::vec3& n, float d, int sign) {
+  float e = sign < 0 ? kInfinity : -kInfinity;
   for (int i = 0; i < 8; ++i) {
     glm::vec3 c((i & 1) ? b.hi.x : b.lo.x, (i & 2) ? b.hi.y : b.lo.y, (i & 4) ? b.hi.z : b.lo.z);
     float s = glm::dot(n, c) - d;
-    pos |= s > tol;
-    neg |= s < -tol;
+    e = sign < 0 ? std::min(e, s) : std::max(e, s);
   }
-  return pos && neg ? 0 : pos ? 1 : neg ? -1 : 2;  // 2: in the plane
+  return e;
 }
+
+// A bounding-box tree over the meshes' bounds, to ask "does any mesh but one reach past this
+// plane?" in about log n steps instead of n (n planar meshes asked n times was quadratic).
+class BoundsTree {
+ public:
+  explicit BoundsTree(const std::vector<Bounds3>& boxes) : boxes_(boxes) {
+    for (size_t i = 0; i < boxes.size(); ++i)
+      if (!boxes[i].empty()) order_.push_back(static_cast<int>(i));
+    if (order_.empty()) return;
+    nodes_.resize(1);
+    build(0, 0, order_.size());
+  }
+
+  // Whether a box other than `skip` has a corner with dot(n, c) - d < -tol (sign < 0) or > tol
+  // (sign > 0): exactly the test of every box in turn, with subtrees whose bounds stay inside
+  // skipped.
+  bool anyPast(const glm::vec3& n, float d, float tol, int sign, int skip) const {
+    if (nodes_.empty()) return false;
+    auto past = [&](const Bounds3& b) {
+      float e = extremeOf(b, n, d, sign);
+      return sign < 0 ? e < -tol : e > tol;
+    };
+    std::vector<int> stack = {0};
+    while (!stack.empty()) {
+      const Node& node = nodes_[stack.back()];
+      stack.pop_back();
+      if (!past(node.bounds)) continue;
+      if (node.count > 0) {
+        for (size_t k = node.first; k < node.first + node.count; ++k)
+          if (order_[k] != skip && past(boxes_[order_[k]])) return true;
+        continue;
+      }
+      stack.push_back(node.left + 1);
+      stack.push_back(node.left);
+    }
+    return false;
+  }
+
+ private:
+  struct Node {
+    Bounds3 bounds;
+    size_t first = 0, count = 0;  // a leaf's range of order_; count 0: an inner node
+    int left = -1;                // an inner node's children: left and left + 1
+  };
+
+  // Builds the subtree of order_[begin, end) into nodes_[at]: split at the median centre
+  // along the widest axis, O(n log n) in all.
+  void build(int at, size_t begin, size_t end) {
+    Bounds3 b, centres;
+    for (size_t k = begin; k < end; ++k) {
+      b.extend(boxes_[order_[k]]);
+      centres.extend(boxes_[order_[k]].centre());
+    }
+    nodes_[at].bounds = b;
+    if (end - begin <= 4) {
+      nodes_[at].first = begin;
+      nodes_[at].count = end - begin;
+      return;
+    }
+    glm::vec3 e = centres.extent();
+    int axis = e.x >= e.y && e.x >= e.z ? 0 : e.y >= e.z ? 1 : 2;
+    size_t mid = begin + (end - begin) / 2;
+    std::nth_element(order_.begin() + begin, order_.begin() + mid, order_.begin() + end,
+                     [&](int p, int q) { return boxes_[p].centre()[axis] < boxes_[q].centre()[axis]; });
+    int left = static_cast<int>(nodes_.size());
+    nodes_.resize(nodes_.size() + 2);  // the children sit side by side
+    nodes_[at].left = left;
+    build(left, begin, mid);
+    build(left + 1, mid, end);
+  }
+
+  const std::vector<Bounds3>& boxes_;
+  std::vector<int> order_;
+  std::vector<Node> nodes_;
+};
 
 }  // namespace
 
@@ -48,6 +125,7 @@ Bounds3 shadowRegion(const scene::Scene& scene, const scene::Light& light) {
   const float tol = 1e-5f * std::max(all.diagonal(), 1e-30f);
   std::vector<Bounds3> bounds;
   for (const scene::Mesh& m : scene.meshes) bounds.push_back(meshBounds(m));
+  const BoundsTree tree(bounds);
 
   // Light points: the centre and its outline (a point light: itself).
   std::vector<glm::vec3> lightPts = light.outline(16);
@@ -62,13 +140,9 @@ Bounds3 shadowRegion(const scene::Scene& scene, const scene::Light& light) {
     if (planeOf(scene.meshes[i], tol, n, d)) {
       float sl = glm::dot(n, light.position) - d;
       int lightSide = sl > tol ? 1 : sl < -tol ? -1 : 0;
-      bool receiverOnly = lightSide != 0;
-      for (size_t j = 0; j < scene.meshes.size() && receiverOnly; ++j) {
-        if (j == i || bounds[j].empty()) continue;
-        int s = sideOf(bounds[j], n, d, tol);
-        receiverOnly = s == lightSide || s == 2;
-      }
-      if (receiverOnly) continue;
+      // Receiver-only: every other mesh on the light's side or in the plane, i.e. none reaching
+      // past the plane on the far side.
+      if (lightSide != 0 && !tree.anyPast(n, d, tol, -lightSide, static_cast<int>(i))) continue;
     }
     anyCaster = true;
     region.extend(bounds[i]);

@@ -1,7 +1,12 @@
-// Tests for shadow/plan and shadow/shadow_region: only the passes a scene calls for.
+// Tests for shadow/plan and shadow/shadow_region: only the passes a scene calls for, and the
+// region against the quadratic test it replaced.
 #include "shadow/plan.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <random>
 
 #include "scene/shapes.h"
 #include "shadow/light_view.h"
@@ -123,6 +128,137 @@ TEST(LightViews, SampleViewsShareDepthRangeAndWindowSize) {
       EXPECT_LE(z, 1.0f);
     }
   }
+}
+
+}  // namespace penumbra::shadow
+
+namespace penumbra::shadow {
+
+namespace {
+
+// The region as first written: every planar mesh tested against every other mesh (quadratic).
+// The reference the tree-based shadowRegion must match exactly.
+Bounds3 quadraticRegion(const scene::Scene& scene, const scene::Light& light) {
+  const Bounds3 all = scene.bounds();
+  const float tol = 1e-5f * std::max(all.diagonal(), 1e-30f);
+  std::vector<Bounds3> bounds;
+  for (const scene::Mesh& m : scene.meshes) {
+    Bounds3 b;
+    for (const glm::vec3& p : m.positions) b.extend(p);
+    bounds.push_back(b);
+  }
+  std::vector<glm::vec3> lightPts = light.outline(16);
+  lightPts.push_back(light.position);
+  auto corner = [](const Bounds3& b, int i) {
+    return glm::vec3((i & 1) ? b.hi.x : b.lo.x, (i & 2) ? b.hi.y : b.lo.y, (i & 4) ? b.hi.z : b.lo.z);
+  };
+  Bounds3 region;
+  bool anyCaster = false;
+  for (size_t i = 0; i < scene.meshes.size(); ++i) {
+    if (bounds[i].empty()) continue;
+    const scene::Mesh& m = scene.meshes[i];
+    bool planar = false;
+    glm::vec3 n;
+    float d = 0.0f;
+    for (size_t t = 0; t + 2 < m.indices.size() && !planar; t += 3) {
+      glm::vec3 a = m.positions[m.indices[t]];
+      glm::vec3 cr = glm::cross(m.positions[m.indices[t + 1]] - a, m.positions[m.indices[t + 2]] - a);
+      if (!(glm::length(cr) > 0.0f)) continue;
+      n = cr / glm::length(cr);
+      d = glm::dot(n, a);
+      planar = std::all_of(m.positions.begin(), m.positions.end(),
+                           [&](const glm::vec3& p) { return std::abs(glm::dot(n, p) - d) <= tol; });
+      break;
+    }
+    if (planar) {
+      float sl = glm::dot(n, light.position) - d;
+      int lightSide = sl > tol ? 1 : sl < -tol ? -1 : 0;
+      bool receiverOnly = lightSide != 0;
+      for (size_t j = 0; j < scene.meshes.size() && receiverOnly; ++j) {
+        if (j == i || bounds[j].empty()) continue;
+        bool pos = false, neg = false;
+        for (int c = 0; c < 8; ++c) {
+          float s = glm::dot(n, corner(bounds[j], c)) - d;
+          pos |= s > tol;
+          neg |= s < -tol;
+        }
+        receiverOnly = lightSide > 0 ? !neg : !pos;
+      }
+      if (receiverOnly) continue;
+    }
+    anyCaster = true;
+    region.extend(bounds[i]);
+    for (int c = 0; c < 8; ++c) {
+      glm::vec3 k = corner(bounds[i], c);
+      for (const glm::vec3& l : lightPts) {
+        glm::vec3 dir = k - l;
+        if (glm::length(dir) <= 0.0f) continue;
+        float tExit = kInfinity;
+        for (int a = 0; a < 3; ++a) {
+          if (dir[a] > 0.0f) tExit = std::min(tExit, (all.hi[a] - k[a]) / dir[a]);
+          if (dir[a] < 0.0f) tExit = std::min(tExit, (all.lo[a] - k[a]) / dir[a]);
+        }
+        if (std::isfinite(tExit) && tExit > 0.0f) region.extend(k + tExit * dir);
+      }
+    }
+  }
+  if (!anyCaster) return all;
+  region.lo = glm::max(region.lo, all.lo);
+  region.hi = glm::min(region.hi, all.hi);
+  return region;
+}
+
+glm::mat4 placed(const glm::vec3& t, float tiltDeg = 0.0f, const glm::vec3& axis = {1, 0, 0}) {
+  return glm::rotate(glm::translate(glm::mat4(1.0f), t), glm::radians(tiltDeg), axis);
+}
+
+}  // namespace
+
+TEST(ShadowRegion, MatchesTheQuadraticTestOnMixedScenes) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  for (int trial = 0; trial < 60; ++trial) {
+    scene::Scene s = floorAndBox(trial % 2 ? scene::LightType::kRect : scene::LightType::kPoint);
+    s.lights[0].position = {2.0f * u(rng), 4.0f + u(rng), 2.0f * u(rng)};
+    int meshes = 5 + trial;
+    for (int k = 0; k < meshes; ++k) {
+      glm::vec3 at(6.0f * u(rng), 1.5f + 1.5f * u(rng), 6.0f * u(rng));
+      switch (k % 4) {
+        case 0: s.meshes.push_back(scene::makePlane(1.0f, 1.0f, placed({at.x, 0.0f, at.z}))); break;  // floor tile
+        case 1: s.meshes.push_back(scene::makePlane(1.0f, 1.0f, placed(at))); break;                 // level shelf
+        case 2: s.meshes.push_back(scene::makePlane(1.0f, 1.0f, placed(at, 40.0f * u(rng)))); break;  // tilted
+        default: s.meshes.push_back(scene::makeBox(glm::vec3(0.3f), placed(at))); break;
+      }
+    }
+    if (trial % 3 == 0) s.meshes.erase(s.meshes.begin() + 1);  // sometimes no box: tiles and shelves only
+    Bounds3 want = quadraticRegion(s, s.lights[0]), got = shadowRegion(s, s.lights[0]);
+    EXPECT_EQ(got.lo, want.lo) << "trial " << trial;
+    EXPECT_EQ(got.hi, want.hi) << "trial " << trial;
+  }
+}
+
+// 100k floor tiles (one quad, instanced) and 20k stacked shelves: the quadratic test took
+// minutes here; the region must come in well under a few seconds and still leave the floor out.
+TEST(ShadowRegion, ManyPlanarMeshesAreFast) {
+  scene::Scene s = floorAndBox(scene::LightType::kRect);
+  s.meshes.erase(s.meshes.begin());  // the tiles are the floor
+  for (int i = 0; i < 100'000; ++i)
+    s.meshes.push_back(scene::makePlane(0.1f, 0.1f, placed({-15.8f + 0.1f * (i % 317), 0.0f, -15.8f + 0.1f * (i / 317)})));
+  auto start = std::chrono::steady_clock::now();
+  Bounds3 r = shadowRegion(s, s.lights[0]);
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_LT(seconds, 3.0);
+  EXPECT_LT(r.extent().x, 4.0f);  // the tiles are receivers only: the region is the box's shadow
+  EXPECT_LT(r.extent().z, 4.0f);
+
+  scene::Scene stack = floorAndBox(scene::LightType::kRect);
+  for (int i = 0; i < 20'000; ++i)
+    stack.meshes.push_back(scene::makePlane(1.0f, 1.0f, placed({0.0f, 1.5f + 1e-4f * i, 0.0f})));
+  start = std::chrono::steady_clock::now();
+  Bounds3 t = shadowRegion(stack, stack.lights[0]);
+  seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_LT(seconds, 3.0);
+  EXPECT_GE(t.hi.y, 1.5f + 1e-4f * 19'999 - 1e-4f);  // shelves below others cast: the top one is in
 }
 
 }  // namespace penumbra::shadow
