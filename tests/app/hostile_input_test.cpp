@@ -114,12 +114,12 @@ class Hostile : public ::testing::Test {
 
   // A one-triangle glTF: POSITION from NAME.bin (scaled by `scale`), then `more` JSON members.
   std::string triangleGltf(const std::string& name, float scale = 1.0f, const std::string& more = "",
-                           const std::string& bufferUri = "") {
+                           const std::string& bufferUri = "", const std::string& nodes = R"([{"mesh": 0}])") {
     float p[9] = {0, 0, 0, scale, 0, 0, 0, 0, scale};
     write(name + ".bin", std::string(reinterpret_cast<const char*>(p), sizeof p));
     std::string uri = bufferUri.empty() ? name + ".bin" : bufferUri;
     write(name + ".gltf",
-          R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+          R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": )" + nodes + R"(,
     "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
     "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}],
     "bufferViews": [{"buffer": 0, "byteLength": 36}],
@@ -365,6 +365,35 @@ TEST_F(Hostile, HugePositionsAreExitTwoWithAClearLine) {
   Outcome r = penumbra({"plan", cam}, 20);
   EXPECT_REFUSED(r, "camera.position", keep);
   EXPECT_EQ(r.err.find("equals target"), std::string::npos) << r.err;
+}
+
+TEST_F(Hostile, HugeNumbersInGltfFieldsAreExitTwo) {
+  const std::string lights = R"(, "extensions": {"KHR_lights_punctual": {"lights": [{"type": "point", )";
+  const std::string camera = R"(, "cameras": [{"type": "perspective", "perspective": {"yfov": 0.7, "znear": 0.1}}])";
+  const std::string lit = R"([{"mesh": 0, "extensions": {"KHR_lights_punctual": {"light": 0}}}])";
+  struct Case {
+    std::string more, nodes, says;
+  };
+  const std::vector<Case> cases = {
+      {"", R"([{"mesh": 0, "translation": [1e20, 0, 0]}])", "limit on coordinates"},
+      {"", R"([{"mesh": 0, "scale": [1e300, 1, 1]}])", "not finite"},
+      {"", R"([{"mesh": 0, "rotation": [1e300, 0, 0, 1]}])", "rotation"},
+      {"", R"([{"mesh": 0, "matrix": [1e300, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]}])", "not finite"},
+      {"", R"([{"mesh": 0, "translation": [1e308, 0, 0], "children": [1]}, {"mesh": 0, "translation": [1e308, 0, 0]}])",
+       "not finite"},
+      {lights + R"("intensity": 1e300}]}})", lit, "intensity"},
+      {lights + R"("intensity": 1e10, "color": [1e30, 1, 1]}]}})", lit, "color * intensity"},
+      {camera, R"([{"mesh": 0, "children": [1]}, {"camera": 0, "translation": [0, 0, 1e20]}])", "camera.position"},
+  };
+  for (size_t k = 0; k < cases.size(); ++k) {
+    std::string g = triangleGltf("n" + std::to_string(k), 1.0f, cases[k].more, "", cases[k].nodes);
+    EXPECT_EQ(penumbra({"plan", g}, 20).code, 2) << k;
+    Outcome r = penumbra({"render", g, "--width", "16", "--height", "16", "--out", "x.png"}, 20);
+    EXPECT_EQ(r.code, 2) << k << ": " << r.err;
+    EXPECT_TRUE(oneCleanLine(r.err)) << k;
+    EXPECT_NE(r.err.find(cases[k].says), std::string::npos) << k << ": " << r.err;
+    EXPECT_FALSE(fs::exists(path("x.png"))) << k;
+  }
 }
 
 TEST_F(Hostile, HugeImagesSayTheSizeLimit) {
