@@ -48,17 +48,13 @@ struct Fd {
 
 std::string readInputFile(const std::string& path) {
   if (path.empty()) throw InputError("(empty path): no such file");
-  // O_NONBLOCK: opening a FIFO must not wait for a writer; fstat then refuses it.
-  int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) {
-    int err = errno;
-    struct stat st {};
-    if (err != ENOENT && ::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))  // a socket: ENXIO
-      throw InputError(path + ": " + kindOf(st.st_mode));
-    throw InputError(path + ": " + openError(err));
-  }
-  Fd guard{fd};
+  // Devices, FIFOs and sockets are refused unopened (opening one can block or act); should
+  // one replace the file meanwhile, O_NONBLOCK keeps the open from waiting and fstat refuses it.
   struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) throw InputError(path + ": " + kindOf(st.st_mode));
+  int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw InputError(path + ": " + openError(errno));
+  Fd guard{fd};
   if (::fstat(fd, &st) != 0) throw InputError(path + ": " + openError(errno));
   if (!S_ISREG(st.st_mode)) throw InputError(path + ": " + kindOf(st.st_mode));
   if (static_cast<unsigned long long>(st.st_size) > kMaxInputBytes)
