@@ -408,6 +408,24 @@ TEST_F(Hostile, HugeImagesSayTheSizeLimit) {
                  (std::vector<std::string>{"huge.png", "img.bin", "img.gltf"}));
 }
 
+// 100k instances of one quad: the shadow region was quadratic in them (minutes); now seconds.
+TEST_F(Hostile, ManyInstancesPlanInSeconds) {
+  std::string nodes = "[", roots = "[";
+  for (int i = 0; i < 100'000; ++i) {
+    nodes += (i ? ", " : "") + std::string(R"({"mesh": 0, "translation": [)") + std::to_string(i % 317) + ", 0, " +
+             std::to_string(i / 317) + "]}";
+    roots += (i ? ", " : "") + std::to_string(i);
+  }
+  std::string g = triangleGltf("many", 0.9f, "", "", nodes + "]");
+  std::string text = read(path(g));
+  text.replace(text.find(R"("nodes": [0])"), 12, R"("nodes": )" + roots + "]");
+  write(g, text);
+  Outcome r = penumbra({"plan", g}, 60);
+  EXPECT_FALSE(r.timedOut) << r.seconds << " s";
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("100000 meshes"), std::string::npos) << r.out.substr(0, 200);
+}
+
 // --- Error text ----------------------------------------------------------------------------
 
 TEST_F(Hostile, ControlCharactersAndInvalidUtf8AreEscaped) {
