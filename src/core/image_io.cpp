@@ -65,43 +65,49 @@ Image readExr(const std::string& path) {
 
 namespace {
 
-struct PngWriter {
-  FILE* fp = nullptr;
+struct PngEncoder {
   png_structp png = nullptr;
   png_infop info = nullptr;
-  ~PngWriter() {
+  ~PngEncoder() {
     if (png) png_destroy_write_struct(&png, info ? &info : nullptr);
-    if (fp) std::fclose(fp);
   }
 };
 
-void writePngFile(const std::string& tmp, const std::string& path, int w, int h, int channels,
-                  int bitDepth, const std::vector<unsigned char>& rows) {
-  PngWriter wr;
-  wr.fp = std::fopen(tmp.c_str(), "wb");
-  if (!wr.fp) throw InputError(path + ": cannot open for writing");
-  wr.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  wr.info = png_create_info_struct(wr.png);
-  if (!wr.png || !wr.info) throw InternalError("libpng: out of memory");
-  if (setjmp(png_jmpbuf(wr.png))) throw InputError(path + ": libpng failed to write");
-  png_init_io(wr.png, wr.fp);
+void appendBytes(png_structp png, png_bytep data, png_size_t n) {
+  auto* out = static_cast<std::vector<unsigned char>*>(png_get_io_ptr(png));
+  out->insert(out->end(), data, data + n);
+}
+
+std::vector<unsigned char> encodePngRows(int w, int h, int channels, int bitDepth, bool srgb,
+                                         const std::vector<unsigned char>& rows) {
+  std::vector<unsigned char> out;
+  PngEncoder enc;
+  enc.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  if (enc.png) enc.info = png_create_info_struct(enc.png);
+  if (!enc.png || !enc.info) throw InternalError("libpng: out of memory");
+  if (setjmp(png_jmpbuf(enc.png))) throw InternalError("libpng failed to encode a PNG");
+  png_set_write_fn(enc.png, &out, appendBytes, nullptr);
   int type = channels == 1 ? PNG_COLOR_TYPE_GRAY
              : channels == 3 ? PNG_COLOR_TYPE_RGB
                              : PNG_COLOR_TYPE_RGBA;
-  png_set_IHDR(wr.png, wr.info, w, h, bitDepth, type, PNG_INTERLACE_NONE,
+  png_set_IHDR(enc.png, enc.info, w, h, bitDepth, type, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  if (bitDepth == 8) png_set_sRGB(wr.png, wr.info, PNG_sRGB_INTENT_PERCEPTUAL);
-  png_write_info(wr.png, wr.info);
+  if (srgb) png_set_sRGB(enc.png, enc.info, PNG_sRGB_INTENT_PERCEPTUAL);
+  png_write_info(enc.png, enc.info);
   const size_t stride = static_cast<size_t>(w) * channels * (bitDepth / 8);
   for (int y = 0; y < h; ++y)
-    png_write_row(wr.png, const_cast<png_bytep>(rows.data() + y * stride));
-  png_write_end(wr.png, nullptr);
-  if (std::fflush(wr.fp) != 0) throw InputError(path + ": write failed");
+    png_write_row(enc.png, const_cast<png_bytep>(rows.data() + y * stride));
+  png_write_end(enc.png, nullptr);
+  return out;
+}
+
+unsigned char toByte(float v) {
+  return static_cast<unsigned char>(std::lround(255.0f * std::clamp(v, 0.0f, 1.0f)));
 }
 
 }  // namespace
 
-void writePng(const std::string& path, const Image& image, PngEncoding encoding) {
+std::vector<unsigned char> encodePng(const Image& image, PngEncoding encoding) {
   const int w = image.width(), h = image.height();
   std::vector<unsigned char> bytes;
   int channels = 1, bitDepth = 16;
@@ -119,22 +125,30 @@ void writePng(const std::string& path, const Image& image, PngEncoding encoding)
     int r = image.channelIndex("R"), g = image.channelIndex("G"), b = image.channelIndex("B");
     int a = image.channelIndex("A");
     PENUMBRA_CHECK(r >= 0 && g >= 0 && b >= 0, "colour PNG needs R, G, B channels");
+    const bool transfer = encoding == PngEncoding::kSrgbColor;
+    auto encode = [&](float v) { return toByte(transfer ? linearToSrgb(v) : v); };
     channels = a >= 0 ? 4 : 3;
     bitDepth = 8;
     bytes.resize(static_cast<size_t>(w) * h * channels);
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
         size_t i = (static_cast<size_t>(y) * w + x) * channels;
-        bytes[i + 0] = static_cast<unsigned char>(std::lround(255.0f * linearToSrgb(image.at(x, y, r))));
-        bytes[i + 1] = static_cast<unsigned char>(std::lround(255.0f * linearToSrgb(image.at(x, y, g))));
-        bytes[i + 2] = static_cast<unsigned char>(std::lround(255.0f * linearToSrgb(image.at(x, y, b))));
-        if (a >= 0)
-          bytes[i + 3] = static_cast<unsigned char>(
-              std::lround(255.0f * std::clamp(image.at(x, y, a), 0.0f, 1.0f)));
+        bytes[i + 0] = encode(image.at(x, y, r));
+        bytes[i + 1] = encode(image.at(x, y, g));
+        bytes[i + 2] = encode(image.at(x, y, b));
+        if (a >= 0) bytes[i + 3] = toByte(image.at(x, y, a));
       }
   }
+  return encodePngRows(w, h, channels, bitDepth, bitDepth == 8, bytes);
+}
+
+void writePng(const std::string& path, const Image& image, PngEncoding encoding) {
+  const std::vector<unsigned char> png = encodePng(image, encoding);
   writeAtomically(path, [&](const std::string& tmp) {
-    writePngFile(tmp, path, w, h, channels, bitDepth, bytes);
+    FILE* fp = std::fopen(tmp.c_str(), "wb");
+    if (!fp) throw InputError(path + ": cannot open for writing");
+    const bool ok = std::fwrite(png.data(), 1, png.size(), fp) == png.size();
+    if (std::fclose(fp) != 0 || !ok) throw InputError(path + ": write failed");
   });
 }
 
@@ -145,17 +159,31 @@ Image readPng(const std::string& path) {
     throw InputError(path + ": cannot read PNG: " + img.message);
   const bool grey = (img.format & PNG_FORMAT_FLAG_COLOR) == 0;
   const bool alpha = (img.format & PNG_FORMAT_FLAG_ALPHA) != 0;
-  img.format = grey ? PNG_FORMAT_LINEAR_Y : (alpha ? PNG_FORMAT_RGBA : PNG_FORMAT_RGB);
-  std::vector<std::string> names = grey ? std::vector<std::string>{"Y"}
-                                   : alpha ? std::vector<std::string>{"R", "G", "B", "A"}
-                                           : std::vector<std::string>{"R", "G", "B"};
-  Image out(static_cast<int>(img.width), static_cast<int>(img.height), names);
+  // Read at the file's own depth: libpng's simplified API then applies no transfer curve
+  // (it takes 8-bit data as sRGB and 16-bit data as linear, and converts only between them).
+  const bool sixteen = (img.format & PNG_FORMAT_FLAG_LINEAR) != 0;
+  std::vector<std::string> names;
   if (grey) {
-    // 16-bit linear read: values as stored, without a transfer curve.
+    img.format = sixteen ? PNG_FORMAT_LINEAR_Y : PNG_FORMAT_GRAY;
+    names = {"Y"};
+  } else if (alpha) {
+    img.format = sixteen ? PNG_FORMAT_LINEAR_RGB_ALPHA : PNG_FORMAT_RGBA;
+    names = {"R", "G", "B", "A"};
+  } else {
+    img.format = sixteen ? PNG_FORMAT_LINEAR_RGB : PNG_FORMAT_RGB;
+    names = {"R", "G", "B"};
+  }
+  Image out(static_cast<int>(img.width), static_cast<int>(img.height), names);
+  if (sixteen) {
     std::vector<png_uint_16> buf(PNG_IMAGE_SIZE(img) / 2);
     if (!png_image_finish_read(&img, nullptr, buf.data(), 0, nullptr))
       throw InputError(path + ": cannot read PNG: " + img.message);
     for (size_t i = 0; i < buf.size(); ++i) out.data()[i] = buf[i] / 65535.0f;
+    if (alpha) {  // libpng premultiplies 16-bit colour by alpha: undo it
+      for (size_t i = 0; i + 3 < buf.size(); i += 4)
+        if (buf[i + 3] > 0)
+          for (size_t c = 0; c < 3; ++c) out.data()[i + c] = static_cast<float>(buf[i + c]) / buf[i + 3];
+    }
   } else {
     std::vector<png_byte> buf(PNG_IMAGE_SIZE(img));
     if (!png_image_finish_read(&img, nullptr, buf.data(), 0, nullptr))

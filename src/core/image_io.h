@@ -1,6 +1,7 @@
 // Image files: OpenEXR (float32, named channels) and PNG (8-bit sRGB colour or 16-bit grey).
 #pragma once
 #include <string>
+#include <vector>
 
 #include "core/image.h"
 
@@ -15,9 +16,14 @@ Image readExr(const std::string& path);
 enum class PngEncoding {
   kSrgbColor,   // channels R, G, B (and A if present), linear -> sRGB, 8 bits
   kLinearGrey,  // the first channel, clamped to [0, 1], 16 bits, no transfer curve
+  kDisplayColor,  // R, G, B (and A) already display-referred: clamped to [0, 1], 8 bits, as is
 };
+// Written atomically, like writeExr.
 void writePng(const std::string& path, const Image& image, PngEncoding encoding);
-// Reads a PNG as floats in [0, 1] (no transfer curve undone), channels named R, G, B, A or Y.
+// The PNG file's bytes, in memory (for embedding; writePng writes the same bytes).
+std::vector<unsigned char> encodePng(const Image& image, PngEncoding encoding);
+// Reads an 8- or 16-bit PNG as floats in [0, 1], the values as stored (no transfer curve
+// undone), channels named R, G, B, A or Y.
 Image readPng(const std::string& path);
 
 }  // namespace penumbra

@@ -2,6 +2,7 @@
 #include "core/image_io.h"
 
 #include <gtest/gtest.h>
+#include <png.h>
 
 #include <filesystem>
 #include <fstream>
@@ -59,6 +60,50 @@ TEST(ImageIo, ColourPngIsSrgbEncoded) {
   EXPECT_NEAR(back.data()[0], 0.0f, 1e-6f);
   EXPECT_NEAR(back.data()[1], 128.0f / 255.0f, 1.0f / 255.0f);
   EXPECT_NEAR(back.data()[2], 1.0f, 1e-6f);
+}
+
+// Writes a PNG through libpng's simplified API, independently of writePng.
+static void writeRawPng(const fs::path& p, int w, int h, png_uint_32 format, const void* pixels) {
+  png_image img{};
+  img.version = PNG_IMAGE_VERSION;
+  img.width = static_cast<png_uint_32>(w);
+  img.height = static_cast<png_uint_32>(h);
+  img.format = format;
+  ASSERT_TRUE(png_image_write_to_file(&img, p.string().c_str(), 0, pixels, 0, nullptr)) << img.message;
+}
+
+TEST(ImageIo, EightBitGreyPngIsReadAsStored) {
+  const unsigned char grey[3] = {0, 128, 255};
+  fs::path p = tempDir() / "grey8.png";
+  writeRawPng(p, 3, 1, PNG_FORMAT_GRAY, grey);
+  Image back = readPng(p.string());
+  ASSERT_EQ(back.channels(), std::vector<std::string>{"Y"});
+  for (int x = 0; x < 3; ++x) EXPECT_EQ(back.at(x, 0, 0), grey[x] / 255.0f);
+}
+
+TEST(ImageIo, SixteenBitColourPngIsReadExactly) {
+  const png_uint_16 rgb[6] = {0, 1, 65535, 12345, 40000, 65534};
+  fs::path p = tempDir() / "rgb16.png";
+  writeRawPng(p, 2, 1, PNG_FORMAT_LINEAR_RGB, rgb);
+  Image back = readPng(p.string());
+  ASSERT_EQ(back.channels(), (std::vector<std::string>{"R", "G", "B"}));
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(back.data()[i], rgb[i] / 65535.0f) << i;
+}
+
+TEST(ImageIo, EncodePngIsTheFileWritePngWrites) {
+  Image img(3, 2, {"R", "G", "B"});
+  for (size_t i = 0; i < img.data().size(); ++i) img.data()[i] = static_cast<float>(i) / 17.0f;
+  fs::path p = tempDir() / "same.png";
+  writePng(p.string(), img, PngEncoding::kSrgbColor);
+  std::ifstream in(p, std::ios::binary);
+  std::vector<unsigned char> file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(file, encodePng(img, PngEncoding::kSrgbColor));
+  // kDisplayColor stores the values as they are, without the transfer curve.
+  fs::path q = tempDir() / "display.png";
+  writePng(q.string(), img, PngEncoding::kDisplayColor);
+  Image back = readPng(q.string());
+  for (size_t i = 0; i < img.data().size(); ++i)
+    EXPECT_EQ(back.data()[i], std::round(img.data()[i] * 255.0f) / 255.0f) << i;
 }
 
 TEST(ImageIo, FailedWriteLeavesNoFile) {
