@@ -22,14 +22,6 @@ void checkSameSize(const Image& a, const Image& b) {
 
 }  // namespace
 
-double nearestRankPercentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  size_t rank = static_cast<size_t>(std::ceil(std::clamp(q, 0.0, 1.0) * static_cast<double>(v.size())));
-  size_t k = rank == 0 ? 0 : rank - 1;
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-  return v[k];
-}
-
 ErrorMetrics computeErrors(const Image& method, const Image& refAtt, const Image& refIrr) {
   checkSameSize(method, refAtt);
   checkSameSize(method, refIrr);

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/image.h"
+#include "core/percentile.h"
 
 namespace penumbra::app {
 
@@ -30,8 +31,7 @@ ErrorMetrics computeErrors(const Image& method, const Image& refAtt, const Image
 // one channel "Y", row 0 at the top.
 Image differenceImage(const Image& method, const Image& refAtt, float scale);
 
-// The q-quantile (q in [0, 1]) by nearest rank: the smallest value with at least q of the
-// values at or below it; 0 for an empty vector.
-double nearestRankPercentile(std::vector<double> values, double q);
+// The q-quantile by nearest rank (core/percentile.h).
+using penumbra::nearestRankPercentile;
 
 }  // namespace penumbra::app
