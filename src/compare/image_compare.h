@@ -1,0 +1,63 @@
+// Comparing two images pixel by pixel against stated tolerances (penumbra compare, render --expect).
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/image.h"
+
+namespace penumbra::compare {
+
+struct CompareOptions {
+  // A pixel fails when its difference is above maxDiff, in the image's own units (PNG values
+  // in [0, 1], so one 8-bit level is 1/255; EXR values as stored).
+  double maxDiff = 0.0;
+  // The comparison fails when more than this fraction (in [0, 1]) of the pixels fail.
+  double maxFraction = 0.0;
+  // The channels compared; empty: R, G, B when present, else Y, else every channel.
+  std::vector<std::string> channels;
+  // Skip the pixels that are background (A == 0) in both images; where only one is covered,
+  // the coverage difference |A_expected - A_actual| counts too.
+  bool maskCoverage = false;
+};
+
+struct CompareResult {
+  std::vector<std::string> channels;  // the channels compared
+  int64_t pixels = 0;                 // pixels compared (all, or those not masked)
+  int64_t above = 0;                  // pixels whose difference is above maxDiff
+  double fraction = 0.0;              // above / pixels (0 when no pixel is compared)
+  double max = 0.0, mean = 0.0, p99 = 0.0;  // of the per-pixel differences (p99: nearest rank)
+  bool pass = true;                   // fraction <= maxFraction
+  // Per pixel: channel "D" the difference (the largest over the channels compared; +inf where
+  // exactly one of the two values is not finite), channel "M" 1 where compared, 0 where masked.
+  Image difference;
+};
+
+// Compares `actual` with `expected`. Throws InputError, one line naming `expectedName` and
+// `actualName`, when the sizes or channel sets differ or a requested channel is missing.
+CompareResult compareImages(const Image& expected, const Image& actual, const CompareOptions& options,
+                            const std::string& expectedName = "expected",
+                            const std::string& actualName = "actual");
+
+// The one summary line (no newline): PASS or FAIL, the counts and figures, the channels.
+std::string summaryLine(const CompareResult& result, const CompareOptions& options);
+
+// An image file read for comparison: PNG (values as stored) or EXR (linear float).
+struct ImageFile {
+  std::string path;
+  Image image;
+  bool linear = false;  // EXR: linear values; PNG: display-referred (sRGB) or data as stored
+};
+// Reads a .png or .exr by its extension; throws InputError naming the file otherwise.
+ImageFile readImageFile(const std::string& path);
+
+// Reads both files and compares them; refuses (InputError) an EXR against a PNG, whose values
+// are in different units.
+struct FileComparison {
+  ImageFile expected, actual;
+  CompareResult result;
+};
+FileComparison compareFiles(const std::string& expectedPath, const std::string& actualPath,
+                            const CompareOptions& options);
+
+}  // namespace penumbra::compare
