@@ -23,4 +23,16 @@ CLI::App* addBenchCommand(CLI::App& cli);
 int runBench();
 int runView(ViewOptions& o);
 
+struct CompareCommandOptions {
+  std::string expected, actual;
+  CompareFlags flags;
+};
+CLI::App* addCompareCommand(CLI::App& cli, CompareCommandOptions& o);
+int runCompare(CompareCommandOptions& o);
+// `render --expect`: its flags, the checks made before rendering, and the comparison (or the
+// golden file's update) after; finishExpect returns the exit code (0, or 3 when it differs).
+void addExpectOptions(CLI::App& cmd, RenderOptions& o);
+void checkExpectOptions(RenderOptions& o);
+int finishExpect(const RenderOptions& o);
+
 }  // namespace penumbra::app

@@ -1,6 +1,6 @@
 // penumbra: soft shadows from area lights. Dispatches to the modes; maps errors to exit codes
 // (0 success, 2 bad input with one line on stderr naming the file and problem, 1 internal,
-// 130 interrupted by Ctrl-C).
+// 130 interrupted by Ctrl-C, 3 when `compare` or `render --expect` finds the images differ).
 #include <cstdio>
 #include <string>
 
@@ -8,6 +8,7 @@
 
 #include "app/commands.h"
 #include "core/error.h"
+#include "core/parallel.h"
 
 int main(int argc, char** argv) {
   using namespace penumbra;
@@ -20,6 +21,8 @@ int main(int argc, char** argv) {
   app::RenderOptions plan;
   CLI::App* planCmd = app::addPlanCommand(cli, plan);
   CLI::App* benchCmd = app::addBenchCommand(cli);
+  app::CompareCommandOptions compare;
+  CLI::App* compareCmd = app::addCompareCommand(cli, compare);
   // `penumbra SCENE` is `penumbra view SCENE`.
   std::string bareScene;
   cli.add_option("scene", bareScene, "scene file (.json, .gltf, .glb): opens the previewer");
@@ -34,10 +37,12 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    auto threadLimit = threadLimitFromEnvironment();  // PENUMBRA_THREADS
     if (renderCmd->parsed()) return app::runRender(render);
     if (viewCmd->parsed()) return app::runView(view);
     if (planCmd->parsed()) return app::runPlan(plan);
     if (benchCmd->parsed()) return app::runBench();
+    if (compareCmd->parsed()) return app::runCompare(compare);
     if (!bareScene.empty()) {
       view.scene = bareScene;
       return app::runView(view);

@@ -4,11 +4,21 @@
 
 #include <CLI/CLI.hpp>
 
+#include "compare/image_compare.h"
 #include "shadow/settings.h"
 
 namespace penumbra::app {
 
 enum class OutputKind { kColor, kAttenuation, kIrradianceRatio };
+
+// The tolerance and output flags of `penumbra compare`, shared by `render --expect`
+// (app/compare_command.cpp).
+struct CompareFlags {
+  compare::CompareOptions options;
+  std::string metric = "abs";
+  std::string mask;  // "" or "coverage"
+  std::string diffPath, reportPath;
+};
 
 struct RenderOptions {
   std::string scene;
@@ -23,6 +33,9 @@ struct RenderOptions {
   std::string weightingName = "uniform";
   std::string tracerName = "image";
   std::string coherenceName = "on";
+  std::string expectPath;       // --expect: compare the image with this golden file
+  bool updateExpected = false;  // --update-expected: rewrite the golden file instead
+  CompareFlags expect;
 
   OutputKind output() const;
 };

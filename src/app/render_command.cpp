@@ -1,4 +1,4 @@
-// `penumbra render`: a still, headless, to EXR or PNG, with optional timing statistics.
+// `penumbra render`: a still, headless, to EXR or PNG, with optional timing statistics and --expect.
 #include <cstdio>
 #include <filesystem>
 
@@ -28,6 +28,7 @@ CLI::App* addRenderCommand(CLI::App& cli, RenderOptions& o) {
       ->check(CLI::Range(1, 10000))->capture_default_str();
   c->add_option("--stats", o.statsPath, "write timings and passes as JSON");
   addShadowOptions(*c, o);
+  addExpectOptions(*c, o);
   return c;
 }
 
@@ -52,6 +53,7 @@ int runRender(RenderOptions& o) {
   std::filesystem::path outDir = std::filesystem::path(o.out).parent_path();
   if (!outDir.empty() && !std::filesystem::is_directory(outDir))
     throw InputError(o.out + ": no such directory " + outDir.string());
+  checkExpectOptions(o);
   Stopwatch total;
   RunStats stats;
   stats.method = o.methodName;
@@ -128,7 +130,7 @@ int runRender(RenderOptions& o) {
   stats.totalMs = total.elapsedMs();
   if (!o.statsPath.empty()) writeStats(o.statsPath, stats);
   std::printf("%s\n", o.out.c_str());
-  return 0;
+  return finishExpect(o);
 }
 
 }  // namespace penumbra::app

@@ -1,5 +1,5 @@
 # Command-line tests: the built binary run as a user would, exit codes, files, JSON.
-penumbra_add_test(cli_test SOURCES cli_test.cpp
+penumbra_add_test(cli_test SOURCES cli_test.cpp cli_run.cpp
   LIBS penumbra_core nlohmann_json::nlohmann_json LABELS app)
 add_dependencies(cli_test penumbra)
 # `penumbra bench`: the quick run end to end, and its metrics and report writers.
@@ -7,3 +7,7 @@ penumbra_add_test(bench_test SOURCES bench_test.cpp
   ${PROJECT_SOURCE_DIR}/src/app/bench_metrics.cpp ${PROJECT_SOURCE_DIR}/src/app/bench_report.cpp
   LIBS penumbra_core LABELS app)
 add_dependencies(bench_test penumbra)
+# `penumbra compare` and `render --expect` end to end (exit 0 / 2 / 3, diff image, report).
+penumbra_add_test(compare_cli_test SOURCES compare_cli_test.cpp cli_run.cpp
+  LIBS penumbra_core LABELS app)
+add_dependencies(compare_cli_test penumbra)

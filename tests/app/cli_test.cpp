@@ -8,48 +8,12 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli_run.h"
 #include "core/image_io.h"
 
 namespace fs = std::filesystem;
 
-namespace {
-
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-};
-
-fs::path tempDir() {
-  fs::path d = fs::temp_directory_path() / ("penumbra_cli_test_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// Runs build/penumbra with `args` (shell words) from the temp dir, without a display.
-CliRun runPenumbra(const std::string& args) {
-  fs::path dir = tempDir();
-  std::string cmd = "cd '" + dir.string() + "' && env -u DISPLAY '" PENUMBRA_BINARY_DIR "/penumbra' " + args +
-                    " >'" + (dir / "stdout").string() + "' 2>'" + (dir / "stderr").string() + "'";
-  int status = std::system(cmd.c_str());
-  CliRun r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(dir / "stdout");
-  r.err = slurp(dir / "stderr");
-  return r;
-}
-
-std::string scenePath(const std::string& name) { return std::string(PENUMBRA_SOURCE_DIR) + "/scenes/" + name; }
-
-int lineCount(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
-
-}  // namespace
+using namespace penumbra::test;
 
 TEST(Cli, HelpExitsZero) {
   CliRun r = runPenumbra("--help");
