@@ -21,6 +21,11 @@ struct CompareOptions {
   bool maskCoverage = false;
 };
 
+// The tolerances recommended for 8-bit colour PNGs of penumbra's renders across devices (README,
+// "Screenshot tests"): 3 levels per pixel, and 0.05% of the pixels beyond that.
+inline constexpr double kRecommendedMaxDiff = 0.012;
+inline constexpr double kRecommendedMaxFraction = 0.0005;
+
 struct CompareResult {
   std::vector<std::string> channels;  // the channels compared
   int64_t pixels = 0;                 // pixels compared (all, or those not masked)

@@ -107,7 +107,8 @@ Image heatMap(const Image& expectedDisplay, const CompareResult& result, double 
       const double diff = d.at(x, y, 0);
       if (d.at(x, y, 1) > 0.0f && diff > 0.0) {
         const float t = std::isfinite(diff) ? static_cast<float>(diff / top) : 1.0f;
-        c = mix(c, heatColour(t), diff > maxDiff ? 1.0f : 0.5f);
+        // Failing pixels opaque; those within the tolerance faintly, in proportion to their size.
+        c = mix(c, heatColour(t), diff > maxDiff ? 1.0f : 0.6f * std::min(t, 1.0f));
       }
       out.at(x, y, 0) = c.r;
       out.at(x, y, 1) = c.g;

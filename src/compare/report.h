@@ -16,7 +16,8 @@ Image displayImage(const Image& image, bool linear, const std::vector<std::strin
 
 // The heat map: the expected image's display faded to dark grey; every pixel that differs
 // coloured by its difference scaled to the largest one (dark red -> orange -> pale yellow),
-// opaque where it is above `maxDiff`, half blended where it differs by less. R, G, B display.
+// opaque where it is above `maxDiff`, blended in proportion to its size where it is within.
+// R, G, B display.
 Image heatMap(const Image& expectedDisplay, const CompareResult& result, double maxDiff);
 
 // Standard base64 (RFC 4648, with '=' padding).

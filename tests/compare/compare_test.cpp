@@ -239,7 +239,7 @@ TEST(Compare, HeatMapColoursOnlyThePixelsThatDiffer) {
   EXPECT_NEAR(heat.at(2, 5, 0), 1.0f, 1e-6);
   EXPECT_NEAR(heat.at(2, 5, 1), 1.0f, 1e-6);
   EXPECT_GT(heat.at(2, 5, 0), heat.at(2, 5, 2));
-  // A small difference is reddish and half blended.
+  // A small difference, within the tolerance, is faintly reddish.
   EXPECT_GT(heat.at(6, 1, 0), bg);
   EXPECT_GT(heat.at(6, 1, 0), heat.at(6, 1, 1));
 }
