@@ -1,7 +1,8 @@
 # app: main, the command line, the modes (view, render, plan, bench). Builds build/penumbra.
 add_executable(penumbra main.cpp options.cpp render_command.cpp view_command.cpp
   camera_control.cpp stats_json.cpp cpu_shadow.cpp plan_command.cpp progress_bar.cpp
-  bench_command.cpp bench_metrics.cpp bench_report.cpp compare_command.cpp)
+  bench_command.cpp bench_metrics.cpp bench_report.cpp compare_command.cpp
+  init_test_command.cpp)
 # The previewer (penumbra view): app/viewer.h and its parts.
 target_sources(penumbra PRIVATE viewer.cpp viewer_controls.cpp viewer_render.cpp viewer_input.cpp
   view_files.cpp still_job.cpp bench_job.cpp display_cache.cpp)

@@ -35,4 +35,12 @@ void addExpectOptions(CLI::App& cmd, RenderOptions& o);
 void checkExpectOptions(RenderOptions& o);
 int finishExpect(const RenderOptions& o);
 
+struct InitTestOptions {
+  std::string scene, dir;
+  std::string method = "lam";
+  int width = 160, height = 120;
+};
+CLI::App* addInitTestCommand(CLI::App& cli, InitTestOptions& o);
+int runInitTest(InitTestOptions& o);
+
 }  // namespace penumbra::app

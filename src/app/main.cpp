@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
   CLI::App* benchCmd = app::addBenchCommand(cli);
   app::CompareCommandOptions compare;
   CLI::App* compareCmd = app::addCompareCommand(cli, compare);
+  app::InitTestOptions initTest;
+  CLI::App* initTestCmd = app::addInitTestCommand(cli, initTest);
   // `penumbra SCENE` is `penumbra view SCENE`.
   std::string bareScene;
   cli.add_option("scene", bareScene, "scene file (.json, .gltf, .glb): opens the previewer");
@@ -43,6 +45,7 @@ int main(int argc, char** argv) {
     if (planCmd->parsed()) return app::runPlan(plan);
     if (benchCmd->parsed()) return app::runBench();
     if (compareCmd->parsed()) return app::runCompare(compare);
+    if (initTestCmd->parsed()) return app::runInitTest(initTest);
     if (!bareScene.empty()) {
       view.scene = bareScene;
       return app::runView(view);

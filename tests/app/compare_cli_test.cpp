@@ -1,7 +1,8 @@
-// `penumbra compare` and `render --expect` run as a user would: exit codes 0, 2 and 3, the one
-// summary line, the diff image and the report, PENUMBRA_THREADS.
+// `penumbra compare`, `render --expect` and `init-test` run as a user would: exit codes 0, 2, 3,
+// the one summary line, the diff image and the report, PENUMBRA_THREADS.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -154,4 +155,30 @@ TEST(CompareCli, ThreadCountFromTheEnvironmentIsChecked) {
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.err.find("PENUMBRA_THREADS"), std::string::npos) << bad.err;
   EXPECT_EQ(runPenumbra("compare " + q(e) + " " + q(e), "PENUMBRA_THREADS=two").code, 2);
+}
+
+TEST(CompareCli, InitTestWritesAGoldenAndAnAddTestThatPassesAndCanFail) {
+  fs::path dir = tempDir() / "init_test", project = tempDir() / "init_project";
+  fs::remove_all(dir);
+  fs::remove_all(project);
+  CliRun r = runPenumbra("init-test " + scenePath("boxes.json") + " " + q(dir) + " --method hard --width 40 --height 30");
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  const fs::path golden = dir / "boxes_hard.png", snippet = dir / "boxes_hard.cmake";
+  EXPECT_NE(r.out.find(snippet.string()), std::string::npos) << r.out;
+  Image g = readPng(golden.string());
+  EXPECT_EQ(g.width(), 40);
+  EXPECT_EQ(g.height(), 30);
+  const std::string text = slurp(snippet);
+  EXPECT_NE(text.find("add_test(NAME boxes_hard_screenshot"), std::string::npos) << text;
+  EXPECT_NE(text.find("--expect \"" + golden.string() + "\""), std::string::npos) << text;
+  // The snippet in a CMake project of its own: ctest passes, and fails once the golden differs.
+  fs::create_directories(project);
+  std::ofstream(project / "CMakeLists.txt") << "cmake_minimum_required(VERSION 3.25)\nproject(user NONE)\n"
+                                               "enable_testing()\ninclude(\"" << snippet.string() << "\")\n";
+  const std::string build = q(project / "build");
+  ASSERT_EQ(std::system(("cmake -S " + q(project) + " -B " + build + " >/dev/null 2>&1").c_str()), 0);
+  EXPECT_EQ(std::system(("ctest --test-dir " + build + " >/dev/null 2>&1").c_str()), 0);
+  ASSERT_EQ(runPenumbra("render " + scenePath("boxes.json") + " --width 40 --height 30 --method none --out " + q(golden)).code, 0);
+  EXPECT_NE(std::system(("ctest --test-dir " + build + " >/dev/null 2>&1").c_str()), 0);
+  EXPECT_EQ(runPenumbra("init-test /nonexistent/scene.json " + q(dir)).code, 2);
 }
