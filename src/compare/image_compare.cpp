@@ -2,6 +2,7 @@
 #include "compare/image_compare.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
