@@ -65,3 +65,11 @@ foreach(method ${GOLDEN_METHODS})
       ${method} ${channels} ${GOLDEN_SCENE} --width 160 --height 120 --method ${method} ${GOLDEN_FLAGS_${method}})
   set_tests_properties(reproducible_${method} PROPERTIES LABELS golden)
 endforeach()
+
+# The previewer's window shows the same pixels as the headless render (tone mapping, exposure,
+# coverage): its screenshot and `render`'s PNG, bit-identical. `hard`: the LAM's progressive
+# precompute in the window takes a load-dependent number of frames to converge.
+add_test(NAME golden_window_matches_render
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/window_matches_render.sh $<TARGET_FILE:penumbra> ${GOLDEN_OUT}/window
+    ${GOLDEN_SCENE} --method hard ${GOLDEN_FLAGS_hard})
+set_tests_properties(golden_window_matches_render PROPERTIES LABELS "golden;ui" SKIP_RETURN_CODE 77)
