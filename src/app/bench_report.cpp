@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 #include <tuple>
 
@@ -300,13 +299,6 @@ std::string formatSvgPlot(const std::string& scene, const std::vector<BenchRow>&
   return o.str();
 }
 
-void writeTextFile(const std::string& path, const std::string& text) {
-  writeAtomically(path, [&](const std::string& tmp) {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) throw InputError(path + ": cannot write");
-  });
-}
+void writeTextFile(const std::string& path, const std::string& text) { writeTextAtomically(path, text); }
 
 }  // namespace penumbra::app

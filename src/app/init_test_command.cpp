@@ -1,7 +1,6 @@
 // `penumbra init-test SCENE DIR`: a golden image of the scene and the CMake add_test that checks it.
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
 #include "app/commands.h"
 #include "compare/image_compare.h"
@@ -51,12 +50,7 @@ int runInitTest(InitTestOptions& o) {
       "\" render \"" + fs::absolute(o.scene).string() + "\"\n  --width " + std::to_string(o.width) + " --height " +
       std::to_string(o.height) + " --method " + o.method + " --out \"${CMAKE_CURRENT_BINARY_DIR}/" + name +
       ".png\"\n  --expect \"" + golden.string() + "\" " + tolerance + ")\n";
-  writeAtomically(snippet.string(), [&](const std::string& tmp) {
-    std::ofstream out(tmp);
-    out << text;
-    out.close();
-    if (!out) throw InputError(snippet.string() + ": cannot write");
-  });
+  writeTextAtomically(snippet.string(), text);
   std::printf("%s\n", snippet.string().c_str());
   return 0;
 }

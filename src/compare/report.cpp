@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -191,13 +190,7 @@ void writeHeatMap(const std::string& path, const FileComparison& c, const Compar
 }
 
 void writeReport(const std::string& path, const FileComparison& c, const CompareOptions& options) {
-  const std::string html = reportHtml(c, options);
-  writeAtomically(path, [&](const std::string& tmp) {
-    std::ofstream out(tmp, std::ios::binary);
-    out << html;
-    out.close();
-    if (!out) throw InputError(path + ": cannot write the report");
-  });
+  writeTextAtomically(path, reportHtml(c, options));
 }
 
 }  // namespace penumbra::compare

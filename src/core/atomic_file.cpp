@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 #include "core/error.h"
 
@@ -28,6 +29,15 @@ void writeAtomically(const std::string& path, const std::function<void(const std
     std::remove(tmp.c_str());
     throw InputError(path + ": cannot write: " + ec.message());
   }
+}
+
+void writeTextAtomically(const std::string& path, const std::string& text) {
+  writeAtomically(path, [&](const std::string& tmp) {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) throw InputError(path + ": cannot write");
+  });
 }
 
 }  // namespace penumbra
