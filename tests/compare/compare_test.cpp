@@ -286,6 +286,21 @@ TEST(CompareFiles, PngAndExrInputsBothWork) {
   EXPECT_TRUE(compareFiles((d / "e.exr").string(), (d / "a.exr").string(), o).result.pass);
 }
 
+TEST(CompareFiles, SixteenBitPngsKeepTheirPrecision) {
+  fs::path d = tempDir();
+  Image e(6, 2, {"Y"}, 0.5f);
+  Image a = e;
+  a.at(5, 1, 0) += 3.0f / 65535.0f;  // 3 levels of 16 bits: no 8-bit level apart
+  writePng((d / "e16.png").string(), e, PngEncoding::kLinearGrey);
+  writePng((d / "a16.png").string(), a, PngEncoding::kLinearGrey);
+  CompareOptions o;
+  o.maxDiff = 2.0 / 65535.0;
+  FileComparison c = compareFiles((d / "e16.png").string(), (d / "a16.png").string(), o);
+  EXPECT_EQ(c.result.channels, std::vector<std::string>{"Y"});
+  EXPECT_EQ(c.result.above, 1);
+  EXPECT_NEAR(c.result.max, 3.0 / 65535.0, 1e-7);
+}
+
 TEST(CompareFiles, BadFilesAreInputErrorsNamingThem) {
   fs::path d = tempDir();
   writePng((d / "grey.png").string(), ramp(4, 4, {"Y"}), PngEncoding::kLinearGrey);
