@@ -1,6 +1,7 @@
 // Command-line options shared by the modes, and their registration with CLI11.
 #pragma once
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -36,6 +37,7 @@ struct RenderOptions {
   std::string expectPath;       // --expect: compare the image with this golden file
   bool updateExpected = false;  // --update-expected: rewrite the golden file instead
   CompareFlags expect;
+  std::vector<float> background;  // --background R,G,B: colour output made opaque over it
 
   OutputKind output() const;
 };

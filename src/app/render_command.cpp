@@ -28,6 +28,9 @@ CLI::App* addRenderCommand(CLI::App& cli, RenderOptions& o) {
       ->check(CLI::Range(1, 10000))->capture_default_str();
   c->add_option("--stats", o.statsPath, "write timings and passes as JSON");
   addShadowOptions(*c, o);
+  c->add_option("--background", o.background,
+                 "R,G,B (linear): composite the colour output over it, opaque (default: black, A = coverage)")
+      ->expected(3)->delimiter(',')->check(CLI::Range(0.0f, 1e6f));
   addExpectOptions(*c, o);
   return c;
 }
@@ -109,6 +112,8 @@ int runRender(RenderOptions& o) {
   Image out = kind == OutputKind::kColor ? renderer.readColor()
               : shadowImage.width() > 0   ? shadowImage
                                           : renderer.readShadow();
+  if (kind == OutputKind::kColor && o.background.size() == 3)
+    compositeOver(out, o.background[0], o.background[1], o.background[2]);
   if (kind == OutputKind::kColor && raysImage.width() > 0 && ext == ".exr") {
     // Offline stills also carry the attenuation (Y) and the shadow rays per pixel.
     Image full(out.width(), out.height(), {"R", "G", "B", "A", "Y", "rays"});

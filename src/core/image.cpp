@@ -39,6 +39,20 @@ void Image::flipVertically() {
                      data_.begin() + (height_ - 1 - y) * row);
 }
 
+void compositeOver(Image& colour, float r, float g, float b) {
+  const int cr = colour.channelIndex("R"), cg = colour.channelIndex("G"), cb = colour.channelIndex("B");
+  const int ca = colour.channelIndex("A");
+  PENUMBRA_CHECK(cr >= 0 && cg >= 0 && cb >= 0 && ca >= 0, "compositeOver needs R, G, B, A");
+  for (int y = 0; y < colour.height(); ++y)
+    for (int x = 0; x < colour.width(); ++x) {
+      const float t = 1.0f - std::clamp(colour.at(x, y, ca), 0.0f, 1.0f);
+      colour.at(x, y, cr) += r * t;
+      colour.at(x, y, cg) += g * t;
+      colour.at(x, y, cb) += b * t;
+      colour.at(x, y, ca) = 1.0f;
+    }
+}
+
 float linearToSrgb(float v) {
   v = std::clamp(v, 0.0f, 1.0f);
   return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;

@@ -40,6 +40,10 @@ class Image {
   std::vector<float> data_;
 };
 
+// Composites a colour image (R, G, B premultiplied by the coverage A) over an opaque linear
+// background: RGB += background * (1 - A), A = 1.
+void compositeOver(Image& colour, float r, float g, float b);
+
 // Linear to sRGB transfer (IEC 61966-2-1), input clamped to [0, 1].
 float linearToSrgb(float linear);
 

@@ -182,3 +182,27 @@ TEST(CompareCli, InitTestWritesAGoldenAndAnAddTestThatPassesAndCanFail) {
   EXPECT_NE(std::system(("ctest --test-dir " + build + " >/dev/null 2>&1").c_str()), 0);
   EXPECT_EQ(runPenumbra("init-test /nonexistent/scene.json " + q(dir)).code, 2);
 }
+
+TEST(CompareCli, RenderBackgroundMakesTheColourOpaqueOverIt) {
+  const std::string base = "render " + scenePath("boxes.json") + " --width 40 --height 30 --method hard --lam-size 128 ";
+  fs::path plain = tempDir() / "bg_plain.png", grey = tempDir() / "bg_grey.png";
+  ASSERT_EQ(runPenumbra(base + "--out " + q(plain)).code, 0);
+  ASSERT_EQ(runPenumbra(base + "--out " + q(grey) + " --background 0.1,0.1,0.12").code, 0);
+  Image p = readPng(plain.string()), g = readPng(grey.string());
+  ASSERT_EQ(g.channels(), (std::vector<std::string>{"R", "G", "B", "A"}));
+  int background = 0;
+  for (int y = 0; y < 30; ++y)
+    for (int x = 0; x < 40; ++x) {
+      EXPECT_EQ(g.at(x, y, 3), 1.0f);
+      if (p.at(x, y, 3) > 0.0f) {  // covered: the same colour
+        for (int c = 0; c < 3; ++c) EXPECT_EQ(g.at(x, y, c), p.at(x, y, c)) << x << "," << y;
+      } else {  // background: sRGB of 0.1, 0.1, 0.12 (89, 89, 97 of 255)
+        ++background;
+        EXPECT_EQ(p.at(x, y, 0), 0.0f);
+        EXPECT_EQ(g.at(x, y, 0), 89.0f / 255.0f);
+        EXPECT_EQ(g.at(x, y, 2), 97.0f / 255.0f);
+      }
+    }
+  EXPECT_GT(background, 100);  // the sky above the floor
+  EXPECT_EQ(runPenumbra(base + "--out " + q(grey) + " --background 0.1,0.1").code, 2);
+}
