@@ -1,6 +1,7 @@
 // penumbra: soft shadows from area lights. Dispatches to the modes; maps errors to exit codes
 // (0 success, 2 bad input with one line on stderr naming the file and problem, 1 internal,
-// 130/143/129 interrupted by SIGINT/SIGTERM/SIGHUP).
+// 130/143/129 interrupted by SIGINT/SIGTERM/SIGHUP, 3 when `compare` or `render --expect` finds the
+// images differ).
 #include <cstdio>
 #include <string>
 
@@ -9,6 +10,7 @@
 #include "app/commands.h"
 #include "core/error.h"
 #include "core/interrupt.h"
+#include "core/parallel.h"
 #include "core/text.h"
 
 namespace {
@@ -39,6 +41,10 @@ int main(int argc, char** argv) {
   app::RenderOptions plan;
   CLI::App* planCmd = app::addPlanCommand(cli, plan);
   CLI::App* benchCmd = app::addBenchCommand(cli);
+  app::CompareCommandOptions compare;
+  CLI::App* compareCmd = app::addCompareCommand(cli, compare);
+  app::InitTestOptions initTest;
+  CLI::App* initTestCmd = app::addInitTestCommand(cli, initTest);
   // `penumbra SCENE` is `penumbra view SCENE`.
   std::string bareScene;
   cli.add_option("scene", bareScene, "scene file (.json, .gltf, .glb): opens the previewer");
@@ -53,10 +59,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    auto threadLimit = threadLimitFromEnvironment();  // PENUMBRA_THREADS
     if (renderCmd->parsed()) return finished(app::runRender(render));
     if (viewCmd->parsed()) return finished(app::runView(view));
     if (planCmd->parsed()) return finished(app::runPlan(plan));
     if (benchCmd->parsed()) return finished(app::runBench());
+    if (compareCmd->parsed()) return finished(app::runCompare(compare));
+    if (initTestCmd->parsed()) return finished(app::runInitTest(initTest));
     if (!bareScene.empty()) {
       view.scene = bareScene;
       return finished(app::runView(view));

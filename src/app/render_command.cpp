@@ -1,4 +1,4 @@
-// `penumbra render`: a still, headless, to EXR or PNG, with optional timing statistics.
+// `penumbra render`: a still, headless, to EXR or PNG, with optional timing statistics and --expect.
 #include <cstdio>
 #include <filesystem>
 
@@ -30,6 +30,10 @@ CLI::App* addRenderCommand(CLI::App& cli, RenderOptions& o) {
       ->check(integerIn(1, 10000))->capture_default_str();
   c->add_option("--stats", o.statsPath, "write timings and passes as JSON");
   addShadowOptions(*c, o);
+  c->add_option("--background", o.background,
+                 "R,G,B (linear): composite the colour output over it, opaque (default: black, A = coverage)")
+      ->expected(3)->delimiter(',')->check(CLI::Range(0.0f, 1e6f));
+  addExpectOptions(*c, o);
   return c;
 }
 
@@ -58,6 +62,7 @@ int runRender(RenderOptions& o) {
   if (!o.statsPath.empty()) outputs.push_back({"--stats", o.statsPath});
   // Fail before any work, not after: every output can be written and clobbers nothing.
   checkOutputFiles(outputs, {o.scene});
+  checkExpectOptions(o);
   Stopwatch total;
   RunStats stats;
   stats.method = o.methodName;
@@ -114,6 +119,8 @@ int runRender(RenderOptions& o) {
   Image out = kind == OutputKind::kColor ? renderer.readColor()
               : shadowImage.width() > 0   ? shadowImage
                                           : renderer.readShadow();
+  if (kind == OutputKind::kColor && o.background.size() == 3)
+    compositeOver(out, o.background[0], o.background[1], o.background[2]);
   if (kind == OutputKind::kColor && raysImage.width() > 0 && ext == ".exr") {
     // Offline stills also carry the attenuation (Y) and the shadow rays per pixel.
     Image full(out.width(), out.height(), {"R", "G", "B", "A", "Y", "rays"});
@@ -139,7 +146,7 @@ int runRender(RenderOptions& o) {
   if (!o.statsPath.empty()) files.push_back({o.statsPath, [&](const std::string& tmp) { writeStats(tmp, stats); }});
   writeAllAtomically(files);  // all of them or none
   std::printf("%s\n", o.out.c_str());
-  return 0;
+  return finishExpect(o);
 }
 
 }  // namespace penumbra::app

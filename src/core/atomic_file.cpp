@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 #include "core/error.h"
 #include "core/interrupt.h"
@@ -54,6 +55,15 @@ void writeAllAtomically(const std::vector<FileWrite>& files) {
 
 void writeAtomically(const std::string& path, const std::function<void(const std::string&)>& write) {
   writeAllAtomically({FileWrite{path, write}});
+}
+
+void writeTextAtomically(const std::string& path, const std::string& text) {
+  writeAtomically(path, [&](const std::string& tmp) {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) throw InputError(path + ": cannot write");
+  });
 }
 
 }  // namespace penumbra
