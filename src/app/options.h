@@ -32,7 +32,7 @@ struct RenderOptions {
   std::string statsPath;
   shadow::ShadowSettings shadow;
   std::string weightingName = "uniform";
-  std::string tracerName = "image";
+  std::string tracerName = "embree";
   std::string coherenceName = "on";
   std::string expectPath;       // --expect: compare the image with this golden file
   bool updateExpected = false;  // --update-expected: rewrite the golden file instead

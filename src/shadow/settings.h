@@ -27,7 +27,9 @@ struct ShadowSettings {
   int depthImages = 4;     // cbrt
   int depthImageSize = 1024;
   bool coherence = true;   // cbrt
-  bool embreeTracer = false;  // cbrt: trace through Embree instead of the depth images
+  // cbrt: trace through Embree (the default: faster and more accurate than the depth images on
+  // a CPU with Embree) or, false, through the depth images (the paper's tracer).
+  bool embreeTracer = true;
   uint32_t seed = 1;
   bool keepSamples = false;  // keep N even where the plan finds fewer samples resolve the penumbrae
 };

@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const int w = 320, h = 240, k = 32;
-  std::printf("| scene (320 x 240, ATT error against the double tracer, K = 32) | raytrace | cbrt | cbrt --tracer embree | lam N = 256 |\n");
+  std::printf("| scene (320 x 240, ATT error against the double tracer, K = 32) | raytrace | cbrt (default: Embree) | cbrt --tracer image | lam N = 256 |\n");
   std::printf("| --- | --- | --- | --- | --- |\n");
   for (int a = 1; a < argc; ++a) {
     const scene::Scene s = scene::loadScene(argv[a]);
@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
                                                         : m == 3 ? shadow::Method::kLam
                                                                  : shadow::Method::kCbrt);
       st.lightCells = k;
-      st.embreeTracer = m == 2;
+      st.embreeTracer = m != 2;  // column 2: the paper's depth-image tracer
       st.lightSamples = 256;
       st.keepSamples = true;
       const Image att = test::hc::renderAny(s, st, w, h).att;
