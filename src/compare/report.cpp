@@ -8,6 +8,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image_io.h"
+#include "core/text.h"
 
 namespace penumbra::compare {
 
@@ -28,20 +29,6 @@ Rgb heatColour(float t) {
   t = std::clamp(t, 0.0f, 1.0f) * static_cast<float>(n);
   const int i = std::min(static_cast<int>(t), n - 1);
   return mix(stops[i], stops[i + 1], t - static_cast<float>(i));
-}
-
-std::string htmlEscape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
 }
 
 std::string pngDataUri(const Image& display) {
@@ -139,7 +126,7 @@ std::string reportHtml(const FileComparison& c, const CompareOptions& options) {
   const std::string expectedUri = pngDataUri(displayImage(c.expected.image, c.expected.linear, ch));
   const std::string actualUri = pngDataUri(displayImage(c.actual.image, c.actual.linear, ch));
   const std::string diffUri = pngDataUri(heatMapOf(c, options));
-  const std::string e = htmlEscape(c.expected.path), a = htmlEscape(c.actual.path);
+  const std::string e = xmlEscape(c.expected.path), a = xmlEscape(c.actual.path);
   const int w = std::max(1, c.expected.image.width()), h = std::max(1, c.expected.image.height());
   // Small images are shown at twice their size, pixelated, so single pixels can be seen.
   const int scale = w <= 640 ? 2 : 1;
@@ -151,7 +138,7 @@ std::string reportHtml(const FileComparison& c, const CompareOptions& options) {
           "img{image-rendering:pixelated;border:1px solid #888}figure{display:inline-block;margin:0 1em 1em 0}"
           "td,th{padding:2px 10px;text-align:left}.PASS{color:#060}.FAIL{color:#b00}</style></head><body>\n";
   html += "<h1 class=\"" + std::string(r.pass ? "PASS" : "FAIL") + "\">" + (r.pass ? "PASS" : "FAIL") + "</h1>\n";
-  html += "<p>" + htmlEscape(summaryLine(r, options)) + "</p>\n<table>\n";
+  html += "<p>" + xmlEscape(summaryLine(r, options)) + "</p>\n<table>\n";
   html += "<tr><th>expected</th><td>" + e + "</td></tr>\n<tr><th>actual</th><td>" + a + "</td></tr>\n";
   html += "<tr><th>size</th><td>" + std::to_string(c.expected.image.width()) + " x " +
           std::to_string(c.expected.image.height()) + "</td></tr>\n";

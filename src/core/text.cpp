@@ -72,4 +72,18 @@ std::string printable(std::string_view s, size_t maxChars) {
   return out.substr(0, head) + "..." + out.substr(tail);
 }
 
+std::string xmlEscape(std::string_view s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
 }  // namespace penumbra

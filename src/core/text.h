@@ -1,4 +1,4 @@
-// Making untrusted text safe to print on one terminal line.
+// Making untrusted text safe to print on one terminal line, or to put in XML and HTML.
 #pragma once
 #include <string>
 #include <string_view>
@@ -9,5 +9,8 @@ namespace penumbra {
 // escaped as \xNN, and, when the result is longer than maxChars, its middle cut to "...",
 // keeping the start (the file) and the end (the problem). Valid UTF-8 is kept as is.
 std::string printable(std::string_view s, size_t maxChars = 600);
+
+// `s` with &, <, > and " replaced by their entities: text for XML (SVG) and HTML.
+std::string xmlEscape(std::string_view s);
 
 }  // namespace penumbra

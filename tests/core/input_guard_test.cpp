@@ -29,6 +29,12 @@ TEST(Printable, EscapesControlBytesAndInvalidUtf8) {
   EXPECT_EQ(printable("caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x98\x80"), "caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x98\x80");
 }
 
+TEST(XmlEscape, ReplacesTheFourSpecialCharacters) {
+  EXPECT_EQ(xmlEscape(R"(a<b & "c">d)"), "a&lt;b &amp; &quot;c&quot;&gt;d");
+  EXPECT_EQ(xmlEscape("plain text, 1.5 m"), "plain text, 1.5 m");
+  EXPECT_EQ(xmlEscape(""), "");
+}
+
 TEST(Printable, CutsLongTextInTheMiddle) {
   std::string s = "head:" + std::string(10000, 'x') + ":tail";
   std::string p = printable(s, 100);
