@@ -34,6 +34,7 @@ struct RenderOptions {
   std::string weightingName = "uniform";
   std::string tracerName = "embree";
   std::string coherenceName = "on";
+  bool compareBruteForce = false;  // --compare-brute-force: cbrt also traces every cell, for its speed-up
   std::string expectPath;       // --expect: compare the image with this golden file
   bool updateExpected = false;  // --update-expected: rewrite the golden file instead
   CompareFlags expect;

@@ -29,6 +29,9 @@ CLI::App* addRenderCommand(CLI::App& cli, RenderOptions& o) {
   c->add_option("--frames", o.frames, "frames to render; timings report their median")
       ->check(integerIn(1, 10000))->capture_default_str();
   c->add_option("--stats", o.statsPath, "write timings and passes as JSON");
+  c->add_flag("--compare-brute-force", o.compareBruteForce,
+              "cbrt: also trace every cell with the same tracer and put the measured speed-up in --stats "
+              "(brute_force); doubles the work or more");
   addShadowOptions(*c, o);
   c->add_option("--background", o.background,
                  "R,G,B (linear): composite the colour output over it, opaque (default: black, A = coverage)")
@@ -88,7 +91,7 @@ int runRender(RenderOptions& o) {
   Image shadowImage, raysImage;
   if (shadow::isCpuMethod(o.shadow.method)) {
     CpuShadowResult cpu = computeCpuShadow(scene, renderer, o.shadow, scene.camera, o.width, o.height,
-                                           kind == OutputKind::kIrradianceRatio, !o.statsPath.empty());
+                                           kind == OutputKind::kIrradianceRatio, o.compareBruteForce);
     stats.precomputeMs = cpu.precomputeMs;
     stats.frameMs.push_back(cpu.traceMs);
     stats.extra = cpu.stats;

@@ -120,6 +120,25 @@ TEST(Cli, StatsJsonNamesWhatRan) {
   EXPECT_EQ(j["lam"]["views"], 8);
 }
 
+TEST(Cli, StatsNeverDoublesTheWorkUnlessAsked) {
+  // --stats alone traces once; --compare-brute-force adds the measured brute-force pass.
+  fs::path out = tempDir() / "b.exr", stats = tempDir() / "b.json";
+  const std::string cmd = "render " + scenePath("boxes.json") + " --method cbrt --light-cells 8 --width 48 --height 32 --out '" +
+                          out.string() + "' --stats '" + stats.string() + "'";
+  CliRun plain = runPenumbra(cmd);
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  nlohmann::json j = nlohmann::json::parse(slurp(stats));
+  EXPECT_FALSE(j.contains("brute_force"));
+  EXPECT_GT(j["rays"]["per_pixel_mean"].get<double>(), 0.0);
+  CliRun compared = runPenumbra(cmd + " --compare-brute-force");
+  ASSERT_EQ(compared.code, 0) << compared.err;
+  j = nlohmann::json::parse(slurp(stats));
+  ASSERT_TRUE(j.contains("brute_force"));
+  // Brute force traces every cell above the receivers' planes: at least as many as coherence.
+  EXPECT_GE(j["brute_force"]["rays_per_pixel_mean"].get<double>(), j["rays"]["per_pixel_mean"].get<double>());
+  EXPECT_GT(j["brute_force"]["speedup"].get<double>(), 0.0);
+}
+
 TEST(Cli, ViewWithoutDisplayRendersHeadlessAndPrintsThePath) {
   CliRun r = runPenumbra("view " + scenePath("boxes.json") + " --width 64 --height 48 --light-samples 4");
   ASSERT_EQ(r.code, 0) << r.err;
