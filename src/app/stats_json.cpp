@@ -2,7 +2,6 @@
 #include "app/stats_json.h"
 
 #include <algorithm>
-#include <fstream>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -37,12 +36,7 @@ nlohmann::json toJson(const RunStats& s) {
 }
 
 void writeStats(const std::string& path, const RunStats& s) {
-  std::string text = toJson(s).dump(2) + "\n";
-  writeAtomically(path, [&](const std::string& tmp) {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out) throw InputError(path + ": cannot write");
-  });
+  writeTextAtomically(path, toJson(s).dump(2) + "\n");
 }
 
 }  // namespace penumbra::app

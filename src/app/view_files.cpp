@@ -5,7 +5,6 @@
 #include <cmath>
 #include <ctime>
 #include <filesystem>
-#include <fstream>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -74,12 +73,7 @@ Image withChannel(const Image& colour, const Image& extra, const std::string& na
 }
 
 void writeJsonFile(const std::string& path, const nlohmann::json& j) {
-  const std::string text = j.dump(2) + "\n";
-  writeAtomically(path, [&](const std::string& tmp) {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out.flush()) throw InputError(path + ": cannot write");
-  });
+  writeTextAtomically(path, j.dump(2) + "\n");
 }
 
 }  // namespace penumbra::app

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <sstream>
 
@@ -263,12 +262,7 @@ void saveSettingsFile(const std::string& path, const ViewerSettings& s) {
   std::error_code ec;
   if (fs::path(path).has_parent_path()) fs::create_directories(fs::path(path).parent_path(), ec);
   if (ec) throw InputError(path + ": cannot create its folder: " + ec.message());
-  const std::string text = toJson(s).dump(2) + "\n";
-  writeAtomically(path, [&](const std::string& tmp) {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out.flush()) throw InputError(path + ": cannot write");
-  });
+  writeTextAtomically(path, toJson(s).dump(2) + "\n");
 }
 
 }  // namespace penumbra::ui

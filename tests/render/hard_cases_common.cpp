@@ -28,6 +28,12 @@ const std::vector<shadow::Method>& allMethods() {
 
 const char* name(shadow::Method m) { return shadow::methodName(m); }
 
+raytrace::Receivers cpuReceivers(const scene::Scene& scene, const Frame& f, const raytrace::EmbreeScene& embree) {
+  raytrace::Receivers receivers = raytrace::receiversFromImages(f.positions, f.normals);  // geometric normals
+  raytrace::refineReceivers(embree, scene.camera, receivers);
+  return receivers;
+}
+
 Frame renderAny(const scene::Scene& scene, const shadow::ShadowSettings& s, int width, int height) {
   ensureContext();
   render::Renderer r(scene);
@@ -40,9 +46,8 @@ Frame renderAny(const scene::Scene& scene, const shadow::ShadowSettings& s, int 
     f.att = r.readShadow();
     return f;
   }
-  raytrace::Receivers receivers = raytrace::receiversFromImages(f.positions, f.normals);  // geometric normals
   raytrace::EmbreeScene embree(scene);
-  raytrace::refineReceivers(embree, scene.camera, receivers);
+  raytrace::Receivers receivers = cpuReceivers(scene, f, embree);
   const scene::Light& light = scene.lights.at(0);
   raytrace::VisibilityResult v;
   v = raytrace::traceLight(embree, scene, light, receivers, s.method, s);

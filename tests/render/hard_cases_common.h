@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "core/image.h"
+#include "raytrace/embree_scene.h"
+#include "raytrace/receivers.h"
 #include "render_fixture.h"
 #include "scene/scene.h"
 #include "shadow/settings.h"
@@ -26,6 +28,11 @@ shadow::ShadowSettings settingsFor(shadow::Method m);
 // the G-buffer's positions and geometric normals (raytrace::receiversFromImages, as
 // app/cpu_shadow.cpp does).
 Frame renderAny(const scene::Scene& scene, const shadow::ShadowSettings& s, int width, int height);
+
+// The receivers the CPU methods trace for frame f of `scene` (drawn from scene.camera): its
+// G-buffer's positions and geometric normals, re-intersected with `embree` (as
+// app/cpu_shadow.cpp does).
+raytrace::Receivers cpuReceivers(const scene::Scene& scene, const Frame& f, const raytrace::EmbreeScene& embree);
 
 // The methods the issue lists, GPU and CPU.
 const std::vector<shadow::Method>& allMethods();

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstddef>
+#include <utility>
 
 #include "gpu/bindings.h"
 #include "gpu/program.h"
@@ -28,16 +29,16 @@ TEST(GpuLayouts, Std430StructsMatchTheShaders) {
   test::ensureContext();
   gpu::Program probe = gpu::Program::compute("layout_probe.comp");
   const GLuint p = probe.id();
-  EXPECT_EQ(offsetOf(p, "lights[0].position"), static_cast<GLint>(offsetof(LightGpu, position)));
-  EXPECT_EQ(offsetOf(p, "lights[0].direction"), static_cast<GLint>(offsetof(LightGpu, direction)));
-  EXPECT_EQ(offsetOf(p, "lights[0].radiance"), static_cast<GLint>(offsetof(LightGpu, radiance)));
-  EXPECT_EQ(offsetOf(p, "lights[0].outline"), static_cast<GLint>(offsetof(LightGpu, outline)));
+  // Each member's offset in the driver's std430 layout against the C++ struct's.
+  const std::pair<const char*, size_t> members[] = {
+      {"lights[0].position", offsetof(LightGpu, position)},    {"lights[0].direction", offsetof(LightGpu, direction)},
+      {"lights[0].radiance", offsetof(LightGpu, radiance)},    {"lights[0].outline", offsetof(LightGpu, outline)},
+      {"views[0].viewProj", offsetof(LightViewGpu, viewProj)}, {"views[0].view", offsetof(LightViewGpu, view)},
+      {"views[0].params", offsetof(LightViewGpu, params)},     {"views[0].eye", offsetof(LightViewGpu, eye)}};
+  for (const auto& [name, offset] : members) EXPECT_EQ(offsetOf(p, name), static_cast<GLint>(offset)) << name;
+  // And the array strides against the structs' sizes.
   EXPECT_EQ(resourceProperty(p, GL_BUFFER_VARIABLE, "lights[0].position", GL_TOP_LEVEL_ARRAY_STRIDE),
             static_cast<GLint>(sizeof(LightGpu)));
-  EXPECT_EQ(offsetOf(p, "views[0].viewProj"), static_cast<GLint>(offsetof(LightViewGpu, viewProj)));
-  EXPECT_EQ(offsetOf(p, "views[0].view"), static_cast<GLint>(offsetof(LightViewGpu, view)));
-  EXPECT_EQ(offsetOf(p, "views[0].params"), static_cast<GLint>(offsetof(LightViewGpu, params)));
-  EXPECT_EQ(offsetOf(p, "views[0].eye"), static_cast<GLint>(offsetof(LightViewGpu, eye)));
   EXPECT_EQ(resourceProperty(p, GL_BUFFER_VARIABLE, "views[0].viewProj", GL_TOP_LEVEL_ARRAY_STRIDE),
             static_cast<GLint>(sizeof(LightViewGpu)));
   // Column-major mat4: 16 bytes between columns, as glm stores them.

@@ -8,7 +8,6 @@
 #include "hard_cases_common.h"
 #include "raytrace/embree_scene.h"
 #include "raytrace/light_cells.h"
-#include "raytrace/primary_hits.h"
 #include "scene/load.h"
 
 using namespace penumbra;
@@ -24,15 +23,9 @@ int main(int argc, char** argv) {
   for (int a = 1; a < argc; ++a) {
     const scene::Scene s = scene::loadScene(argv[a]);
     // The receivers every method sees: the G-buffer, re-intersected (as the CPU methods use it).
-    test::ensureContext();
-    render::Renderer r(s);
-    shadow::ShadowSettings none;
-    none.method = shadow::Method::kNone;
-    r.setSettings(none);
-    r.renderFrame(s.camera, w, h);
-    raytrace::Receivers recv = raytrace::receiversFromImages(r.readPositions(), r.readNormals());
-    raytrace::EmbreeScene embree(s);
-    raytrace::refineReceivers(embree, s.camera, recv);
+    const raytrace::EmbreeScene embree(s);
+    const raytrace::Receivers recv =
+        test::hc::cpuReceivers(s, test::hc::renderAny(s, test::hc::settingsFor(shadow::Method::kNone), w, h), embree);
     raytrace::LightCells cells(s.lights[0], k, 1);
     const Image exact = raytrace::testing::referenceAttenuation(raytrace::testing::DoubleTracer(s), s.lights[0], recv,
                                                                 cells.points());
