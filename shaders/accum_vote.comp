@@ -1,6 +1,8 @@
 #version 450
 // Accumulated shadow maps (Heckbert & Herf 1997), per frame: each G-buffer pixel gets one
 // vote from each light-sample view of the batch that sees it. (sum V, count) accumulate.
+// A light split into faces (shadow/light_view.h) votes face by face: a pixel takes the votes
+// of the first face whose centre view holds it (face 0 when none does).
 #include "common.glsl"
 #include "light_views.glsl"
 #include "sample_views.glsl"
@@ -10,6 +12,7 @@ layout(binding = BIND_TEX_GBUFFER_POSITION) uniform sampler2D gPosition;
 layout(binding = BIND_TEX_GBUFFER_NORMAL) uniform sampler2D gNormal;
 layout(binding = BIND_TEX_VIEW_MAPS) uniform sampler2DArray uViewMaps;
 layout(std430, binding = BIND_SSBO_VIEWS) readonly buffer Views { LightViewGpu views[]; };
+layout(std430, binding = BIND_SSBO_FACE_VIEWS) readonly buffer FaceViews { LightViewGpu faceViews[]; };
 layout(rg32f, binding = BIND_IMAGE_OUTPUT) uniform image2D uAccum;
 
 uniform ivec2 uSize;
@@ -18,28 +21,49 @@ uniform int uViewCount;
 uniform float uBiasRel;
 uniform vec3 uLightCentre;
 uniform vec3 uLightDir;
-uniform int uWeighted;  // 1: irradiance weighting
+uniform int uWeighted;   // 1: irradiance weighting
+uniform int uFace;       // the face whose views this batch holds
+uniform int uFaceCount;
+uniform int uGeneral;    // 1: the face's eyes are off its view plane (lam_vote.comp)
+
+// Irradiance weight of the sample at `eye` for a receiver (p, n): cos_i cos_l / r^2.
+float sampleWeight(vec3 eye, vec3 p, vec3 n) {
+  vec3 toL = eye - p;
+  float r2 = max(dot(toL, toL), 1e-30);
+  vec3 l = toL * inversesqrt(r2);
+  return max(dot(n, l), 0.0) * max(-dot(l, uLightDir), 0.0) / r2;
+}
 
 void main() {
   ivec2 px = ivec2(gl_GlobalInvocationID.xy);
   if (px.x >= uSize.x || px.y >= uSize.y) return;
   vec4 pos = texelFetch(gPosition, px, 0);
   if (pos.w == 0.0) return;
+  if (uFaceCount > 1) {
+    int owner = 0;
+    while (owner < uFaceCount && !inWindow(faceViews[owner], pos.xyz)) ++owner;
+    if ((owner == uFaceCount ? 0 : owner) != uFace) return;
+  }
   vec3 n = geometricNormal(texelFetch(gNormal, px, 0));  // the seen side's, see common.glsl
-  LightViewGpu v0 = views[uViewFirst];
-  SampleReceiver r = sampleReceiver(pos.xyz, n, kNormalOffsetTexels * texelFootprint(v0, viewDepth(v0, pos.xyz)), uBiasRel);
   vec2 acc = imageLoad(uAccum, px).xy;
-  if (uWeighted == 0) {
-    for (int i = 0; i < uViewCount; ++i) acc.x += sampleLit(uViewFirst + i, r, uViewMaps, i);
-    acc.y += float(uViewCount);
+  if (uGeneral == 0) {
+    LightViewGpu v0 = views[uViewFirst];
+    SampleReceiver r = sampleReceiver(pos.xyz, n, kNormalOffsetTexels * texelFootprint(v0, viewDepth(v0, pos.xyz)), uBiasRel);
+    if (uWeighted == 0) {
+      for (int i = 0; i < uViewCount; ++i) acc.x += sampleLit(uViewFirst + i, r, uViewMaps, i);
+      acc.y += float(uViewCount);
+    } else {
+      for (int i = 0; i < uViewCount; ++i) {
+        float w = sampleWeight(views[uViewFirst + i].eye.xyz, pos.xyz, n);
+        acc.x += w * sampleLit(uViewFirst + i, r, uViewMaps, i);
+        acc.y += w;
+      }
+    }
   } else {
-    // Irradiance weighting: each view's vote weighted by its sample's cos_i cos_l / r^2.
     for (int i = 0; i < uViewCount; ++i) {
-      vec3 toL = views[uViewFirst + i].eye.xyz - pos.xyz;
-      float r2 = max(dot(toL, toL), 1e-30);
-      vec3 l = toL * inversesqrt(r2);
-      float w = max(dot(n, l), 0.0) * max(-dot(l, uLightDir), 0.0) / r2;
-      acc.x += w * sampleLit(uViewFirst + i, r, uViewMaps, i);
+      LightViewGpu v = views[uViewFirst + i];
+      float w = uWeighted == 0 ? 1.0 : sampleWeight(v.eye.xyz, pos.xyz, n);
+      acc.x += w * viewLit(v, uViewMaps, i, pos.xyz, n, uBiasRel);
       acc.y += w;
     }
   }

@@ -24,9 +24,14 @@
 #define BIND_SSBO_VIEWS 0       // LightViewGpu[]: the sample views being voted
 #define BIND_SSBO_LIGHTS 1      // LightGpu[]
 #define BIND_SSBO_OUTLINES 2    // vec4[]: lights' outline vertices
-#define BIND_SSBO_HARD_VIEWS 3  // LightViewGpu[]: the hard shadow maps' views
+#define BIND_SSBO_HARD_VIEWS 3  // LightViewGpu[]: the hard shadow maps' views (a light's faces in a row)
+#define BIND_SSBO_LAM_FALLBACK 4  // LightViewGpu[]: the LAM's resident sample views, face by face
+#define BIND_SSBO_FACE_VIEWS 5  // LightViewGpu[]: the centre views of a light's faces (accumulation)
 
 // Uniform buffers (std140).
 #define BIND_UBO_SAMPLE_VIEWS 1  // vec4[1024]: the sample views' shears (sample_views.glsl)
+
+// Most faces a light's views are split into (shadow/light_view.h: a hemicube's five).
+#define MAX_LIGHT_FACES 5
 
 #endif

@@ -12,7 +12,8 @@ struct LightViewGpu {
 };
 
 // Light (scene/light.h). position.w = type (0 point, 1 rect, 2 disk); direction.w = shadowed;
-// radiance = colour * intensity; outline = (first vertex, vertex count) in the outline buffer.
+// radiance = colour * intensity; outline = (first vertex, vertex count) in the outline buffer,
+// first hard shadow-map slot (-1 none), hard slots (one per face).
 struct LightGpu {
   vec4 position;
   vec4 direction;

@@ -31,37 +31,40 @@ vec3 palette(int i) {
 // Black -> red -> yellow -> white as t goes 0 -> 1 -> 2 -> 3.
 vec3 heat(float t) { return clamp(vec3(t, t - 1.0, t - 2.0), 0.0, 1.0); }
 
-// Depth (metres) mapped to grey between the LAM view's near (white) and far (dark) planes.
-vec3 depthGrey(float d) {
-  float t = clamp((d - uLamParams.x) / max(uLamParams.y - uLamParams.x, 1e-6), 0.0, 1.0);
+// Depth (metres) mapped to grey between face f's centre view's near (white) and far (dark)
+// planes.
+vec3 depthGrey(int f, float d) {
+  vec4 params = uLamParams[f];
+  float t = clamp((d - params.x) / max(params.y - params.x, 1e-6), 0.0, 1.0);
   return vec3(1.0 - 0.85 * sqrt(t));
 }
 
-// p's nearest LAM texel as lamShadow reads it (lamMatch): x = the matching layer (-1 none:
-// the resident fallback views answer, -2 outside the LAM's view), y = layers at the texel,
-// z = depth of layer uLayer there (0: empty).
-vec3 lamTexel(vec3 p, vec3 n) {
-  LightViewGpu v = LightViewGpu(uLamViewProj, uLamView, uLamParams, uLamEye);
+// p's nearest LAM texel as lamShadow reads it (lamMatch, in the face that holds p): x = the
+// matching layer (-1 none: the resident fallback views answer, -2 outside every face), y =
+// layers at the texel, z = depth of layer uLayer there (0: empty); w = the face.
+vec4 lamTexel(vec3 p, vec3 n) {
+  int f = 0;
+  while (f < uLamFaces && !inWindow(LightViewGpu(uLamViewProj[f], uLamView[f], uLamParams[f], uLamEye), p)) ++f;
+  if (f == uLamFaces) return vec4(-2.0, 0.0, 0.0, 0.0);
+  LightViewGpu v = LightViewGpu(uLamViewProj[f], uLamView[f], uLamParams[f], uLamEye);
   vec4 c = v.viewProj * vec4(p, 1.0);
-  if (c.w <= 0.0) return vec3(-2.0, 0.0, 0.0);
   vec2 ndc = c.xy / c.w;
-  if (any(greaterThan(abs(ndc), vec2(1.0)))) return vec3(-2.0, 0.0, 0.0);
-  int res = int(uLamParams.w);
+  int res = int(v.params.w);
   ivec2 q = clamp(ivec2((0.5 * ndc + 0.5) * float(res)), ivec2(0), ivec2(res - 1));
   float att;
-  int match = lamMatch(q, (uLamView * vec4(p, 1.0)).xyz, mat3(uLamView) * n, lamTolerance(v, c.w), att);
-  int count = lamLayerCount(q);
-  float depthK = uLayer < count ? lamEntry(q, uLayer).depth : 0.0;
-  return vec3(float(match), float(count), depthK);
+  int match = lamMatch(f, q, (uLamView[f] * vec4(p, 1.0)).xyz, mat3(uLamView[f]) * n, lamTolerance(v, c.w), att);
+  int count = lamLayerCount(f, q);
+  float depthK = uLayer < count ? lamEntry(f, q, uLayer).depth : 0.0;
+  return vec4(float(match), float(count), depthK, float(f));
 }
 
 void main() {
-  if (uMode == 3 || uMode == 4) {  // the LAM layer itself, the light centre's view
-    int res = int(uLamParams.w);
+  if (uMode == 3 || uMode == 4) {  // the LAM layer itself, the light centre's view (face 0)
+    int res = int(uLamParams[0].w);
     ivec2 q = clamp(ivec2(vUv * float(res)), ivec2(0), ivec2(res - 1));
-    bool present = uLayer < lamLayerCount(q);
-    LamEntry e = lamEntry(q, min(uLayer, uLamLayers - 1));
-    vec3 c = !present ? vec3(0.05, 0.05, 0.2) : uMode == 3 ? vec3(e.att) : depthGrey(e.depth);
+    bool present = uLayer < lamLayerCount(0, q);
+    LamEntry e = lamEntry(0, q, min(uLayer, uLamLayers[0] - 1));
+    vec3 c = !present ? vec3(0.05, 0.05, 0.2) : uMode == 3 ? vec3(e.att) : depthGrey(0, e.depth);
     outColor = vec4(c, 1.0);
     return;
   }
@@ -76,11 +79,11 @@ void main() {
     return;
   }
   vec3 n = geometricNormal(texture(gNormal, vUv));  // the seen side's, as shade.frag
-  vec3 t = lamTexel(pos.xyz, n);
+  vec4 t = lamTexel(pos.xyz, n);
   vec3 c;
   if (t.x == -2.0) c = kOutside;
   else if (uMode == 0) c = t.x >= 0.0 ? palette(int(t.x)) : t.y > 0.0 ? kFallback : kNoLayer;
   else if (uMode == 1) c = t.y > 0.0 ? palette(int(t.y) - 1) : kNoLayer;
-  else c = t.z > 0.0 ? depthGrey(t.z) * (int(t.x) == uLayer ? vec3(0.6, 1.0, 0.6) : vec3(1.0)) : vec3(0.05, 0.05, 0.2);
+  else c = t.z > 0.0 ? depthGrey(int(t.w), t.z) * (int(t.x) == uLayer ? vec3(0.6, 1.0, 0.6) : vec3(1.0)) : vec3(0.05, 0.05, 0.2);
   outColor = vec4(c, 1.0);
 }

@@ -11,24 +11,25 @@ layout(binding = BIND_TEX_PASS_INPUT) uniform sampler2DArray uEntries;  // (dept
 layout(rg32ui, binding = BIND_IMAGE_OUTPUT) uniform writeonly uimage2DArray uDisplay;
 uniform int uResolution;
 uniform int uLayers;
+uniform int uSliceFirst;  // the face's first slice
 
 void main() {
   ivec2 t = ivec2(gl_GlobalInvocationID.xy);
   if (t.x >= uResolution || t.y >= uResolution) return;
   int count = 0;
   for (int k = 0; k < uLayers; ++k) {
-    if (texelFetch(uEntries, ivec3(t, k), 0).x == 0.0) break;
+    if (texelFetch(uEntries, ivec3(t, uSliceFirst + k), 0).x == 0.0) break;
     ++count;
   }
   for (int k = 0; k < uLayers; ++k) {
     uvec2 entry = uvec2(0u);
     if (k < count) {
-      vec4 e = texelFetch(uEntries, ivec3(t, k), 0);
+      vec4 e = texelFetch(uEntries, ivec3(t, uSliceFirst + k), 0);
       float att = e.z > 0.0 ? clamp(e.y / e.z, 0.0, 1.0) : 0.0;
       uvec2 oct = uvec2(round((octEncode(unpackNormal(e.w)) * 0.5 + 0.5) * 255.0));
       entry.x = floatBitsToUint(k == count - 1 ? -e.x : e.x);
       entry.y = (uint(round(att * 65535.0)) << 16) | (oct.x << 8) | oct.y;
     }
-    imageStore(uDisplay, ivec3(t, k), uvec4(entry, 0u, 0u));
+    imageStore(uDisplay, ivec3(t, uSliceFirst + k), uvec4(entry, 0u, 0u));
   }
 }

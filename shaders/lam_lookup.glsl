@@ -8,42 +8,59 @@
 // layers. Such points are tested directly against a stratified subset of the sample views
 // (up to 16) that the LAM keeps resident for this: the accumulation estimator with fewer
 // samples, only where the LAM cannot answer.
-#include "sample_views.glsl"
+// A room's light has up to MAX_LIGHT_FACES faces (shadow/light_view.h), each with its own
+// LAM (slices face * uLamSlices .. + layers) and resident views; a point is looked up in the
+// first face whose centre view holds it. A point in no face (beyond a single face's widest
+// angle) is outside the region, so unshadowed, but still dark from its unlit side: it gets
+// the fraction of the resident sample points above its horizon.
 
-// RG32UI, one slice per layer, nearest first, packed by lam_finalize.comp: depth from the
-// centre view in metres (negative on a texel's last entry, 0 for none), attenuation and the
-// normal in the centre's view space. Each entry is a surfel: the surface point on its texel's
-// centre ray and its plane, so a pixel matches an entry by its distance to the entry's plane,
-// which is exact for planes at any slope (a floor under grazing light).
+// RG32UI, uLamSlices slices per face, nearest first, packed by lam_finalize.comp: depth from
+// the face's centre view in metres (negative on a texel's last entry, 0 for none),
+// attenuation and the normal in that view's space. Each entry is a surfel: the surface point
+// on its texel's centre ray and its plane, so a pixel matches an entry by its distance to the
+// entry's plane, which is exact for planes at any slope (a floor under grazing light).
 layout(binding = BIND_TEX_LAM) uniform usampler2DArray uLam;
-uniform mat4 uLamViewProj;
-uniform mat4 uLamView;
-uniform vec4 uLamParams;   // near, far, texelAngle, resolution
+uniform int uLamFaces;
+uniform int uLamSlices;    // slices per face (the LAM's layer capacity)
+uniform mat4 uLamViewProj[MAX_LIGHT_FACES];
+uniform mat4 uLamView[MAX_LIGHT_FACES];
+uniform vec4 uLamParams[MAX_LIGHT_FACES];  // near, far, texelAngle, resolution
+uniform vec4 uLamProj[MAX_LIGHT_FACES];    // P00, P11, P20, P21 of each centre view's projection
+uniform int uLamLayers[MAX_LIGHT_FACES];   // layers in use per face
 uniform vec4 uLamEye;      // light centre
-uniform vec4 uLamProj;     // P00, P11, P20, P21 of the centre view's projection
-uniform int uLamLayers;
 uniform float uLamEpsRel;  // layer epsilon as a fraction of the centre-view depth
 layout(binding = BIND_TEX_LAM_FALLBACK) uniform sampler2DArray uLamFallback;  // the resident sample views
-uniform int uLamFallbackCount;
+layout(std430, binding = BIND_SSBO_LAM_FALLBACK) readonly buffer LamFallback { LightViewGpu lamFallback[]; };
+uniform int uLamFallbackFirst[MAX_LIGHT_FACES];  // per face: first resident view, count
+uniform int uLamFallbackCount[MAX_LIGHT_FACES];
 uniform int uLamWeighted;  // 1: irradiance-weighted votes
 uniform vec3 uLamLightDir;
 
-float lamDirect(vec3 p, vec3 n, LightViewGpu v) {
-  if (uLamFallbackCount == 0) return 0.0;
-  SampleReceiver r = sampleReceiver(p, n, kNormalOffsetTexels * texelFootprint(v, viewDepth(v, p)), uLamEpsRel);
+// The accumulation estimator over face f's resident views.
+float lamDirect(vec3 p, vec3 n, int f) {
+  int first = uLamFallbackFirst[f], count = uLamFallbackCount[f];
   float sum = 0.0, wsum = 0.0;
-  for (int j = 0; j < uLamFallbackCount; ++j) {
+  for (int j = first; j < first + count; ++j) {
+    LightViewGpu v = lamFallback[j];
     float w = 1.0;
     if (uLamWeighted != 0) {
-      vec3 toL = vec3(uSampleShear[j].xy, 0.0) - r.pc;  // centre frame: the eye at (o.xy, 0)
+      vec3 toL = v.eye.xyz - p;
       float r2 = max(dot(toL, toL), 1e-30);
       vec3 l = toL * inversesqrt(r2);
-      w = max(dot(r.nc, l), 0.0) * max(-dot(l, mat3(uSampleFrame) * uLamLightDir), 0.0) / r2;
+      w = max(dot(n, l), 0.0) * max(-dot(l, uLamLightDir), 0.0) / r2;
     }
-    sum += w * sampleLit(j, r, uLamFallback, j);
+    sum += w * viewLit(v, uLamFallback, j, p, n, uLamEpsRel);
     wsum += w;
   }
   return wsum > 0.0 ? clamp(sum / wsum, 0.0, 1.0) : 0.0;
+}
+
+// Outside every face: the fraction of face 0's resident sample points above p's horizon.
+float lamHorizon(vec3 p, vec3 n) {
+  int count = uLamFallbackCount[0];
+  float above = 0.0;
+  for (int j = 0; j < count; ++j) above += dot(n, lamFallback[j].eye.xyz - p) > 0.0 ? 1.0 : 0.0;
+  return count > 0 ? above / float(count) : (dot(n, uLamEye.xyz - p) > 0.0 ? 1.0 : 0.0);
 }
 
 // One packed LAM entry (lam_finalize.comp), decoded.
@@ -54,35 +71,36 @@ struct LamEntry {
   bool last;    // the texel's last entry
 };
 
-LamEntry lamEntry(ivec2 q, int k) {
-  uvec2 e = texelFetch(uLam, ivec3(q, k), 0).xy;
+LamEntry lamEntry(int f, ivec2 q, int k) {
+  uvec2 e = texelFetch(uLam, ivec3(q, f * uLamSlices + k), 0).xy;
   float depth = uintBitsToFloat(e.x);
   return LamEntry(abs(depth), float(e.y >> 16) / 65535.0,
                   octDecode(vec2((e.y >> 8) & 255u, e.y & 255u) / 255.0 * 2.0 - 1.0), depth < 0.0);
 }
 
-// Number of entries texel q holds.
-int lamLayerCount(ivec2 q) {
-  for (int k = 0; k < uLamLayers; ++k) {
-    LamEntry e = lamEntry(q, k);
+// Number of entries texel q of face f holds.
+int lamLayerCount(int f, ivec2 q) {
+  for (int k = 0; k < uLamLayers[f]; ++k) {
+    LamEntry e = lamEntry(f, q, k);
     if (e.depth == 0.0) return k;
     if (e.last) return k + 1;
   }
-  return uLamLayers;
+  return uLamLayers[f];
 }
 
 // The layer of texel q whose surfel plane passes nearest a point at view-space pv with
 // normal nv, within tol (metres), facing the same way; -1 if none. Sets att to its value.
-int lamMatch(ivec2 q, vec3 pv, vec3 nv, float tol, out float att) {
-  int res = int(uLamParams.w);
+int lamMatch(int f, ivec2 q, vec3 pv, vec3 nv, float tol, out float att) {
+  int res = int(uLamParams[f].w);
+  vec4 proj = uLamProj[f];
   // The texel's centre ray in view space, scaled to unit depth.
   vec2 qn = (vec2(q) + 0.5) / float(res) * 2.0 - 1.0;
-  vec3 ray = vec3((qn.x + uLamProj.z) / uLamProj.x, (qn.y + uLamProj.w) / uLamProj.y, -1.0);
+  vec3 ray = vec3((qn.x + proj.z) / proj.x, (qn.y + proj.w) / proj.y, -1.0);
   int match = -1;
   float bestErr = tol;
   att = 0.0;
-  for (int k = 0; k < uLamLayers; ++k) {
-    LamEntry e = lamEntry(q, k);
+  for (int k = 0; k < uLamLayers[f]; ++k) {
+    LamEntry e = lamEntry(f, q, k);
     if (e.depth == 0.0) break;
     float err = abs(dot(e.normal, pv - ray * e.depth));
     if (dot(e.normal, nv) >= 0.2 && err < bestErr) {  // not a surface facing another way
@@ -100,30 +118,31 @@ int lamMatch(ivec2 q, vec3 pv, vec3 nv, float tol, out float att) {
 float lamTolerance(LightViewGpu v, float d) { return d * uLamEpsRel + 0.5 * texelFootprint(v, d); }
 
 float lamShadow(vec3 p, vec3 n) {
-  LightViewGpu v = LightViewGpu(uLamViewProj, uLamView, uLamParams, uLamEye);
+  int f = 0;
+  while (f < uLamFaces && !inWindow(LightViewGpu(uLamViewProj[f], uLamView[f], uLamParams[f], uLamEye), p)) ++f;
+  if (f == uLamFaces) return lamHorizon(p, n);  // outside every face: unshadowed above the horizon
+  LightViewGpu v = LightViewGpu(uLamViewProj[f], uLamView[f], uLamParams[f], uLamEye);
   vec4 c = v.viewProj * vec4(p, 1.0);
-  if (c.w <= 0.0) return 1.0;
   vec2 ndc = c.xy / c.w;
-  if (any(greaterThan(abs(ndc), vec2(1.0)))) return 1.0;  // outside every view: unshadowed
-  vec3 pv = (uLamView * vec4(p, 1.0)).xyz;
-  vec3 nv = mat3(uLamView) * n;
+  vec3 pv = (uLamView[f] * vec4(p, 1.0)).xyz;
+  vec3 nv = mat3(uLamView[f]) * n;
   float tol = lamTolerance(v, c.w);
 
-  int res = int(uLamParams.w);
+  int res = int(v.params.w);
   vec2 st = (0.5 * ndc + 0.5) * float(res) - 0.5;
   ivec2 i0 = ivec2(floor(st));
-  vec2 f = st - floor(st);
+  vec2 fr = st - floor(st);
   float sum = 0.0, wsum = 0.0;
   for (int j = 0; j < 4; ++j) {
     ivec2 o = ivec2(j & 1, j >> 1);
     ivec2 q = clamp(i0 + o, ivec2(0), ivec2(res - 1));
-    float w = (o.x == 1 ? f.x : 1.0 - f.x) * (o.y == 1 ? f.y : 1.0 - f.y);
+    float w = (o.x == 1 ? fr.x : 1.0 - fr.x) * (o.y == 1 ? fr.y : 1.0 - fr.y);
     float att;
-    if (lamMatch(q, pv, nv, tol, att) >= 0) {
+    if (lamMatch(f, q, pv, nv, tol, att) >= 0) {
       sum += w * att;
       wsum += w;
     }
   }
-  if (wsum == 0.0) return lamDirect(p, n, v);
+  if (wsum == 0.0) return lamDirect(p, n, f);
   return clamp(sum / wsum, 0.0, 1.0);  // clamp: float rounding of the weights
 }

@@ -7,7 +7,7 @@
 in vec3 vPosition;
 in vec3 vNormal;
 uniform vec3 uEye;      // light centre
-uniform vec3 uAxis;     // light direction (the view axis)
+uniform vec3 uAxis;     // the face's axis (the view direction)
 uniform int uLayer;
 uniform float uEpsRel;  // epsilon as a fraction of depth
 layout(binding = BIND_TEX_PASS_INPUT) uniform sampler2D uPrevious;  // layer k-1: (depth, normal); depth 0 = empty

@@ -15,6 +15,7 @@ layout(std430, binding = BIND_SSBO_VIEWS) readonly buffer Views { LightViewGpu v
 layout(rgba32f, binding = BIND_IMAGE_OUTPUT) uniform image2DArray uLamImage;
 
 uniform mat4 uCentreInvView;
+uniform mat4 uCentreView;
 uniform vec4 uCentreProj;  // P00, P11, P20, P21 of the centre view's projection
 uniform int uResolution;
 uniform int uLayers;
@@ -23,13 +24,24 @@ uniform int uViewCount;
 uniform float uBiasRel;
 uniform int uWeighted;     // 1: irradiance weighting
 uniform vec3 uLightDir;
+uniform int uSliceFirst;   // the face's first slice in uPeel and uLamImage
+uniform int uGeneral;      // 1: the face's eyes are off its view plane (a side face): test each
+                           // view through its own matrix, not the shared-frame shortcut
+
+// Irradiance weight of the sample at `eye` for a receiver (p, n): cos_i cos_l / r^2.
+float sampleWeight(vec3 eye, vec3 p, vec3 n) {
+  vec3 toL = eye - p;
+  float r2 = max(dot(toL, toL), 1e-30);
+  vec3 l = toL * inversesqrt(r2);
+  return max(dot(n, l), 0.0) * max(-dot(l, uLightDir), 0.0) / r2;
+}
 
 void main() {
   ivec2 t = ivec2(gl_GlobalInvocationID.xy);
   if (t.x >= uResolution || t.y >= uResolution) return;
   vec2 ndc = (vec2(t) + 0.5) / float(uResolution) * 2.0 - 1.0;
   for (int k = 0; k < uLayers; ++k) {
-    vec4 e = texelFetch(uPeel, ivec3(t, k), 0);
+    vec4 e = texelFetch(uPeel, ivec3(t, uSliceFirst + k), 0);
     if (e.x == 0.0) break;
     // Reconstruct the entry's world point from the centre view's texel centre and depth.
     float d = e.x;
@@ -37,26 +49,33 @@ void main() {
                    d * (ndc.y + uCentreProj.w) / uCentreProj.y, -d);
     vec3 p = (uCentreInvView * vec4(pv, 1.0)).xyz;
     vec3 n = e.yzw;
-    LightViewGpu v0 = views[uViewFirst];
-    SampleReceiver r = sampleReceiver(p, n, kNormalOffsetTexels * texelFootprint(v0, viewDepth(v0, p)), uBiasRel);
-    vec4 acc = imageLoad(uLamImage, ivec3(t, k));
+    ivec3 slot = ivec3(t, uSliceFirst + k);
+    vec4 acc = imageLoad(uLamImage, slot);
     acc.x = d;
-    acc.w = packNormal(r.nc);  // the entry's normal in the centre's view space
-    if (uWeighted == 0) {
-      float lit = 0.0;
-      for (int i = 0; i < uViewCount; ++i) lit += sampleLit(uViewFirst + i, r, uViewMaps, i);
-      acc.y += lit;
-      acc.z += float(uViewCount);
+    acc.w = packNormal(mat3(uCentreView) * n);  // the entry's normal in the centre's view space
+    if (uGeneral == 0) {
+      LightViewGpu v0 = views[uViewFirst];
+      SampleReceiver r = sampleReceiver(p, n, kNormalOffsetTexels * texelFootprint(v0, viewDepth(v0, p)), uBiasRel);
+      if (uWeighted == 0) {
+        float lit = 0.0;
+        for (int i = 0; i < uViewCount; ++i) lit += sampleLit(uViewFirst + i, r, uViewMaps, i);
+        acc.y += lit;
+        acc.z += float(uViewCount);
+      } else {
+        for (int i = 0; i < uViewCount; ++i) {
+          float w = sampleWeight(views[uViewFirst + i].eye.xyz, p, n);
+          acc.y += w * sampleLit(uViewFirst + i, r, uViewMaps, i);
+          acc.z += w;
+        }
+      }
     } else {
       for (int i = 0; i < uViewCount; ++i) {
-        vec3 toL = views[uViewFirst + i].eye.xyz - p;
-        float r2 = max(dot(toL, toL), 1e-30);
-        vec3 l = toL * inversesqrt(r2);
-        float w = max(dot(n, l), 0.0) * max(-dot(l, uLightDir), 0.0) / r2;
-        acc.y += w * sampleLit(uViewFirst + i, r, uViewMaps, i);
+        LightViewGpu v = views[uViewFirst + i];
+        float w = uWeighted == 0 ? 1.0 : sampleWeight(v.eye.xyz, p, n);
+        acc.y += w * viewLit(v, uViewMaps, i, p, n, uBiasRel);
         acc.z += w;
       }
     }
-    imageStore(uLamImage, ivec3(t, k), acc);
+    imageStore(uLamImage, slot, acc);
   }
 }

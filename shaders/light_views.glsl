@@ -12,6 +12,13 @@ vec3 offsetReceiver(LightViewGpu v, vec3 p, vec3 n) {
   return p + n * (kNormalOffsetTexels * texelFootprint(v, viewDepth(v, p)));
 }
 
+// True when p is in front of view v's eye and inside its window: the test that picks which of
+// a light's faces holds a point (each face's centre view covers the directions it owns).
+bool inWindow(LightViewGpu v, vec3 p) {
+  vec4 c = v.viewProj * vec4(p, 1.0);
+  return c.w > 0.0 && all(lessThanEqual(abs(c.xy), vec2(c.w)));
+}
+
 // 1 when the (offset) receiver q is nearer to view v than the surface stored in layer
 // `layer` of `maps`; 0 when behind it. Points outside the view's window are unshadowed.
 // biasRel: depth tolerance as a fraction of view depth.
@@ -26,4 +33,12 @@ float litFromView(LightViewGpu v, sampler2DArray maps, int layer, vec3 q, float 
   if (z <= 0.0) return 1.0;  // cleared: nothing between the view and the far plane
   float stored = linearDepthRz(z, v.params.x, v.params.y);
   return c.w <= stored * (1.0 + biasRel) ? 1.0 : 0.0;  // c.w = view depth of q
+}
+
+// The sample test for any view (a side face's, whose eyes are off its view plane): 0 when
+// v's eye is below the receiver's tangent plane (p, n), else litFromView at the receiver
+// offset by kNormalOffsetTexels footprints.
+float viewLit(LightViewGpu v, sampler2DArray maps, int layer, vec3 p, vec3 n, float biasRel) {
+  if (dot(n, v.eye.xyz - p) <= 0.0) return 0.0;
+  return litFromView(v, maps, layer, offsetReceiver(v, p, n), biasRel);
 }

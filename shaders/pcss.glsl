@@ -15,8 +15,18 @@ vec2 vogelTap(int i, int n, float phi) {
   return r * vec2(cos(a), sin(a));
 }
 
-float pcssShadow(vec3 p, vec3 n, LightGpu L) {
-  LightViewGpu v = hardViews[0];
+// `slot`: the light face's shadow map (a room's light filters each face's map; for a side face
+// the light's width stands in for its extent across that view, an approximation).
+// Depth of the receiver's plane at uv offset duv from the receiver (depth dq, gradient of
+// 1 / depth gradW), where it is nearer than dq; else dq (the plane receding behind the
+// receiver says nothing about what blocks it).
+float planeDepth(float dq, vec2 gradW, vec2 duv) {
+  float w = 1.0 / dq + dot(gradW, duv);
+  return w > 0.0 ? min(1.0 / w, dq) : dq;
+}
+
+float pcssShadow(int slot, vec3 p, vec3 n, LightGpu L) {
+  LightViewGpu v = hardViews[slot];
   vec3 q = offsetReceiver(v, p, n);
   vec4 c = v.viewProj * vec4(q, 1.0);
   if (c.w <= 0.0) return 1.0;
@@ -26,6 +36,16 @@ float pcssShadow(vec3 p, vec3 n, LightGpu L) {
   float res = v.params.w;
   float texelAngle = v.params.z;
   float phi = 6.2831853 * fract(sin(dot(gl_FragCoord.xy, vec2(12.9898, 78.233))) * 43758.5453);
+  // Receiver-plane depth: each tap compares against the depth q's tangent plane has at that
+  // texel, not q's own (a wall seen obliquely is not its own blocker). 1 / depth is affine in
+  // the map's uv on a plane; its gradient from two points along the tangents.
+  vec3 t1 = normalize(abs(n.x) < 0.9 ? cross(n, vec3(1, 0, 0)) : cross(n, vec3(0, 1, 0)));
+  vec3 t2 = cross(n, t1);
+  float step = texelFootprint(v, dq);
+  vec4 c1 = v.viewProj * vec4(q + t1 * step, 1.0), c2 = v.viewProj * vec4(q + t2 * step, 1.0);
+  mat2 J = mat2(0.5 * c1.xy / c1.w + 0.5 - uv, 0.5 * c2.xy / c2.w + 0.5 - uv);
+  vec2 dw = vec2(1.0 / c1.w - 1.0 / dq, 1.0 / c2.w - 1.0 / dq);
+  vec2 gradW = abs(determinant(J)) > 1e-12 && c1.w > 0.0 && c2.w > 0.0 ? dw * inverse(J) : vec2(0.0);
 
   // 1. Blocker search: the light's extent seen from q, on the near plane, in texels (radius).
   float searchTexels = min(0.5 * uPcssLightSize * (dq - v.params.x) / (dq * v.params.x) / texelAngle,
@@ -34,10 +54,10 @@ float pcssShadow(vec3 p, vec3 n, LightGpu L) {
   int blockers = 0;
   for (int i = 0; i < kPcssBlockerTaps; ++i) {
     vec2 t = uv + vogelTap(i, kPcssBlockerTaps, phi) * searchTexels / res;
-    float z = texture(uHardMaps, vec3(t, 0.0)).r;
+    float z = texture(uHardMaps, vec3(t, float(slot))).r;
     if (z <= 0.0) continue;
     float stored = linearDepthRz(z, v.params.x, v.params.y);
-    if (stored * (1.0 + uBiasRel) < dq) {
+    if (stored * (1.0 + uBiasRel) < planeDepth(dq, gradW, t - uv)) {
       blockerSum += stored;
       ++blockers;
     }
@@ -53,9 +73,9 @@ float pcssShadow(vec3 p, vec3 n, LightGpu L) {
   float lit = 0.0;
   for (int i = 0; i < kPcssFilterTaps; ++i) {
     vec2 t = uv + vogelTap(i, kPcssFilterTaps, phi) * filterTexels / res;
-    float z = texture(uHardMaps, vec3(t, 0.0)).r;
+    float z = texture(uHardMaps, vec3(t, float(slot))).r;
     float stored = z <= 0.0 ? 1e30 : linearDepthRz(z, v.params.x, v.params.y);
-    lit += dq <= stored * (1.0 + uBiasRel) ? 1.0 : 0.0;
+    lit += planeDepth(dq, gradW, t - uv) <= stored * (1.0 + uBiasRel) ? 1.0 : 0.0;
   }
   return lit / float(kPcssFilterTaps);
 }

@@ -1,5 +1,6 @@
 // Light shadow factors for shade.frag. Light 0 uses the method picked by a SHADOW_* define;
-// other lights use hard shadow maps (slot in lights[l].outline.z, -1 for none).
+// other lights use hard shadow maps: lights[l].outline.z is the first slot (-1 for none) and
+// outline.w the light's face count, one map per face (shadow/light_view.h).
 #include "light_views.glsl"
 
 layout(binding = BIND_TEX_VIEW_MAPS) uniform sampler2DArray uHardMaps;
@@ -17,19 +18,28 @@ layout(binding = BIND_TEX_SHADOW_INPUT) uniform sampler2D uShadowTexture;
 
 // n: the geometric normal of the side the camera sees; a light below its horizon is blocked
 // by the surface itself (shaders/common.glsl).
-float hardShadow(int slot, vec3 p, vec3 n, vec3 eye) {
+// The face whose window holds p answers; a point in none is unshadowed (outside the region).
+float hardShadow(int slot, int faces, vec3 p, vec3 n, vec3 eye) {
   if (dot(n, eye - p) <= 0.0) return 0.0;
-  LightViewGpu v = hardViews[slot];
-  return litFromView(v, uHardMaps, slot, offsetReceiver(v, p, n), uBiasRel);
+  for (int f = 0; f < faces; ++f) {
+    LightViewGpu v = hardViews[slot + f];
+    if (faces == 1 || inWindow(v, p)) return litFromView(v, uHardMaps, slot + f, offsetReceiver(v, p, n), uBiasRel);
+  }
+  return 1.0;
 }
 
 float shadowFactor(int l, vec3 p, vec3 n, LightGpu L, ivec2 px) {
   if (L.position.w != 0.0 && dot(p - L.position.xyz, L.direction.xyz) <= 0.0) return 0.0;
   if (L.direction.w == 0.0) return 1.0;  // "shadows": false
-  int slot = L.outline.z;
+  int slot = L.outline.z, faces = max(L.outline.w, 1);
 #if defined(SHADOW_PCSS)
-  // PCSS reads light 0's centre shadow map (slot 0) with its own filter.
-  if (l == 0 && L.position.w != 0.0) return dot(n, L.position.xyz - p) > 0.0 ? pcssShadow(p, n, L) : 0.0;
+  // PCSS filters the shadow map of light 0's face that holds p.
+  if (l == 0 && L.position.w != 0.0) {
+    if (dot(n, L.position.xyz - p) <= 0.0) return 0.0;
+    for (int f = 0; f < faces; ++f)
+      if (faces == 1 || inWindow(hardViews[slot + f], p)) return pcssShadow(slot + f, p, n, L);
+    return 1.0;
+  }
 #endif
   if (l == 0 && slot < 0) {  // light 0's soft method (a point light 0 has a hard slot)
 #if defined(SHADOW_NONE)
@@ -41,5 +51,5 @@ float shadowFactor(int l, vec3 p, vec3 n, LightGpu L, ivec2 px) {
     return lamShadow(p, n);
 #endif
   }
-  return slot >= 0 ? hardShadow(slot, p, n, L.position.xyz) : 1.0;
+  return slot >= 0 ? hardShadow(slot, faces, p, n, L.position.xyz) : 1.0;
 }

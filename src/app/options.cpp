@@ -79,6 +79,8 @@ void addShadowOptions(CLI::App& cmd, RenderOptions& o) {
   cmd.add_option("--seed", o.shadow.seed, "sample pattern seed")->capture_default_str();
   cmd.add_flag("--keep-samples", o.shadow.keepSamples,
                "keep N light samples even where the plan finds fewer resolve the penumbrae");
+  cmd.add_flag("--single-view", o.shadow.singleView,
+               "one view per light point even where the scene needs a hemicube's faces (a room), for comparison");
 }
 
 void finishShadowOptions(RenderOptions& o) {

@@ -108,13 +108,21 @@ int runRender(RenderOptions& o) {
     stats.precomputeMergeMs = renderer.precomputeTimings().mergeMs;
     if (const render::Lam* lam = renderer.lam()) {
       const render::LamStats& ls = lam->stats();
-      stats.extra["lam"] = {{"views", ls.viewsTotal},    {"resolution", lam->config().resolution},
+      stats.extra["lam"] = {{"views", ls.viewsTotal},    {"faces", ls.faces}, {"resolution", lam->config().resolution},
                             {"layers_mean", ls.layersMean}, {"layers_max", ls.layersMax},
                             {"layers_used", ls.layersUsed}, {"bytes", ls.bytes},
                             {"scratch_bytes", ls.scratchBytes}, {"views_ms", ls.viewsMs},
                             {"merge_ms", ls.mergeMs}};
     }
     stats.extra["epsilon_m"] = renderer.epsilonMetres();
+    // Per light, the faces its views are split into (shadow/light_view.h); empty: no views.
+    nlohmann::json faces = nlohmann::json::array();
+    for (const shadow::LightPlan& lp : renderer.plan().lights) {
+      nlohmann::json names = nlohmann::json::array();
+      for (const shadow::LightFace& f : lp.faces) names.push_back(shadow::faceName(f.kind));
+      faces.push_back(names);
+    }
+    stats.extra["light_faces"] = faces;
   }
   stats.frameMedianMs = median(stats.frameMs);
   stats.passes = renderer.passLog();

@@ -66,6 +66,7 @@ void applyExplicitFlags(const ViewOptions& o, ui::ViewerSettings& s) {
   if (given("--coherence")) s.shadow.coherence = f.coherence;
   if (given("--seed")) s.shadow.seed = f.seed;
   if (given("--keep-samples")) s.shadow.keepSamples = f.keepSamples;
+  if (given("--single-view")) s.shadow.singleView = f.singleView;
   if (given("--width")) s.width = o.render.width;
   if (given("--height")) s.height = o.render.height;
 }

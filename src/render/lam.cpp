@@ -5,7 +5,9 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <string>
 
+#include "core/error.h"
 #include "core/sampling.h"
 #include "gpu/timing.h"
 
@@ -50,23 +52,36 @@ std::vector<int> stratifiedSubset(int n, uint32_t seed) {
 Lam::Lam(const scene::Light& light, const Bounds3& region, const LamConfig& config)
     : config_(config), light_(light) {
   const int r = config.resolution, layers = config.maxLayers;
-  centre_ = shadow::fitLightView(light, light.position, region, r);
   samples_ = scene::lightSamples(light, config.samples, config.seed);
-  views_ = shadow::fitLightViews(light, samples_, region, r);
-  DepthViews::uploadViews(viewsSsbo_, views_);
-  sampleUniforms_ = std::make_unique<SampleViewsUniforms>(views_, light.position);
-  fallback_ = stratifiedSubset(config.samples, config.seed);
-  std::vector<shadow::LightView> fallbackViews;
-  for (int i : fallback_) fallbackViews.push_back(views_[i]);
-  fallbackUniforms_ = std::make_unique<SampleViewsUniforms>(fallbackViews, light.position);
-  fallbackMaps_ = gpu::createTexture2DArray(GL_DEPTH_COMPONENT32F, r, r, static_cast<int>(fallback_.size()));
+  std::vector<shadow::LightFace> faces = config.faces;
+  if (faces.empty()) faces.push_back(shadow::singleFace(light));
+  PENUMBRA_CHECK(faces.size() <= MAX_LIGHT_FACES, "at most MAX_LIGHT_FACES faces");
+  const std::vector<int> subset = stratifiedSubset(config.samples, config.seed);
+  std::vector<shadow::LightView> resident;
+  for (const shadow::LightFace& lf : faces) {
+    Face f;
+    f.face = lf;
+    f.centre = shadow::fitLightView(light, lf, light.position, region, r);
+    f.views = shadow::fitLightViews(light, lf, samples_, region, r);
+    DepthViews::uploadViews(f.viewsSsbo, f.views);
+    // Side faces look along the light's plane: their eyes differ in depth.
+    if (lf.kind == shadow::FaceKind::kSingle || lf.kind == shadow::FaceKind::kFront)
+      f.uniforms = std::make_unique<SampleViewsUniforms>(f.views, light.position);
+    f.fallback = subset;
+    f.fallbackFirst = static_cast<int>(resident.size());
+    for (int i : f.fallback) resident.push_back(f.views[i]);
+    faces_.push_back(std::move(f));
+  }
+  const int faceCount = static_cast<int>(faces_.size());
+  DepthViews::uploadViews(fallbackSsbo_, resident);
+  fallbackMaps_ = gpu::createTexture2DArray(GL_DEPTH_COMPONENT32F, r, r, static_cast<int>(resident.size()));
   batch_ = std::make_unique<DepthViews>(r, std::min(kBatch, config.samples));
 
-  peel_ = gpu::createTexture2DArray(GL_RGBA32F, r, r, layers);
+  peel_ = gpu::createTexture2DArray(GL_RGBA32F, r, r, layers * faceCount);
   previous_ = gpu::createTexture2D(GL_RGBA32F, r, r);
   peelDepth_ = gpu::createTexture2D(GL_DEPTH_COMPONENT32F, r, r);
-  lam_ = gpu::createTexture2DArray(GL_RGBA32F, r, r, layers);
-  display_ = gpu::createTexture2DArray(GL_RG32UI, r, r, layers);
+  lam_ = gpu::createTexture2DArray(GL_RGBA32F, r, r, layers * faceCount);
+  display_ = gpu::createTexture2DArray(GL_RG32UI, r, r, layers * faceCount);
   GLuint fbo = 0;
   glCreateFramebuffers(1, &fbo);
   fbo_ = gpu::Framebuffer(fbo);
@@ -74,39 +89,44 @@ Lam::Lam(const scene::Light& light, const Bounds3& region, const LamConfig& conf
   peelProgram_ = gpu::Program::graphics("mesh.vert", "lam_peel.frag");
   voteProgram_ = gpu::Program::compute("lam_vote.comp");
   finalizeProgram_ = gpu::Program::compute("lam_finalize.comp");
-
-  stats_.viewsTotal = config.samples;
-  stats_.bytes = static_cast<size_t>(r) * r * layers * 8;
-  stats_.scratchBytes = batch_->bytes() + static_cast<size_t>(r) * r * (2 * layers * 16 + 16 + 4);
-  stats_.fallbackBytes = static_cast<size_t>(r) * r * 4 * fallback_.size();
-}
-
-void Lam::peel(const GpuScene& scene) {
-  const int r = config_.resolution;
   const float zero[4] = {0, 0, 0, 0};
   glClearTexImage(peel_.id(), 0, GL_RGBA, GL_FLOAT, zero);
   glClearTexImage(lam_.id(), 0, GL_RGBA, GL_FLOAT, zero);
+  const GLuint zeroU[4] = {0, 0, 0, 0};
+  glClearTexImage(display_.id(), 0, GL_RG_INTEGER, GL_UNSIGNED_INT, zeroU);
+
+  stats_.faces = faceCount;
+  stats_.viewsTotal = config.samples * faceCount;
+  stats_.bytes = static_cast<size_t>(r) * r * layers * 8 * faceCount;
+  stats_.scratchBytes = batch_->bytes() + static_cast<size_t>(r) * r * (2 * layers * faceCount * 16 + 16 + 4);
+  stats_.fallbackBytes = static_cast<size_t>(r) * r * 4 * resident.size();
+}
+
+void Lam::peel(const GpuScene& scene, Face& f, int index) {
+  const int r = config_.resolution;
+  const float zero[4] = {0, 0, 0, 0};
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
   glViewport(0, 0, r, r);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_GREATER);
   glDisable(GL_CULL_FACE);
-  peelProgram_.set("uViewProj", centre_.viewProj);
-  peelProgram_.set("uEye", centre_.eye);
-  peelProgram_.set("uAxis", light_.direction);
+  peelProgram_.set("uViewProj", f.centre.viewProj);
+  peelProgram_.set("uEye", f.centre.eye);
+  peelProgram_.set("uAxis", f.centre.axis);
   peelProgram_.set("uEpsRel", config_.epsilonRel);
   peelProgram_.use();
   glBindTextureUnit(BIND_TEX_PASS_INPUT, previous_.id());
   GLuint query = 0;
   glCreateQueries(GL_ANY_SAMPLES_PASSED, 1, &query);
-  stats_.layersUsed = 0;
+  f.layersUsed = 0;
+  const int slice0 = index * config_.maxLayers;
   for (int k = 0; k < config_.maxLayers; ++k) {
     // Layers 0 .. L-2 peel front to back; the last layer takes the farthest remaining
     // surface, so that where a texel holds more surfaces than layers, what is dropped is the
     // clutter in the middle, not the receiver at the back (usually the ground).
     const bool backMost = k > 0 && k == config_.maxLayers - 1;
     glDepthFunc(backMost ? GL_LESS : GL_GREATER);  // reversed Z: GREATER keeps the nearest
-    glNamedFramebufferTextureLayer(fbo_.id(), GL_COLOR_ATTACHMENT0, peel_.id(), 0, k);
+    glNamedFramebufferTextureLayer(fbo_.id(), GL_COLOR_ATTACHMENT0, peel_.id(), 0, slice0 + k);
     glNamedFramebufferDrawBuffer(fbo_.id(), GL_COLOR_ATTACHMENT0);
     glClearNamedFramebufferfv(fbo_.id(), GL_COLOR, 0, zero);
     glClearDepthf(backMost ? 1.0f : 0.0f);
@@ -118,67 +138,81 @@ void Lam::peel(const GpuScene& scene) {
     GLuint any = 0;
     glGetQueryObjectuiv(query, GL_QUERY_RESULT, &any);
     if (!any) break;  // no surface left behind the layers so far
-    stats_.layersUsed = k + 1;
+    f.layersUsed = k + 1;
     if (k + 1 < config_.maxLayers)
-      glCopyImageSubData(peel_.id(), GL_TEXTURE_2D_ARRAY, 0, 0, 0, k, previous_.id(), GL_TEXTURE_2D, 0,
+      glCopyImageSubData(peel_.id(), GL_TEXTURE_2D_ARRAY, 0, 0, 0, slice0 + k, previous_.id(), GL_TEXTURE_2D, 0,
                          0, 0, 0, r, r, 1);
   }
   glDepthFunc(GL_GREATER);
   glClearDepthf(0.0f);
   glDeleteQueries(1, &query);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  peeled_ = true;
+  f.peeled = true;
+  stats_.layersUsed = 0;
+  for (const Face& g : faces_) stats_.layersUsed = std::max(stats_.layersUsed, g.layersUsed);
+}
+
+void Lam::vote(Face& f, int index, int first, int count) {
+  const int r = config_.resolution;
+  const gpu::Program& p = voteProgram_;
+  p.set("uCentreInvView", glm::inverse(f.centre.view));
+  p.set("uCentreView", f.centre.view);
+  p.set("uCentreProj", glm::vec4(f.centre.proj[0][0], f.centre.proj[1][1], f.centre.proj[2][0], f.centre.proj[2][1]));
+  p.set("uResolution", r);
+  p.set("uLayers", std::max(f.layersUsed, 1));
+  p.set("uViewFirst", first);
+  p.set("uViewCount", count);
+  p.set("uBiasRel", config_.biasRel);
+  p.set("uWeighted", config_.weighted ? 1 : 0);
+  p.set("uLightDir", light_.direction);
+  p.set("uSliceFirst", index * config_.maxLayers);
+  p.set("uGeneral", f.uniforms ? 0 : 1);
+  if (f.uniforms) f.uniforms->bind(p);
+  p.use();
+  glBindTextureUnit(BIND_TEX_PASS_INPUT, peel_.id());
+  glBindTextureUnit(BIND_TEX_VIEW_MAPS, batch_->texture());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BIND_SSBO_VIEWS, f.viewsSsbo.id());
+  glBindImageTexture(BIND_IMAGE_OUTPUT, lam_.id(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_RGBA32F);
+  glDispatchCompute((r + 7) / 8, (r + 7) / 8, 1);
+  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
 }
 
 bool Lam::build(const GpuScene& scene, int maxViews) {
-  if (!peeled_) stats_.mergeMs += gpu::timeGpuMs([&] { peel(scene); });
   const int r = config_.resolution;
   int budget = maxViews;
-  while (!complete() && budget > 0) {
-    const int first = stats_.viewsDone;
-    const int count = std::min({batch_->capacity(), config_.samples - first, budget});
-    stats_.viewsMs += gpu::timeGpuMs([&] {
-      batch_->render(scene, views_, first, count);
-      // Keep the batch's views that belong to the resident subset.
-      while (fallbackDone_ < static_cast<int>(fallback_.size()) && fallback_[fallbackDone_] < first + count) {
-        glCopyImageSubData(batch_->texture(), GL_TEXTURE_2D_ARRAY, 0, 0, 0, fallback_[fallbackDone_] - first,
-                           fallbackMaps_.id(), GL_TEXTURE_2D_ARRAY, 0, 0, 0, fallbackDone_, r, r, 1);
-        ++fallbackDone_;
-      }
-    });
-    stats_.mergeMs += gpu::timeGpuMs([&] {
-      const gpu::Program& p = voteProgram_;
-      glm::mat4 invView = glm::inverse(centre_.view);
-      p.set("uCentreInvView", invView);
-      p.set("uCentreProj", glm::vec4(centre_.proj[0][0], centre_.proj[1][1], centre_.proj[2][0], centre_.proj[2][1]));
-      p.set("uResolution", r);
-      p.set("uLayers", std::max(stats_.layersUsed, 1));
-      p.set("uViewFirst", first);
-      p.set("uViewCount", count);
-      p.set("uBiasRel", config_.biasRel);
-      p.set("uWeighted", config_.weighted ? 1 : 0);
-      p.set("uLightDir", light_.direction);
-      sampleUniforms_->bind(p);
-      p.use();
-      glBindTextureUnit(BIND_TEX_PASS_INPUT, peel_.id());
-      glBindTextureUnit(BIND_TEX_VIEW_MAPS, batch_->texture());
-      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BIND_SSBO_VIEWS, viewsSsbo_.id());
-      glBindImageTexture(BIND_IMAGE_OUTPUT, lam_.id(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_RGBA32F);
-      glDispatchCompute((r + 7) / 8, (r + 7) / 8, 1);
-      glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
-    });
-    stats_.viewsDone += count;
-    budget -= count;
+  for (size_t fi = 0; fi < faces_.size() && budget > 0; ++fi) {
+    Face& f = faces_[fi];
+    const int index = static_cast<int>(fi);
+    if (f.viewsDone == config_.samples) continue;
+    if (!f.peeled) stats_.mergeMs += gpu::timeGpuMs([&] { peel(scene, f, index); });
+    while (f.viewsDone < config_.samples && budget > 0) {
+      const int first = f.viewsDone;
+      const int count = std::min({batch_->capacity(), config_.samples - first, budget});
+      stats_.viewsMs += gpu::timeGpuMs([&] {
+        batch_->render(scene, f.views, first, count);
+        // Keep the batch's views that belong to the resident subset.
+        while (f.fallbackDone < static_cast<int>(f.fallback.size()) && f.fallback[f.fallbackDone] < first + count) {
+          glCopyImageSubData(batch_->texture(), GL_TEXTURE_2D_ARRAY, 0, 0, 0, f.fallback[f.fallbackDone] - first,
+                             fallbackMaps_.id(), GL_TEXTURE_2D_ARRAY, 0, 0, 0, f.fallbackFirst + f.fallbackDone, r, r, 1);
+          ++f.fallbackDone;
+        }
+      });
+      stats_.mergeMs += gpu::timeGpuMs([&] { vote(f, index, first, count); });
+      f.viewsDone += count;
+      stats_.viewsDone += count;
+      budget -= count;
+    }
+    stats_.mergeMs += gpu::timeGpuMs([&] { finalize(f, index); });
   }
-  stats_.mergeMs += gpu::timeGpuMs([&] { finalize(); });
   if (complete() && stats_.layersMax == 0) computeLayerStats();
   return complete();
 }
 
-void Lam::finalize() {
+void Lam::finalize(const Face& f, int index) {
   const int r = config_.resolution;
   finalizeProgram_.set("uResolution", r);
-  finalizeProgram_.set("uLayers", std::max(stats_.layersUsed, 1));
+  finalizeProgram_.set("uLayers", std::max(f.layersUsed, 1));
+  finalizeProgram_.set("uSliceFirst", index * config_.maxLayers);
   finalizeProgram_.use();
   glBindTextureUnit(BIND_TEX_PASS_INPUT, lam_.id());
   glBindImageTexture(BIND_IMAGE_OUTPUT, display_.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RG32UI);
@@ -189,43 +223,53 @@ void Lam::finalize() {
 void Lam::computeLayerStats() {
   // Read back the layer depths once (outside the timed precompute) to count layers.
   const int r = config_.resolution, layers = config_.maxLayers;
-  std::vector<float> data(static_cast<size_t>(r) * r * layers * 4);
+  const int slices = layers * faceCount();
+  std::vector<float> data(static_cast<size_t>(r) * r * slices * 4);
   glGetTextureImage(peel_.id(), 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(data.size() * 4), data.data());
   size_t covered = 0, total = 0;
-  for (int y = 0; y < r; ++y)
-    for (int x = 0; x < r; ++x) {
-      int n = 0;
-      for (int k = 0; k < layers; ++k)
-        if (data[((static_cast<size_t>(k) * r + y) * r + x) * 4] != 0.0f) n = k + 1;
-      if (n > 0) {
-        ++covered;
-        total += n;
-        stats_.layersMax = std::max(stats_.layersMax, n);
+  for (int f = 0; f < faceCount(); ++f)
+    for (int y = 0; y < r; ++y)
+      for (int x = 0; x < r; ++x) {
+        int n = 0;
+        for (int k = 0; k < layers; ++k)
+          if (data[((static_cast<size_t>(f * layers + k) * r + y) * r + x) * 4] != 0.0f) n = k + 1;
+        if (n > 0) {
+          ++covered;
+          total += n;
+          stats_.layersMax = std::max(stats_.layersMax, n);
+        }
       }
-    }
   stats_.layersMean = covered ? double(total) / covered : 0.0;
 }
 
 void Lam::bindForDisplay(const gpu::Program& p) const {
   glBindTextureUnit(BIND_TEX_LAM, display_.id());
-  p.set("uLamViewProj", centre_.viewProj);
-  p.set("uLamView", centre_.view);
-  p.set("uLamParams", glm::vec4(centre_.nearPlane, centre_.farPlane, centre_.texelAngle, float(config_.resolution)));
-  p.set("uLamEye", glm::vec4(centre_.eye, 1.0f));
-  p.set("uLamProj", glm::vec4(centre_.proj[0][0], centre_.proj[1][1], centre_.proj[2][0], centre_.proj[2][1]));
-  p.set("uLamLayers", std::max(stats_.layersUsed, 1));
+  p.set("uLamFaces", faceCount());
+  p.set("uLamSlices", config_.maxLayers);
+  for (int f = 0; f < faceCount(); ++f) {
+    const shadow::LightView& c = faces_[f].centre;
+    const std::string i = "[" + std::to_string(f) + "]";
+    auto set = [&](const char* name, const auto& value) { p.set((name + i).c_str(), value); };
+    set("uLamViewProj", c.viewProj);
+    set("uLamView", c.view);
+    set("uLamParams", glm::vec4(c.nearPlane, c.farPlane, c.texelAngle, float(config_.resolution)));
+    set("uLamProj", glm::vec4(c.proj[0][0], c.proj[1][1], c.proj[2][0], c.proj[2][1]));
+    set("uLamLayers", std::max(faces_[f].layersUsed, 1));
+    set("uLamFallbackFirst", faces_[f].fallbackFirst);
+    set("uLamFallbackCount", faces_[f].fallbackDone);
+  }
+  p.set("uLamEye", glm::vec4(light_.position, 1.0f));
   p.set("uLamEpsRel", config_.epsilonRel);
   glBindTextureUnit(BIND_TEX_LAM_FALLBACK, fallbackMaps_.id());
-  fallbackUniforms_->bind(p);
-  p.set("uLamFallbackCount", fallbackDone_);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BIND_SSBO_LAM_FALLBACK, fallbackSsbo_.id());
   p.set("uLamWeighted", config_.weighted ? 1 : 0);
   p.set("uLamLightDir", light_.direction);
 }
 
-Image Lam::readLayer(int k) const {
+Image Lam::readLayer(int k, int face) const {
   const int r = config_.resolution;
   std::vector<float> data(static_cast<size_t>(r) * r * 4);
-  glGetTextureSubImage(lam_.id(), 0, 0, 0, k, r, r, 1, GL_RGBA, GL_FLOAT,
+  glGetTextureSubImage(lam_.id(), 0, 0, 0, face * config_.maxLayers + k, r, r, 1, GL_RGBA, GL_FLOAT,
                        static_cast<GLsizei>(data.size() * 4), data.data());
   Image out(r, r, {"depth", "ATT"});
   for (int y = 0; y < r; ++y)

@@ -1,7 +1,9 @@
 // The layered attenuation map (paper section 1): built on the GPU by depth-peeling the
 // light-centre view and counting each entry's votes against N light-sample depth views,
 // batch by batch (so the previewer can rebuild progressively); looked up per pixel by
-// shaders/lam_lookup.glsl.
+// shaders/lam_lookup.glsl. A light whose region needs several faces (a room: a hemicube,
+// shadow/light_view.h) gets one LAM per face, each with its own centre view, N sample views
+// and resident fallback views, in slices of the same textures.
 #pragma once
 #include <climits>
 #include <memory>
@@ -25,14 +27,16 @@ struct LamConfig {
   float biasRel = 0.0f;     // shadow-compare tolerance, fraction of view depth
   bool weighted = false;    // irradiance-weighted votes
   uint32_t seed = 1;
+  std::vector<shadow::LightFace> faces;  // the light's faces (shadow::lightFaces); empty: its single face
 };
 
 struct LamStats {
   double viewsMs = 0.0;  // rendering the N depth views
   double mergeMs = 0.0;  // peeling the centre view and voting (the LAM's own work)
   int viewsDone = 0;
-  int viewsTotal = 0;
-  int layersUsed = 0;      // layers holding any entry
+  int viewsTotal = 0;      // faces x N
+  int faces = 1;
+  int layersUsed = 0;      // layers holding any entry (the most of any face)
   double layersMean = 0.0; // per covered texel
   int layersMax = 0;
   size_t bytes = 0;        // GPU memory of the LAM itself (what display reads)
@@ -44,38 +48,58 @@ class Lam {
  public:
   Lam(const scene::Light& light, const Bounds3& region, const LamConfig& config);
 
-  // Continues the build: peels the centre view on the first call, then renders and votes up
-  // to `maxViews` more sample views. Returns true once all N views have voted.
+  // Continues the build: face by face, peels the face's centre view, then renders and votes
+  // its sample views, up to `maxViews` views in this call. True once every face's N views
+  // have voted.
   bool build(const GpuScene& scene, int maxViews = INT_MAX);
-  bool complete() const { return stats_.viewsDone == config_.samples; }
+  bool complete() const { return stats_.viewsDone == stats_.viewsTotal; }
   // Binds the LAM at texture unit 5 and sets lam_lookup.glsl's uniforms on `program`.
   void bindForDisplay(const gpu::Program& program) const;
 
   const LamStats& stats() const { return stats_; }
   const LamConfig& config() const { return config_; }
-  const shadow::LightView& centreView() const { return centre_; }
+  // Face 0's centre view (the single face of an open scene).
+  const shadow::LightView& centreView() const { return faces_[0].centre; }
+  int faceCount() const { return static_cast<int>(faces_.size()); }
+  const shadow::LightView& centreView(int face) const { return faces_[face].centre; }
+  const shadow::LightFace& face(int f) const { return faces_[f].face; }
   const std::vector<glm::vec3>& samplePoints() const { return samples_; }
-  // Layer k as an image (row 0 at the top): channels depth (metres, 0 empty) and ATT.
-  Image readLayer(int k) const;
+  // Layer k of face `face` as an image (row 0 at the top): channels depth (metres, 0 empty)
+  // and ATT.
+  Image readLayer(int k, int face = 0) const;
 
  private:
-  void peel(const GpuScene& scene);
+  // One face's views and build state. Slices face * maxLayers .. + maxLayers of the peel,
+  // LAM and display textures are its layers.
+  struct Face {
+    shadow::LightFace face;
+    shadow::LightView centre;
+    std::vector<shadow::LightView> views;  // N sample views
+    gpu::Buffer viewsSsbo;
+    // The shared-frame form of the views (sample_views.glsl); null for a side face, whose
+    // eyes are off its view plane (its views are tested through their own matrices).
+    std::unique_ptr<SampleViewsUniforms> uniforms;
+    // The stratified subset of sample views kept resident for points the LAM cannot answer
+    // (shaders/lam_lookup.glsl): indices into views, ascending; slots fallbackFirst.. of the
+    // resident maps.
+    std::vector<int> fallback;
+    int fallbackFirst = 0;
+    int fallbackDone = 0;
+    int viewsDone = 0;
+    int layersUsed = 0;
+    bool peeled = false;
+  };
+  void peel(const GpuScene& scene, Face& f, int index);
+  void vote(Face& f, int index, int first, int count);
   void computeLayerStats();
-  void finalize();
+  void finalize(const Face& f, int index);
 
   LamConfig config_;
   scene::Light light_;
-  shadow::LightView centre_;
   std::vector<glm::vec3> samples_;
-  std::vector<shadow::LightView> views_;
-  gpu::Buffer viewsSsbo_;
-  std::unique_ptr<SampleViewsUniforms> sampleUniforms_;
-  // The stratified subset of sample views kept resident for points the LAM cannot answer
-  // (shaders/lam_lookup.glsl): indices into views_, ascending, and their depth maps.
-  std::vector<int> fallback_;
-  int fallbackDone_ = 0;
-  gpu::Texture fallbackMaps_;
-  std::unique_ptr<SampleViewsUniforms> fallbackUniforms_;
+  std::vector<Face> faces_;
+  gpu::Texture fallbackMaps_;  // DEPTH32F array: every face's resident views
+  gpu::Buffer fallbackSsbo_;   // their LightViewGpu, same order
   std::unique_ptr<DepthViews> batch_;
   gpu::Texture peel_;      // RGBA32F array: (depth, normal) per layer
   gpu::Texture previous_;  // RGBA32F: the last peeled layer, read by the next peel pass
@@ -86,7 +110,6 @@ class Lam {
   gpu::Program peelProgram_;
   gpu::Program voteProgram_;
   gpu::Program finalizeProgram_;
-  bool peeled_ = false;
   LamStats stats_;
 };
 

@@ -73,14 +73,15 @@ void Renderer::invalidate() {
   precomputeTimings_ = {};
   lam_.reset();
   hardMaps_.reset();
-  accumViews_.clear();
+  accumFaces_.clear();
 }
 
 void Renderer::setSettings(const shadow::ShadowSettings& s) {
   const shadow::ShadowSettings& o = settings_;
   bool changed = s.method != o.method || s.lightSamples != o.lightSamples || s.lamSize != o.lamSize ||
                  s.bias != o.bias || s.maxLayers != o.maxLayers || s.weighting != o.weighting ||
-                 s.seed != o.seed || s.keepSamples != o.keepSamples;
+                 s.seed != o.seed || s.keepSamples != o.keepSamples ||
+                 s.singleView != o.singleView;
   settings_ = s;
   if (changed) invalidate();
 }
@@ -98,12 +99,15 @@ bool Renderer::precomputeComplete() const {
 void Renderer::buildHardMaps() {
   hardViews_.clear();
   hardSlot_.assign(lights_.size(), -1);
+  hardFaces_.assign(lights_.size(), 0);
   for (size_t l = 0; l < lights_.size(); ++l) {
     shadow::ShadowPass pass = plan_.lights[l].pass;
     if (pass != shadow::ShadowPass::kHardMap && pass != shadow::ShadowPass::kPcss) continue;
     hardSlot_[l] = static_cast<int>(hardViews_.size());
-    hardViews_.push_back(
-        shadow::fitLightView(lights_[l], lights_[l].position, shadow::shadowRegion(scene_, lights_[l]), settings_.lamSize));
+    for (const shadow::LightFace& f : plan_.lights[l].faces) {
+      hardViews_.push_back(shadow::fitLightView(lights_[l], f, lights_[l].position, regions_[l].bounds, settings_.lamSize));
+      ++hardFaces_[l];
+    }
   }
   DepthViews::uploadViews(hardViewsSsbo_, hardViews_);
   if (hardViews_.empty()) return;
@@ -116,10 +120,14 @@ void Renderer::buildHardMaps() {
 bool Renderer::precompute(int maxLamViews) {
   if (!precomputeValid_) {
     PENUMBRA_CHECK(!lights_.empty(), "scene without lights");
-    region_ = shadow::shadowRegion(scene_, lights_[0]);
-    plan_ = shadow::makePlan(lights_, region_, gpuScene_->hasTextures(), settings_);
+    regions_.clear();
+    for (const scene::Light& l : lights_) regions_.push_back(shadow::lightRegion(scene_, l));
+    region_ = regions_[0].bounds;
+    plan_ = shadow::makePlan(lights_, regions_, gpuScene_->hasTextures(), settings_);
     const scene::Light& light0 = lights_[0];
-    shadow::LightView centre = shadow::fitLightView(light0, light0.position, region_, settings_.lamSize);
+    const std::vector<shadow::LightFace>& faces0 = plan_.lights[0].faces;
+    shadow::LightView centre = shadow::fitLightView(light0, faces0.empty() ? shadow::singleFace(light0) : faces0[0],
+                                                    light0.position, region_, settings_.lamSize);
     epsilon_ = settings_.bias >= 0.0f ? settings_.bias : shadow::defaultEpsilon(centre, region_);
     epsilonRel_ = shadow::relativeEpsilon(epsilon_, centre, region_);
     buildHardMaps();
@@ -132,13 +140,22 @@ bool Renderer::precompute(int maxLamViews) {
       c.biasRel = epsilonRel_;
       c.weighted = settings_.weighting == shadow::LamWeighting::kIrradiance;
       c.seed = settings_.seed;
+      c.faces = faces0;
       lam_ = std::make_unique<Lam>(light0, region_, c);
     }
     if (plan_.lights[0].pass == shadow::ShadowPass::kAccum) {
-      accumViews_ = shadow::fitLightViews(light0, scene::lightSamples(light0, plan_.samples, settings_.seed),
-                                          region_, settings_.lamSize);
-      DepthViews::uploadViews(accumViewsSsbo_, accumViews_);
-      accumUniforms_ = std::make_unique<SampleViewsUniforms>(accumViews_, light0.position);
+      const std::vector<glm::vec3> eyes = scene::lightSamples(light0, plan_.samples, settings_.seed);
+      std::vector<shadow::LightView> centres;
+      for (const shadow::LightFace& f : faces0) {
+        AccumFace a;
+        a.views = shadow::fitLightViews(light0, f, eyes, region_, settings_.lamSize);
+        DepthViews::uploadViews(a.ssbo, a.views);
+        if (f.kind == shadow::FaceKind::kSingle || f.kind == shadow::FaceKind::kFront)
+          a.uniforms = std::make_unique<SampleViewsUniforms>(a.views, light0.position);
+        accumFaces_.push_back(std::move(a));
+        centres.push_back(shadow::fitLightView(light0, f, light0.position, region_, settings_.lamSize));
+      }
+      DepthViews::uploadViews(accumFaceViewsSsbo_, centres);
       accumBatch_ = std::make_unique<DepthViews>(settings_.lamSize, std::min(kAccumBatch, plan_.samples));
       if (!accumProgram_.id()) accumProgram_ = gpu::Program::compute("accum_vote.comp");
     }
@@ -198,27 +215,35 @@ void Renderer::setShadowImage(const Image& factor) {
 void Renderer::runAccumulation() {
   const float zero[4] = {0, 0, 0, 0};
   glClearTexImage(shadowInput_.id(), 0, GL_RG, GL_FLOAT, zero);
-  const int n = static_cast<int>(accumViews_.size());
   const gpu::Program& p = accumProgram_;
-  for (int first = 0; first < n; first += accumBatch_->capacity()) {
-    int count = std::min(accumBatch_->capacity(), n - first);
-    accumBatch_->render(*gpuScene_, accumViews_, first, count);
-    glProgramUniform2i(p.id(), p.location("uSize"), width_, height_);
-    p.set("uViewFirst", first);
-    p.set("uViewCount", count);
-    p.set("uBiasRel", epsilonRel_);
-    p.set("uLightCentre", lights_[0].position);
-    p.set("uLightDir", lights_[0].direction);
-    p.set("uWeighted", settings_.weighting == shadow::LamWeighting::kIrradiance ? 1 : 0);
-    accumUniforms_->bind(p);
-    p.use();
-    glBindTextureUnit(BIND_TEX_GBUFFER_POSITION, position_.id());
-    glBindTextureUnit(BIND_TEX_GBUFFER_NORMAL, normal_.id());
-    glBindTextureUnit(BIND_TEX_VIEW_MAPS, accumBatch_->texture());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BIND_SSBO_VIEWS, accumViewsSsbo_.id());
-    glBindImageTexture(BIND_IMAGE_OUTPUT, shadowInput_.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RG32F);
-    glDispatchCompute((width_ + 7) / 8, (height_ + 7) / 8, 1);
-    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+  const int faces = static_cast<int>(accumFaces_.size());
+  for (int face = 0; face < faces; ++face) {
+    const AccumFace& af = accumFaces_[face];
+    const int n = static_cast<int>(af.views.size());
+    for (int first = 0; first < n; first += accumBatch_->capacity()) {
+      int count = std::min(accumBatch_->capacity(), n - first);
+      accumBatch_->render(*gpuScene_, af.views, first, count);
+      glProgramUniform2i(p.id(), p.location("uSize"), width_, height_);
+      p.set("uViewFirst", first);
+      p.set("uViewCount", count);
+      p.set("uBiasRel", epsilonRel_);
+      p.set("uLightCentre", lights_[0].position);
+      p.set("uLightDir", lights_[0].direction);
+      p.set("uWeighted", settings_.weighting == shadow::LamWeighting::kIrradiance ? 1 : 0);
+      p.set("uFace", face);
+      p.set("uFaceCount", faces);
+      p.set("uGeneral", af.uniforms ? 0 : 1);
+      if (af.uniforms) af.uniforms->bind(p);
+      p.use();
+      glBindTextureUnit(BIND_TEX_GBUFFER_POSITION, position_.id());
+      glBindTextureUnit(BIND_TEX_GBUFFER_NORMAL, normal_.id());
+      glBindTextureUnit(BIND_TEX_VIEW_MAPS, accumBatch_->texture());
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BIND_SSBO_VIEWS, af.ssbo.id());
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BIND_SSBO_FACE_VIEWS, accumFaceViewsSsbo_.id());
+      glBindImageTexture(BIND_IMAGE_OUTPUT, shadowInput_.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RG32F);
+      glDispatchCompute((width_ + 7) / 8, (height_ + 7) / 8, 1);
+      glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+    }
   }
   logPass("accum_views");
 }
@@ -242,7 +267,8 @@ void Renderer::uploadLights() {
     g.position = glm::vec4(L.position, type);
     g.direction = glm::vec4(L.direction, L.shadows && settings_.method != Method::kNone ? 1.0f : 0.0f);
     g.radiance = glm::vec4(L.color * L.intensity, 0.0f);
-    g.outline = glm::ivec4(static_cast<int>(outline.size()), 0, l < hardSlot_.size() ? hardSlot_[l] : -1, 0);
+    g.outline = glm::ivec4(static_cast<int>(outline.size()), 0, l < hardSlot_.size() ? hardSlot_[l] : -1,
+                           l < hardFaces_.size() ? hardFaces_[l] : 0);
     if (L.isArea())
       for (const glm::vec3& v : L.outline()) outline.emplace_back(v, 1.0f);
     g.outline.y = static_cast<int>(outline.size()) - g.outline.x;
@@ -283,7 +309,7 @@ void Renderer::renderFrame(const scene::Camera& camera, int width, int height) {
   glDisable(GL_FRAMEBUFFER_SRGB);
 
   // Per-frame shadow passes.
-  if (settings_.method == Method::kAccum && !accumViews_.empty()) runAccumulation();
+  if (settings_.method == Method::kAccum && !accumFaces_.empty()) runAccumulation();
 
   // Shading.
   const gpu::Program& shade = shadeProgram();

@@ -15,6 +15,7 @@
 #include "scene/scene.h"
 #include "shadow/plan.h"
 #include "shadow/settings.h"
+#include "shadow/shadow_region.h"
 
 namespace penumbra::render {
 
@@ -97,6 +98,7 @@ class Renderer {
   shadow::ShadowSettings settings_;
   std::unique_ptr<GpuScene> gpuScene_;
   Bounds3 region_;  // what light 0's views cover: shadow::shadowRegion (valid after precompute)
+  std::vector<shadow::LightRegion> regions_;  // every light's (regions_[0].bounds == region_)
 
   // Precompute state.
   bool precomputeValid_ = false;
@@ -107,13 +109,18 @@ class Renderer {
   std::unique_ptr<Lam> lam_;
   std::unique_ptr<DepthViews> hardMaps_;
   std::vector<shadow::LightView> hardViews_;
-  std::vector<int> hardSlot_;  // per light
+  std::vector<int> hardSlot_;   // per light: its first hard map, -1 for none
+  std::vector<int> hardFaces_;  // per light: its hard maps, one per face
   gpu::Buffer hardViewsSsbo_;
 
-  // Accumulation (per frame).
-  std::vector<shadow::LightView> accumViews_;
-  gpu::Buffer accumViewsSsbo_;
-  std::unique_ptr<SampleViewsUniforms> accumUniforms_;
+  // Accumulation (per frame): per face of light 0, its N sample views.
+  struct AccumFace {
+    std::vector<shadow::LightView> views;
+    gpu::Buffer ssbo;
+    std::unique_ptr<SampleViewsUniforms> uniforms;  // null for a side face (lam.h)
+  };
+  std::vector<AccumFace> accumFaces_;
+  gpu::Buffer accumFaceViewsSsbo_;  // the faces' centre views: which face a pixel belongs to
   std::unique_ptr<DepthViews> accumBatch_;
   gpu::Program accumProgram_;
 

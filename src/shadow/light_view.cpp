@@ -23,42 +23,157 @@ glm::mat4 lookAlong(const glm::vec3& eye, const glm::vec3& dir, const glm::vec3&
   return m;
 }
 
-// The region's corners, and where its edges cross the plane d = dMin, keeping only the
-// points with view depth d >= dMin: the clipped box's vertices.
-std::vector<glm::vec3> clippedCorners(const Bounds3& b, const glm::vec3& eye, const glm::vec3& dir,
-                                      float dMin) {
-  glm::vec3 c[8];
-  for (int i = 0; i < 8; ++i)
-    c[i] = {(i & 1) ? b.hi.x : b.lo.x, (i & 2) ? b.hi.y : b.lo.y, (i & 4) ? b.hi.z : b.lo.z};
-  auto depth = [&](const glm::vec3& p) { return glm::dot(p - eye, dir); };
+// Sutherland-Hodgman: the part of convex polygon `poly` inside half-space h.
+std::vector<glm::vec3> clipPolygon(const std::vector<glm::vec3>& poly, const HalfSpace& h) {
   std::vector<glm::vec3> out;
-  for (const glm::vec3& p : c)
-    if (depth(p) >= dMin) out.push_back(p);
-  for (int i = 0; i < 8; ++i)
-    for (int bit = 1; bit < 8; bit <<= 1) {
-      int j = i | bit;
-      if (j == i) continue;
-      float di = depth(c[i]) - dMin, dj = depth(c[j]) - dMin;
-      if ((di < 0) != (dj < 0)) out.push_back(c[i] + (c[j] - c[i]) * (di / (di - dj)));
-    }
+  if (poly.empty()) return out;
+  auto side = [&](const glm::vec3& p) { return glm::dot(h.normal, p - h.point); };
+  glm::vec3 prev = poly.back();
+  float sPrev = side(prev);
+  for (const glm::vec3& cur : poly) {
+    float sCur = side(cur);
+    if ((sPrev >= 0.0f) != (sCur >= 0.0f)) out.push_back(prev + (cur - prev) * (sPrev / (sPrev - sCur)));
+    if (sCur >= 0.0f) out.push_back(cur);
+    prev = cur;
+    sPrev = sCur;
+  }
   return out;
+}
+
+glm::vec3 lightRight(const scene::Light& l) { return l.isArea() ? l.right() : glm::vec3(1, 0, 0); }
+glm::vec3 lightUp(const scene::Light& l) { return l.isArea() ? l.upOrtho() : glm::vec3(0, 1, 0); }
+
+float nearDistance(const Bounds3& region) { return 1e-4f * std::max(region.diagonal(), 1e-6f); }
+
+// The half-spaces of `face`'s cone from the light's centre, plus the plane dMin in front of
+// `eye` along the face's axis.
+std::vector<HalfSpace> faceHalfSpaces(const scene::Light& light, const LightFace& face, const glm::vec3& eye,
+                                      float dMin) {
+  std::vector<HalfSpace> hs;
+  for (const glm::vec3& m : face.cone) hs.push_back({m, light.position});
+  hs.push_back({face.axis, eye + face.axis * dMin});
+  return hs;
 }
 
 }  // namespace
 
-LightView fitLightView(const scene::Light& light, const glm::vec3& eye, const Bounds3& region,
-                       int resolution) {
+const char* faceName(FaceKind k) {
+  switch (k) {
+    case FaceKind::kSingle: return "single";
+    case FaceKind::kFront: return "front";
+    case FaceKind::kRight: return "right";
+    case FaceKind::kLeft: return "left";
+    case FaceKind::kUp: return "up";
+    case FaceKind::kDown: return "down";
+  }
+  return "?";
+}
+
+std::vector<glm::vec3> clipBox(const Bounds3& b, const std::vector<HalfSpace>& halfSpaces) {
+  glm::vec3 c[8];
+  for (int i = 0; i < 8; ++i)
+    c[i] = {(i & 1) ? b.hi.x : b.lo.x, (i & 2) ? b.hi.y : b.lo.y, (i & 4) ? b.hi.z : b.lo.z};
+  // The box's six faces as quads (corner indices in order around each face).
+  static const int kQuads[6][4] = {{0, 2, 6, 4}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 5, 7, 6}};
+  std::vector<glm::vec3> out;
+  for (const auto& q : kQuads) {
+    std::vector<glm::vec3> poly = {c[q[0]], c[q[1]], c[q[2]], c[q[3]]};
+    for (const HalfSpace& h : halfSpaces) poly = clipPolygon(poly, h);
+    out.insert(out.end(), poly.begin(), poly.end());
+  }
+  // Vertices on no face of the box: where three of the cutting planes meet inside it.
+  const size_t n = halfSpaces.size();
+  const float tol = 1e-5f * std::max(b.diagonal(), 1e-6f);
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 1; j < n; ++j)
+      for (size_t k = j + 1; k < n; ++k) {
+        const HalfSpace* h[3] = {&halfSpaces[i], &halfSpaces[j], &halfSpaces[k]};
+        glm::mat3 a = glm::transpose(glm::mat3(h[0]->normal, h[1]->normal, h[2]->normal));
+        if (std::abs(glm::determinant(a)) < 1e-6f) continue;
+        glm::vec3 rhs(glm::dot(h[0]->normal, h[0]->point), glm::dot(h[1]->normal, h[1]->point),
+                      glm::dot(h[2]->normal, h[2]->point));
+        glm::vec3 p = glm::inverse(a) * rhs;
+        if (glm::any(glm::lessThan(p, b.lo - tol)) || glm::any(glm::greaterThan(p, b.hi + tol))) continue;
+        bool inside = true;
+        for (const HalfSpace& hh : halfSpaces) inside = inside && glm::dot(hh.normal, p - hh.point) >= -tol;
+        if (inside) out.push_back(p);
+      }
+  return out;
+}
+
+LightFace singleFace(const scene::Light& light) {
+  LightFace f;
+  f.kind = FaceKind::kSingle;
+  f.axis = light.direction;
+  glm::vec3 up = lightUp(light);
+  f.up = std::abs(glm::dot(up, f.axis)) > 0.99f ? glm::vec3(1, 0, 0) : up;
+  return f;
+}
+
+float regionTan(const scene::Light& light, const Bounds3& region) {
+  const glm::vec3 n = light.direction, r = lightRight(light), u = lightUp(light);
+  const float dMin = nearDistance(region);
+  float widest = 0.0f;
+  for (const glm::vec3& p : clipBox(region, {{n, light.position + n * dMin}})) {
+    glm::vec3 d = p - light.position;
+    float z = glm::dot(d, n);
+    if (z <= 1.5f * dMin) return kInfinity;  // the region reaches the light's plane
+    widest = std::max(widest, std::max(std::abs(glm::dot(d, r)), std::abs(glm::dot(d, u))) / z);
+  }
+  return widest;
+}
+
+std::vector<LightFace> lightFaces(const scene::Light& light, const Bounds3& region, const std::vector<Bounds3>& parts) {
+  if (!light.isArea() || regionTan(light, region) <= kSingleFaceTan) return {singleFace(light)};
+  const glm::vec3 n = light.direction, r = light.right(), u = light.upOrtho();
+  auto unit = [](const glm::vec3& v) { return glm::normalize(v); };
+  std::vector<LightFace> all = {
+      {FaceKind::kFront, n, u, {unit(n - r), unit(n + r), unit(n - u), unit(n + u)}, {}},
+      {FaceKind::kRight, r, n, {unit(r - n), unit(r - u), unit(r + u), n}, {}},
+      {FaceKind::kLeft, -r, n, {unit(-r - n), unit(-r - u), unit(-r + u), n}, {}},
+      {FaceKind::kUp, u, n, {unit(u - n), unit(u - r), unit(u + r), n}, {}},
+      {FaceKind::kDown, -u, n, {unit(-u - n), unit(-u - r), unit(-u + r), n}, {}},
+  };
+  const float dMin = nearDistance(region);
+  std::vector<LightFace> out;
+  for (LightFace& f : all) {
+    const std::vector<HalfSpace> hs = faceHalfSpaces(light, f, light.position, dMin);
+    if (clipBox(region, hs).empty()) continue;
+    for (const Bounds3& b : parts)
+      if (!clipBox(b, hs).empty()) f.parts.push_back(b);
+    if (parts.empty() || !f.parts.empty()) out.push_back(std::move(f));
+  }
+  if (out.empty()) out.push_back(singleFace(light));  // nothing in front of the light
+  return out;
+}
+
+LightView fitLightView(const scene::Light& light, const glm::vec3& eye, const Bounds3& region, int resolution) {
+  return fitLightView(light, singleFace(light), eye, region, resolution);
+}
+
+LightView fitLightView(const scene::Light& light, const LightFace& face, const glm::vec3& eye,
+                       const Bounds3& region, int resolution) {
   LightView v;
   v.eye = eye;
+  v.axis = face.axis;
   v.resolution = resolution;
-  const glm::vec3 dir = light.direction;
-  const glm::vec3 up = light.isArea() ? light.upOrtho() : glm::vec3(0, 1, 0);
-  v.view = lookAlong(eye, dir, std::abs(glm::dot(up, dir)) > 0.99f ? glm::vec3(1, 0, 0) : up);
+  const glm::vec3 dir = face.axis;
+  v.view = lookAlong(eye, dir, face.up);
 
-  // Depth range of the region in front of the eye, clipped at a small positive near plane.
+  // Depth range of the face's part of the region in front of the eye, clipped at a small
+  // positive near plane.
   float size = std::max(region.diagonal(), 1e-6f);
-  float dMin = 1e-4f * size;
-  std::vector<glm::vec3> pts = clippedCorners(region, eye, dir, dMin);
+  float dMin = nearDistance(region);
+  const std::vector<HalfSpace> hs = faceHalfSpaces(light, face, eye, dMin);
+  std::vector<glm::vec3> pts;
+  if (face.parts.empty()) {
+    pts = clipBox(region, hs);
+  } else {
+    for (const Bounds3& b : face.parts) {
+      std::vector<glm::vec3> p = clipBox(b, hs);
+      pts.insert(pts.end(), p.begin(), p.end());
+    }
+  }
   float nearD = kInfinity, farD = 0.0f;
   glm::vec2 lo(kInfinity), hi(-kInfinity);
   for (const glm::vec3& p : pts) {
@@ -77,7 +192,9 @@ LightView fitLightView(const scene::Light& light, const glm::vec3& eye, const Bo
   glm::vec2 pad = 0.5f * (hi - lo) / float(resolution) + 1e-6f;
   lo -= pad;
   hi += pad;
-  v.nearPlane = std::max(nearD * 0.99f, dMin);
+  // A hemicube face's parts leave out what lies outside its cone, which may still block a
+  // light point's rays into it close to the light: its near plane stays at dMin.
+  v.nearPlane = face.parts.empty() ? std::max(nearD * 0.99f, dMin) : dMin;
   v.farPlane = std::max(farD * 1.01f, v.nearPlane * 1.01f);
   float n = v.nearPlane;
   v.proj = reversedZFrustum(lo.x * n, hi.x * n, lo.y * n, hi.y * n, n, v.farPlane);
@@ -88,9 +205,14 @@ LightView fitLightView(const scene::Light& light, const glm::vec3& eye, const Bo
 
 std::vector<LightView> fitLightViews(const scene::Light& light, const std::vector<glm::vec3>& eyes,
                                      const Bounds3& region, int resolution) {
+  return fitLightViews(light, singleFace(light), eyes, region, resolution);
+}
+
+std::vector<LightView> fitLightViews(const scene::Light& light, const LightFace& face,
+                                     const std::vector<glm::vec3>& eyes, const Bounds3& region, int resolution) {
   std::vector<LightView> out;
   out.reserve(eyes.size());
-  for (const glm::vec3& e : eyes) out.push_back(fitLightView(light, e, region, resolution));
+  for (const glm::vec3& e : eyes) out.push_back(fitLightView(light, face, e, region, resolution));
   if (out.empty()) return out;
   // Common near/far and window size; each window keeps its own centre.
   float n = kInfinity, f = 0.0f;

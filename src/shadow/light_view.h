@@ -7,10 +7,12 @@
 
 namespace penumbra::shadow {
 
-// A perspective view from a point on the light, looking along the light's direction with
-// the light's up; reversed-Z clip space (core/projection.h). World space, metres.
+// A perspective view from a point on the light, looking along one of the light's faces
+// (LightFace: the light's direction for an open scene); reversed-Z clip space
+// (core/projection.h). World space, metres.
 struct LightView {
   glm::vec3 eye{0.0f};
+  glm::vec3 axis{0.0f, 0.0f, -1.0f};  // unit view direction (the face's axis)
   glm::mat4 view{1.0f};
   glm::mat4 proj{1.0f};
   glm::mat4 viewProj{1.0f};
@@ -26,9 +28,53 @@ struct LightView {
 // light's axis get almost no light (cos_l < 0.25) and are treated as unshadowed there.
 inline constexpr float kMaxViewTan = 4.0f;
 
-// Fits the view from `eye` whose window covers the part of `region` in front of the light's
-// plane (clipped at kMaxViewTan). All views of one light share orientation, so a light's
-// views differ only by a shear: that keeps their texels aligned for the LAM.
+// A light's views are grouped in faces, one orientation each. Under a light whose shadow
+// region stays within kSingleFaceTan of its axis (an open scene) one face looks along the
+// light's direction: a single frustum per light point. A region reaching further (a room:
+// walls up to the ceiling, furniture beside the light) is split among the faces of a
+// hemicube around the light's normal (front, right, left, up, down) that it reaches: each
+// face owns the directions from the light's centre nearest its axis, so every point in front
+// of the light belongs to exactly one face and no receiver is outside every view.
+enum class FaceKind { kSingle, kFront, kRight, kLeft, kUp, kDown };
+const char* faceName(FaceKind k);
+
+struct LightFace {
+  FaceKind kind = FaceKind::kSingle;
+  glm::vec3 axis{0.0f, -1.0f, 0.0f};  // view direction, unit
+  glm::vec3 up{0.0f, 0.0f, -1.0f};    // view up, unit, orthogonal to axis
+  // The cone of directions the face owns: planes through the light's centre, given by their
+  // inward unit normals (a direction d is owned when dot(m, d) >= 0 for every m). Empty for
+  // kSingle, which owns the light's whole front half-space up to kMaxViewTan.
+  std::vector<glm::vec3> cone;
+  // A hemicube face's views are fitted to these boxes (the parts of the region holding
+  // geometry in its cone), not to the whole region: a room's box reaches the light, and its
+  // corners near the light would widen every off-centre eye's window. Empty: the region.
+  std::vector<Bounds3> parts;
+};
+
+// Tangent of the widest angle off the light's axis a single face is fitted to (about 63
+// degrees): its texels then stay within 2x of a hemicube front face's at the same resolution.
+inline constexpr float kSingleFaceTan = 2.0f;
+
+// The faces light `light` needs to cover `region` (in front of its plane): {kSingle} when the
+// region, seen from the light's centre, stays within kSingleFaceTan of the axis; otherwise the
+// hemicube faces whose cones hold part of the region. A point light always gets kSingle.
+// `parts` (shadow::lightRegion): the boxes a face keeps those of that touch its cone.
+std::vector<LightFace> lightFaces(const scene::Light& light, const Bounds3& region,
+                                  const std::vector<Bounds3>& parts = {});
+// The widest tangent off the light's axis at which `region` is seen from the light's centre
+// (kInfinity where it reaches the light's plane; 0 if nothing is in front of the light).
+float regionTan(const scene::Light& light, const Bounds3& region);
+// The light's single face (its direction and up): what an open scene uses.
+LightFace singleFace(const scene::Light& light);
+
+// Fits the view from `eye` along `face` whose window covers the part of `region` in the
+// face's cone (seen from the light's centre) and in front of the eye, clipped at kMaxViewTan.
+// All views of one face share orientation, so they differ only by a shear: that keeps their
+// texels aligned for the LAM.
+LightView fitLightView(const scene::Light& light, const LightFace& face, const glm::vec3& eye,
+                       const Bounds3& region, int resolution);
+// The same along the light's single face.
 LightView fitLightView(const scene::Light& light, const glm::vec3& eye, const Bounds3& region,
                        int resolution);
 
@@ -37,8 +83,20 @@ LightView fitLightView(const scene::Light& light, const glm::vec3& eye, const Bo
 // (a shear), so a point has one view depth in all of them and one depth threshold serves
 // every view: the LAM votes and accumulation test a point against N views for the cost of
 // N texel fetches.
+// Eyes off the face's view plane (a side face's) still share the orientation, but their
+// view depths differ by the eye's offset along the axis.
+std::vector<LightView> fitLightViews(const scene::Light& light, const LightFace& face,
+                                     const std::vector<glm::vec3>& eyes, const Bounds3& region, int resolution);
 std::vector<LightView> fitLightViews(const scene::Light& light, const std::vector<glm::vec3>& eyes,
                                      const Bounds3& region, int resolution);
+
+// The vertices of `region` clipped by the half-spaces dot(normal, p - point) >= 0 (a convex
+// polytope; duplicates possible). Empty when nothing of the box is inside them all.
+struct HalfSpace {
+  glm::vec3 normal;
+  glm::vec3 point;
+};
+std::vector<glm::vec3> clipBox(const Bounds3& region, const std::vector<HalfSpace>& halfSpaces);
 
 // The world-space texel footprint (metres) of `view` at the depth of `p`.
 float texelFootprint(const LightView& view, const glm::vec3& p);

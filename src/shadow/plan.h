@@ -6,7 +6,9 @@
 #include <vector>
 
 #include "scene/scene.h"
+#include "shadow/light_view.h"
 #include "shadow/settings.h"
+#include "shadow/shadow_region.h"
 
 namespace penumbra::shadow {
 
@@ -23,6 +25,10 @@ const char* passName(ShadowPass p);
 struct LightPlan {
   ShadowPass pass = ShadowPass::kNone;
   std::string why;
+  // The views' faces (shadow/light_view.h) for a pass that renders light views: one for an
+  // open scene, a hemicube's faces for a room; facesWhy says which and why.
+  std::vector<LightFace> faces;
+  std::string facesWhy;
 };
 
 struct RenderPlan {
@@ -38,9 +44,9 @@ struct RenderPlan {
 };
 
 // Unless settings.keepSamples, N is reduced for a light whose penumbrae cannot span it.
-// `bounds`: what the light views cover (the scene's bounds).
-RenderPlan makePlan(const std::vector<scene::Light>& lights, const Bounds3& bounds, bool texturedMaterials,
-                    const ShadowSettings& settings);
+// `regions`: per light, what its views cover (shadow::lightRegion).
+RenderPlan makePlan(const std::vector<scene::Light>& lights, const std::vector<LightRegion>& regions,
+                    bool texturedMaterials, const ShadowSettings& settings);
 RenderPlan makePlan(const scene::Scene& scene, const ShadowSettings& settings);
 // Human-readable: one line per pass with its reason and inputs.
 std::string formatPlan(const RenderPlan& plan, const scene::Scene& scene, const ShadowSettings& settings);

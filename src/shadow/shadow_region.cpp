@@ -170,4 +170,16 @@ Bounds3 shadowRegion(const scene::Scene& scene, const scene::Light& light) {
   return region;
 }
 
+LightRegion lightRegion(const scene::Scene& scene, const scene::Light& light) {
+  LightRegion r;
+  r.bounds = shadowRegion(scene, light);
+  for (const scene::Mesh& m : scene.meshes) {
+    Bounds3 b = meshBounds(m);
+    b.lo = glm::max(b.lo, r.bounds.lo);
+    b.hi = glm::min(b.hi, r.bounds.hi);
+    if (glm::all(glm::lessThanEqual(b.lo, b.hi))) r.parts.push_back(b);
+  }
+  return r;
+}
+
 }  // namespace penumbra::shadow

@@ -2,6 +2,8 @@
 // those shadows can fall. Fitting views to it, rather than to the whole scene, spends the
 // views' texels where shadows are (a ground plane reaching far past the casters costs none).
 #pragma once
+#include <vector>
+
 #include "core/math.h"
 #include "scene/scene.h"
 
@@ -14,5 +16,13 @@ namespace penumbra::shadow {
 // to the far side of the scene's bounds. Points outside it are never shadowed by the light.
 // If nothing casts, the scene's bounds.
 Bounds3 shadowRegion(const scene::Scene& scene, const scene::Light& light);
+
+// A light's region and its parts: each mesh's bounds within the region (what a hemicube face
+// fits its views to: the geometry in its cone, not the box around the room).
+struct LightRegion {
+  Bounds3 bounds;
+  std::vector<Bounds3> parts;
+};
+LightRegion lightRegion(const scene::Scene& scene, const scene::Light& light);
 
 }  // namespace penumbra::shadow

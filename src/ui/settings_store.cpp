@@ -123,6 +123,9 @@ const std::vector<Entry>& entries() {
     add("keep-samples", "keep N even where the plan finds fewer samples resolve the penumbrae",
         [](ViewerSettings& s, const std::string& v) { s.shadow.keepSamples = parseBool("keep-samples", v); },
         [](const ViewerSettings& s) { return Json(s.shadow.keepSamples); });
+    add("single-view", "one view per light point even where the scene needs a hemicube's faces",
+        [](ViewerSettings& s, const std::string& v) { s.shadow.singleView = parseBool("single-view", v); },
+        [](const ViewerSettings& s) { return Json(s.shadow.singleView); });
     add("still-method", "the still's tracer: cbrt|raytrace",
         [](ViewerSettings& s, const std::string& v) {
           s.stillMethod = parseChoice("still-method", v, {"cbrt", "raytrace"}) == 1 ? Method::kRaytrace : Method::kCbrt;

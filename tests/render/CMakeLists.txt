@@ -21,6 +21,13 @@ penumbra_add_test(stability_render_test
   LABELS render)
 add_dependencies(stability_render_test penumbra_shaders)
 
+# Lights in rooms: a closed room under a ceiling panel, every method against the double tracer.
+penumbra_add_test(room_test
+  SOURCES render_fixture.cpp hard_cases_common.cpp room_test.cpp
+  LIBS penumbra_render penumbra_platform penumbra_shadow penumbra_raytrace raytrace_test_scenes
+  LABELS render)
+add_dependencies(room_test penumbra_shaders)
+
 # Not a test: prints the README's stability table (run by hand on scenes/hard/*.json).
 add_executable(stability_table stability_table.cpp render_fixture.cpp hard_cases_common.cpp)
 target_link_libraries(stability_table PRIVATE penumbra_render penumbra_platform penumbra_shadow penumbra_raytrace

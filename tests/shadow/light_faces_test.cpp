@@ -1,0 +1,144 @@
+// Tests for shadow/light_view's faces: clipBox against analytic polytopes, which faces a
+// region calls for, and that every point in front of a light belongs to exactly one face whose
+// views (from the light's centre and from every sample point) hold it.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "shadow/light_view.h"
+
+namespace penumbra::shadow {
+namespace {
+
+scene::Light ceilingPanel() {
+  scene::Light l;
+  l.type = scene::LightType::kRect;
+  l.position = {0.0f, 2.78f, 0.0f};
+  l.direction = {0.0f, -1.0f, 0.0f};
+  l.up = {0.0f, 0.0f, -1.0f};
+  l.size = {0.8f, 0.8f};
+  return l;
+}
+
+Bounds3 box(glm::vec3 lo, glm::vec3 hi) {
+  Bounds3 b;
+  b.lo = lo;
+  b.hi = hi;
+  return b;
+}
+
+Bounds3 boundsOf(const std::vector<glm::vec3>& pts) {
+  Bounds3 b;
+  for (const glm::vec3& p : pts) b.extend(p);
+  return b;
+}
+
+TEST(ClipBox, AHalfSpaceCutsTheUnitCubeAtItsPlane) {
+  std::vector<glm::vec3> pts = clipBox(box({0, 0, 0}, {1, 1, 1}), {{{1, 0, 0}, {0.25f, 0, 0}}});
+  Bounds3 b = boundsOf(pts);
+  EXPECT_FLOAT_EQ(b.lo.x, 0.25f);
+  EXPECT_FLOAT_EQ(b.hi.x, 1.0f);
+  EXPECT_FLOAT_EQ(b.lo.y, 0.0f);
+  EXPECT_FLOAT_EQ(b.hi.z, 1.0f);
+}
+
+TEST(ClipBox, ACornerCutIsATetrahedron) {
+  // x + y + z <= 0.5 in the unit cube: the tetrahedron (0,0,0), (0.5,0,0), (0,0.5,0), (0,0,0.5).
+  glm::vec3 n = -glm::normalize(glm::vec3(1));
+  std::vector<glm::vec3> pts = clipBox(box({0, 0, 0}, {1, 1, 1}), {{n, glm::vec3(0.5f / 3.0f)}});
+  ASSERT_FALSE(pts.empty());
+  for (const glm::vec3& p : pts) EXPECT_LE(p.x + p.y + p.z, 0.5f + 1e-5f);
+  Bounds3 b = boundsOf(pts);
+  EXPECT_NEAR(b.hi.x, 0.5f, 1e-5f);
+  EXPECT_NEAR(b.hi.y, 0.5f, 1e-5f);
+  EXPECT_NEAR(b.hi.z, 0.5f, 1e-5f);
+}
+
+TEST(ClipBox, ThreePlanesMeetingInsideTheBoxGiveTheirVertex) {
+  // A cone apex strictly inside the box: the vertex is on no face of the box.
+  glm::vec3 a(0.5f);
+  std::vector<HalfSpace> hs = {{{1, 0, 0}, a}, {{0, 1, 0}, a}, {{0, 0, 1}, a}};
+  std::vector<glm::vec3> pts = clipBox(box({0, 0, 0}, {1, 1, 1}), hs);
+  Bounds3 b = boundsOf(pts);
+  EXPECT_NEAR(b.lo.x, 0.5f, 1e-6f);
+  EXPECT_NEAR(b.lo.y, 0.5f, 1e-6f);
+  EXPECT_NEAR(b.lo.z, 0.5f, 1e-6f);
+}
+
+TEST(ClipBox, DisjointHalfSpaceLeavesNothing) {
+  EXPECT_TRUE(clipBox(box({0, 0, 0}, {1, 1, 1}), {{{1, 0, 0}, {2, 0, 0}}}).empty());
+}
+
+TEST(LightFaces, AnOpenRegionBelowTheLightKeepsOneFace) {
+  scene::Light l = ceilingPanel();
+  std::vector<LightFace> f = lightFaces(l, box({-2, 0, -2}, {2, 1, 2}));
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_EQ(f[0].kind, FaceKind::kSingle);
+  EXPECT_NEAR(regionTan(l, box({-2, 0, -2}, {2, 1, 2})), 2.0f / 1.78f, 1e-4f);
+}
+
+TEST(LightFaces, ARoomReachingTheLightsPlaneGetsTheHemicube) {
+  scene::Light l = ceilingPanel();
+  const Bounds3 room = box({-2.5f, 0, -2}, {2.5f, 2.8f, 2});
+  EXPECT_TRUE(std::isinf(regionTan(l, room)));
+  std::vector<LightFace> f = lightFaces(l, room);
+  ASSERT_EQ(f.size(), 5u);
+  EXPECT_EQ(f[0].kind, FaceKind::kFront);
+  // A region only on the light's +right side beside it: the front face and the right face.
+  const glm::vec3 r = l.right();
+  Bounds3 side = box(glm::min(r * 0.6f, r * 2.0f) + glm::vec3(0, 1.0f, 0) - glm::vec3(0, 0, 0.2f),
+                     glm::max(r * 0.6f, r * 2.0f) + glm::vec3(0, 2.7f, 0) + glm::vec3(0, 0, 0.2f));
+  std::vector<LightFace> g = lightFaces(l, side);
+  ASSERT_EQ(g.size(), 2u);
+  EXPECT_EQ(g[0].kind, FaceKind::kFront);
+  EXPECT_EQ(g[1].kind, FaceKind::kRight);
+}
+
+// Every random point of a room in front of the light is owned by exactly one face (by its
+// cone), and lies inside that face's views from the centre and from every light sample.
+TEST(LightFaces, EveryPointInFrontOfTheLightIsInExactlyOneFaceAndItsViews) {
+  scene::Light l = ceilingPanel();
+  const Bounds3 room = box({-2.5f, 0, -2}, {2.5f, 2.8f, 2});
+  std::vector<LightFace> faces = lightFaces(l, room);
+  std::vector<glm::vec3> eyes = scene::lightSamples(l, 16, 1);
+  std::vector<LightView> centres;
+  std::vector<std::vector<LightView>> views;
+  for (const LightFace& f : faces) {
+    centres.push_back(fitLightView(l, f, l.position, room, 256));
+    views.push_back(fitLightViews(l, f, eyes, room, 256));
+  }
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  int tested = 0;
+  for (int i = 0; i < 4000; ++i) {
+    glm::vec3 p = room.lo + (room.hi - room.lo) * glm::vec3(u(rng), u(rng), u(rng));
+    // Points within the light's size of it are near-field: the sample views may not hold them.
+    if (glm::dot(p - l.position, l.direction) < 0.05f || glm::length(p - l.position) < 1.0f) continue;
+    ++tested;
+    int owners = 0, owner = -1;
+    for (size_t f = 0; f < faces.size(); ++f) {
+      bool in = true;
+      for (const glm::vec3& m : faces[f].cone) in = in && glm::dot(m, p - l.position) >= 0.0f;
+      if (in) owners += 1, owner = static_cast<int>(f);
+    }
+    // A point exactly on a boundary plane belongs to two; random points never are.
+    ASSERT_EQ(owners, 1) << p.x << " " << p.y << " " << p.z;
+    auto inside = [&](const LightView& v) {
+      glm::vec4 c = v.viewProj * glm::vec4(p, 1.0f);
+      return c.w > 0.0f && std::abs(c.x) <= c.w * (1.0f + 1e-5f) && std::abs(c.y) <= c.w * (1.0f + 1e-5f) &&
+             c.z >= 0.0f && c.z <= c.w;
+    };
+    EXPECT_TRUE(inside(centres[owner])) << faceName(faces[owner].kind);
+    for (const LightView& v : views[owner]) EXPECT_TRUE(inside(v)) << faceName(faces[owner].kind);
+  }
+  EXPECT_GT(tested, 2000);
+}
+
+TEST(LightFaces, APointLightKeepsOneFace) {
+  scene::Light l = ceilingPanel();
+  l.type = scene::LightType::kPoint;
+  EXPECT_EQ(lightFaces(l, box({-2.5f, 0, -2}, {2.5f, 2.8f, 2})).size(), 1u);
+}
+
+}  // namespace
+}  // namespace penumbra::shadow
