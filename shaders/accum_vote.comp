@@ -26,14 +26,6 @@ uniform int uFace;       // the face whose views this batch holds
 uniform int uFaceCount;
 uniform int uGeneral;    // 1: the face's eyes are off its view plane (lam_vote.comp)
 
-// Irradiance weight of the sample at `eye` for a receiver (p, n): cos_i cos_l / r^2.
-float sampleWeight(vec3 eye, vec3 p, vec3 n) {
-  vec3 toL = eye - p;
-  float r2 = max(dot(toL, toL), 1e-30);
-  vec3 l = toL * inversesqrt(r2);
-  return max(dot(n, l), 0.0) * max(-dot(l, uLightDir), 0.0) / r2;
-}
-
 void main() {
   ivec2 px = ivec2(gl_GlobalInvocationID.xy);
   if (px.x >= uSize.x || px.y >= uSize.y) return;
@@ -54,7 +46,7 @@ void main() {
       acc.y += float(uViewCount);
     } else {
       for (int i = 0; i < uViewCount; ++i) {
-        float w = sampleWeight(views[uViewFirst + i].eye.xyz, pos.xyz, n);
+        float w = sampleWeight(views[uViewFirst + i].eye.xyz, pos.xyz, n, uLightDir);
         acc.x += w * sampleLit(uViewFirst + i, r, uViewMaps, i);
         acc.y += w;
       }
@@ -62,7 +54,7 @@ void main() {
   } else {
     for (int i = 0; i < uViewCount; ++i) {
       LightViewGpu v = views[uViewFirst + i];
-      float w = uWeighted == 0 ? 1.0 : sampleWeight(v.eye.xyz, pos.xyz, n);
+      float w = uWeighted == 0 ? 1.0 : sampleWeight(v.eye.xyz, pos.xyz, n, uLightDir);
       acc.x += w * viewLit(v, uViewMaps, i, pos.xyz, n, uBiasRel);
       acc.y += w;
     }

@@ -43,10 +43,9 @@ vec3 depthGrey(int f, float d) {
 // matching layer (-1 none: the resident fallback views answer, -2 outside every face), y =
 // layers at the texel, z = depth of layer uLayer there (0: empty); w = the face.
 vec4 lamTexel(vec3 p, vec3 n) {
-  int f = 0;
-  while (f < uLamFaces && !inWindow(LightViewGpu(uLamViewProj[f], uLamView[f], uLamParams[f], uLamEye), p)) ++f;
+  int f = lamFace(p);
   if (f == uLamFaces) return vec4(-2.0, 0.0, 0.0, 0.0);
-  LightViewGpu v = LightViewGpu(uLamViewProj[f], uLamView[f], uLamParams[f], uLamEye);
+  LightViewGpu v = lamCentre(f);
   vec4 c = v.viewProj * vec4(p, 1.0);
   vec2 ndc = c.xy / c.w;
   int res = int(v.params.w);

@@ -42,13 +42,7 @@ float lamDirect(vec3 p, vec3 n, int f) {
   float sum = 0.0, wsum = 0.0;
   for (int j = first; j < first + count; ++j) {
     LightViewGpu v = lamFallback[j];
-    float w = 1.0;
-    if (uLamWeighted != 0) {
-      vec3 toL = v.eye.xyz - p;
-      float r2 = max(dot(toL, toL), 1e-30);
-      vec3 l = toL * inversesqrt(r2);
-      w = max(dot(n, l), 0.0) * max(-dot(l, uLamLightDir), 0.0) / r2;
-    }
+    float w = uLamWeighted != 0 ? sampleWeight(v.eye.xyz, p, n, uLamLightDir) : 1.0;
     sum += w * viewLit(v, uLamFallback, j, p, n, uLamEpsRel);
     wsum += w;
   }
@@ -117,11 +111,20 @@ int lamMatch(int f, ivec2 q, vec3 pv, vec3 nv, float tol, out float att) {
 // ~footprint^2 / radius, far below half a footprint).
 float lamTolerance(LightViewGpu v, float d) { return d * uLamEpsRel + 0.5 * texelFootprint(v, d); }
 
-float lamShadow(vec3 p, vec3 n) {
+// Face f's centre view.
+LightViewGpu lamCentre(int f) { return LightViewGpu(uLamViewProj[f], uLamView[f], uLamParams[f], uLamEye); }
+
+// The first face whose centre view holds p; uLamFaces if none.
+int lamFace(vec3 p) {
   int f = 0;
-  while (f < uLamFaces && !inWindow(LightViewGpu(uLamViewProj[f], uLamView[f], uLamParams[f], uLamEye), p)) ++f;
+  while (f < uLamFaces && !inWindow(lamCentre(f), p)) ++f;
+  return f;
+}
+
+float lamShadow(vec3 p, vec3 n) {
+  int f = lamFace(p);
   if (f == uLamFaces) return lamHorizon(p, n);  // outside every face: unshadowed above the horizon
-  LightViewGpu v = LightViewGpu(uLamViewProj[f], uLamView[f], uLamParams[f], uLamEye);
+  LightViewGpu v = lamCentre(f);
   vec4 c = v.viewProj * vec4(p, 1.0);
   vec2 ndc = c.xy / c.w;
   vec3 pv = (uLamView[f] * vec4(p, 1.0)).xyz;

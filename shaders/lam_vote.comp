@@ -28,14 +28,6 @@ uniform int uSliceFirst;   // the face's first slice in uPeel and uLamImage
 uniform int uGeneral;      // 1: the face's eyes are off its view plane (a side face): test each
                            // view through its own matrix, not the shared-frame shortcut
 
-// Irradiance weight of the sample at `eye` for a receiver (p, n): cos_i cos_l / r^2.
-float sampleWeight(vec3 eye, vec3 p, vec3 n) {
-  vec3 toL = eye - p;
-  float r2 = max(dot(toL, toL), 1e-30);
-  vec3 l = toL * inversesqrt(r2);
-  return max(dot(n, l), 0.0) * max(-dot(l, uLightDir), 0.0) / r2;
-}
-
 void main() {
   ivec2 t = ivec2(gl_GlobalInvocationID.xy);
   if (t.x >= uResolution || t.y >= uResolution) return;
@@ -63,7 +55,7 @@ void main() {
         acc.z += float(uViewCount);
       } else {
         for (int i = 0; i < uViewCount; ++i) {
-          float w = sampleWeight(views[uViewFirst + i].eye.xyz, p, n);
+          float w = sampleWeight(views[uViewFirst + i].eye.xyz, p, n, uLightDir);
           acc.y += w * sampleLit(uViewFirst + i, r, uViewMaps, i);
           acc.z += w;
         }
@@ -71,7 +63,7 @@ void main() {
     } else {
       for (int i = 0; i < uViewCount; ++i) {
         LightViewGpu v = views[uViewFirst + i];
-        float w = uWeighted == 0 ? 1.0 : sampleWeight(v.eye.xyz, p, n);
+        float w = uWeighted == 0 ? 1.0 : sampleWeight(v.eye.xyz, p, n, uLightDir);
         acc.y += w * viewLit(v, uViewMaps, i, p, n, uBiasRel);
         acc.z += w;
       }

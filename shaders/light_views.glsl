@@ -35,6 +35,15 @@ float litFromView(LightViewGpu v, sampler2DArray maps, int layer, vec3 q, float 
   return c.w <= stored * (1.0 + biasRel) ? 1.0 : 0.0;  // c.w = view depth of q
 }
 
+// Irradiance weight of a light sample at `eye` (the light's normal lightDir) for a receiver
+// (p, n): cos_i cos_l / r^2.
+float sampleWeight(vec3 eye, vec3 p, vec3 n, vec3 lightDir) {
+  vec3 toL = eye - p;
+  float r2 = max(dot(toL, toL), 1e-30);
+  vec3 l = toL * inversesqrt(r2);
+  return max(dot(n, l), 0.0) * max(-dot(l, lightDir), 0.0) / r2;
+}
+
 // The sample test for any view (a side face's, whose eyes are off its view plane): 0 when
 // v's eye is below the receiver's tangent plane (p, n), else litFromView at the receiver
 // offset by kNormalOffsetTexels footprints.

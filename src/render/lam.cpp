@@ -64,8 +64,7 @@ Lam::Lam(const scene::Light& light, const Bounds3& region, const LamConfig& conf
     f.centre = shadow::fitLightView(light, lf, light.position, region, r);
     f.views = shadow::fitLightViews(light, lf, samples_, region, r);
     DepthViews::uploadViews(f.viewsSsbo, f.views);
-    // Side faces look along the light's plane: their eyes differ in depth.
-    if (lf.kind == shadow::FaceKind::kSingle || lf.kind == shadow::FaceKind::kFront)
+    if (shadow::eyesOnViewPlane(lf))
       f.uniforms = std::make_unique<SampleViewsUniforms>(f.views, light.position);
     f.fallback = subset;
     f.fallbackFirst = static_cast<int>(resident.size());

@@ -150,7 +150,7 @@ bool Renderer::precompute(int maxLamViews) {
         AccumFace a;
         a.views = shadow::fitLightViews(light0, f, eyes, region_, settings_.lamSize);
         DepthViews::uploadViews(a.ssbo, a.views);
-        if (f.kind == shadow::FaceKind::kSingle || f.kind == shadow::FaceKind::kFront)
+        if (shadow::eyesOnViewPlane(f))
           a.uniforms = std::make_unique<SampleViewsUniforms>(a.views, light0.position);
         accumFaces_.push_back(std::move(a));
         centres.push_back(shadow::fitLightView(light0, f, light0.position, region_, settings_.lamSize));

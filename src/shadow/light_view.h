@@ -52,6 +52,12 @@ struct LightFace {
   std::vector<Bounds3> parts;
 };
 
+// True when the light's points lie in a plane orthogonal to the face's axis (the single and
+// front faces look along the light's normal): its sample views then differ only by a shear,
+// and one depth threshold serves them all (shaders/sample_views.glsl). A side face looks along
+// the light's plane, so its eyes differ in depth and each view is tested through its matrix.
+inline bool eyesOnViewPlane(const LightFace& f) { return f.kind == FaceKind::kSingle || f.kind == FaceKind::kFront; }
+
 // Tangent of the widest angle off the light's axis a single face is fitted to (about 63
 // degrees): its texels then stay within 2x of a hemicube front face's at the same resolution.
 inline constexpr float kSingleFaceTan = 2.0f;
