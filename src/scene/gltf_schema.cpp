@@ -250,6 +250,55 @@ std::string glbJson(const Schema& s, const std::string& bytes) {
   return bytes.substr(20, length);
 }
 
+// A glTF's sizes, counted by a SAX scan that builds nothing and stops at the first cap passed:
+// the lengths of the top-level arrays whose entries parsers allocate one by one, so that a
+// file of 10^7 unused nodes is refused before any parser holds it. (What an accessor's
+// "count" would allocate is bounded later by its buffer view, whose buffer is a file read.)
+class CapScan : public nlohmann::json_sax<json> {
+ public:
+  std::string over;  // which cap was passed: "<what>: <value> ..."
+
+  bool null() override { return true; }
+  bool boolean(bool) override { return true; }
+  bool number_integer(number_integer_t) override { return true; }
+  bool number_unsigned(number_unsigned_t) override { return true; }
+  bool number_float(number_float_t, const string_t&) override { return true; }
+  bool string(string_t&) override { return true; }
+  bool binary(binary_t&) override { return true; }
+  bool start_object(std::size_t) override { return element(); }
+  bool end_object() override { return up(); }
+  bool start_array(std::size_t) override { return element(); }
+  bool end_array() override { return up(); }
+  bool key(string_t& k) override {
+    if (depth_ == 1) top_ = k;
+    return true;
+  }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
+    return false;  // the DOM parse that follows reports it
+  }
+
+ private:
+  // Entering a value: an element of a top-level array when at depth 2.
+  bool element() {
+    if (++depth_ == 3 && (top_ == "nodes" || top_ == "accessors" || top_ == "meshes")) {
+      size_t& n = top_ == "nodes" ? nodes_ : top_ == "accessors" ? accessors_ : meshes_;
+      if (++n > kMaxGltfElements) return pass(top_, n, kMaxGltfElements, "entries");
+    }
+    return true;
+  }
+  bool up() {
+    --depth_;
+    return true;
+  }
+  bool pass(const std::string& what, uint64_t value, uint64_t cap, const char* unit) {
+    over = what + ": more than " + std::to_string(cap) + " " + unit + " (" + std::to_string(value) + " so far)";
+    return false;
+  }
+  int depth_ = 0;
+  std::string top_;
+  size_t nodes_ = 0, accessors_ = 0, meshes_ = 0;
+};
+
 }  // namespace
 
 void checkGltfSchema(const std::string& path, const std::string& bytes, bool binary) {
@@ -258,6 +307,9 @@ void checkGltfSchema(const std::string& path, const std::string& bytes, bool bin
   std::string chunk;
   std::string_view text = binary ? std::string_view(chunk = glbJson(s, bytes)) : std::string_view(bytes);
   checkJsonDepth(path, text);  // before nlohmann, and before tinygltf converts extras recursively
+  CapScan caps;
+  json::sax_parse(text.begin(), text.end(), &caps, nlohmann::detail::input_format_t::json, false);
+  if (!caps.over.empty()) throw InputError(path + ": " + caps.over + ", past the limit on glTF sizes");
   try {
     root = json::parse(text.begin(), text.end());
   } catch (const json::exception& e) {

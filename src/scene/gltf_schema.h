@@ -1,8 +1,13 @@
 // Type checks of a glTF file's JSON against the glTF 2.0 schema, before tinygltf reads it.
 #pragma once
+#include <cstdint>
 #include <string>
 
 namespace penumbra::scene {
+
+// Cap on a glTF's size, checked by a scan that allocates nothing, before any parser builds
+// the file (docs/scene-format.md, Limits): entries of "nodes", "accessors" and "meshes" each.
+inline constexpr uint64_t kMaxGltfElements = 1'000'000;
 
 // tinygltf silently drops properties of the wrong type (a "primitives" object instead of an
 // array loses the mesh; a texture index -1 loses the texture), so the JSON is checked first:

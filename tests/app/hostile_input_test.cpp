@@ -426,6 +426,34 @@ TEST_F(Hostile, ManyInstancesPlanInSeconds) {
   EXPECT_NE(r.out.find("100000 meshes"), std::string::npos) << r.out.substr(0, 200);
 }
 
+// 2 * 10^6 unused nodes (10^7 took 9.4 GB and 51 s through tinygltf): refused by the size
+// scan before any parser builds the file; 10^6 + 1 accessors too.
+TEST_F(Hostile, GltfSizeCapsAreCheckedBeforeParsing) {
+  std::string nodes = "[{\"mesh\": 0}";
+  nodes.reserve(2'000'000 * 4);
+  for (int i = 1; i < 2'000'000; ++i) nodes += ", {}";
+  std::string g = triangleGltf("nodes", 1.0f, "", "", nodes + "]");
+  // 2 * 10^6 entries: refused.
+  Outcome r = penumbra({"plan", g}, 20);
+  EXPECT_REFUSED(r, "nodes: more than 1000000 entries", (std::vector<std::string>{"nodes.bin", "nodes.gltf"}));
+  std::printf("[hostile] 2e6 nodes refused in %.2f s\n", r.seconds);
+  std::fflush(stdout);  // before the next run forks
+  // Under the cap the same file plans (the scan counts entries, it does not refuse big files).
+  std::string few = "[{\"mesh\": 0}";
+  for (int i = 1; i < 1000; ++i) few += ", {}";
+  EXPECT_EQ(penumbra({"plan", triangleGltf("few", 1.0f, "", "", few + "]")}, 20).code, 0);
+
+  // accessors and meshes are counted the same way.
+  std::string acc = "[";
+  for (int i = 0; i < 1'000'001; ++i) acc += (i ? ", " : "") + std::string("{}");
+  std::string t = triangleGltf("acc");
+  std::string text = read(path(t));
+  text.replace(text.find(R"("accessors": [)"), 14, R"("accessors": )" + acc + ", ");
+  write(t, text);
+  EXPECT_REFUSED(penumbra({"render", t, "--out", "x.png"}, 20), "accessors: more than 1000000 entries",
+                 (std::vector<std::string>{"acc.bin", "acc.gltf", "few.bin", "few.gltf", "nodes.bin", "nodes.gltf"}));
+}
+
 // --- Error text ----------------------------------------------------------------------------
 
 TEST_F(Hostile, ControlCharactersAndInvalidUtf8AreEscaped) {
