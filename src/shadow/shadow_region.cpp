@@ -179,6 +179,21 @@ LightRegion lightRegion(const scene::Scene& scene, const scene::Light& light) {
     b.hi = glm::min(b.hi, r.bounds.hi);
     if (glm::all(glm::lessThanEqual(b.lo, b.hi))) r.parts.push_back(b);
   }
+  // Many meshes (a million instances): merge neighbours along the region's longest axis into
+  // kMaxRegionParts boxes, so fitting a face's views stays cheap.
+  if (r.parts.size() > kMaxRegionParts) {
+    const glm::vec3 e = r.bounds.extent();
+    const int axis = e.x >= e.y && e.x >= e.z ? 0 : e.y >= e.z ? 1 : 2;
+    std::sort(r.parts.begin(), r.parts.end(),
+              [&](const Bounds3& a, const Bounds3& b) { return a.lo[axis] + a.hi[axis] < b.lo[axis] + b.hi[axis]; });
+    std::vector<Bounds3> merged(kMaxRegionParts);
+    for (size_t i = 0; i < r.parts.size(); ++i) {
+      Bounds3& m = merged[i * kMaxRegionParts / r.parts.size()];
+      m.extend(r.parts[i].lo);
+      m.extend(r.parts[i].hi);
+    }
+    r.parts = std::move(merged);
+  }
   return r;
 }
 

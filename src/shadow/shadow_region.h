@@ -23,6 +23,9 @@ struct LightRegion {
   Bounds3 bounds;
   std::vector<Bounds3> parts;
 };
+// More than kMaxRegionParts meshes are merged into that many boxes, neighbours along the
+// region's longest axis.
+inline constexpr size_t kMaxRegionParts = 256;
 LightRegion lightRegion(const scene::Scene& scene, const scene::Light& light);
 
 }  // namespace penumbra::shadow

@@ -408,22 +408,27 @@ TEST_F(Hostile, HugeImagesSayTheSizeLimit) {
                  (std::vector<std::string>{"huge.png", "img.bin", "img.gltf"}));
 }
 
-// 100k instances of one quad: the shadow region was quadratic in them (minutes); now seconds.
+// 10^5 and 10^6 instances of one triangle: the shadow region was quadratic in them (minutes
+// at 10^5); now seconds (10^6: about 14 s and 1 GB on the 2-core VM, the cap on instances).
 TEST_F(Hostile, ManyInstancesPlanInSeconds) {
-  std::string nodes = "[", roots = "[";
-  for (int i = 0; i < 100'000; ++i) {
-    nodes += (i ? ", " : "") + std::string(R"({"mesh": 0, "translation": [)") + std::to_string(i % 317) + ", 0, " +
-             std::to_string(i / 317) + "]}";
-    roots += (i ? ", " : "") + std::to_string(i);
+  for (int count : {100'000, 1'000'000}) {
+    std::string nodes = "[", roots = "[";
+    for (int i = 0; i < count; ++i) {
+      nodes += (i ? ", " : "") + std::string(R"({"mesh": 0, "translation": [)") + std::to_string(i % 317) + ", 0, " +
+               std::to_string(i / 317) + "]}";
+      roots += (i ? ", " : "") + std::to_string(i);
+    }
+    std::string g = triangleGltf("many", 0.9f, "", "", nodes + "]");
+    std::string text = read(path(g));
+    text.replace(text.find(R"("nodes": [0])"), 12, R"("nodes": )" + roots + "]");
+    write(g, text);
+    Outcome r = penumbra({"plan", g}, 120);
+    EXPECT_FALSE(r.timedOut) << r.seconds << " s";
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find(std::to_string(count) + " meshes"), std::string::npos) << r.out.substr(0, 200);
+    std::printf("[hostile] %d instances planned in %.1f s\n", count, r.seconds);
+    std::fflush(stdout);
   }
-  std::string g = triangleGltf("many", 0.9f, "", "", nodes + "]");
-  std::string text = read(path(g));
-  text.replace(text.find(R"("nodes": [0])"), 12, R"("nodes": )" + roots + "]");
-  write(g, text);
-  Outcome r = penumbra({"plan", g}, 60);
-  EXPECT_FALSE(r.timedOut) << r.seconds << " s";
-  EXPECT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.out.find("100000 meshes"), std::string::npos) << r.out.substr(0, 200);
 }
 
 // 2 * 10^6 unused nodes (10^7 took 9.4 GB and 51 s through tinygltf): refused by the size
