@@ -179,30 +179,34 @@ void Lam::vote(Face& f, int index, int first, int count) {
 bool Lam::build(const GpuScene& scene, int maxViews) {
   const int r = config_.resolution;
   int budget = maxViews;
-  for (size_t fi = 0; fi < faces_.size() && budget > 0; ++fi) {
-    Face& f = faces_[fi];
-    const int index = static_cast<int>(fi);
-    if (f.viewsDone == config_.samples) continue;
+  std::vector<char> touched(faces_.size(), 0);
+  // Batch by batch, the face with the fewest views voted next: a progressive rebuild shows
+  // every face partly built (normalized by its views so far) before any is complete.
+  while (!complete() && budget > 0) {
+    int index = 0;
+    for (int i = 1; i < faceCount(); ++i)
+      if (faces_[i].viewsDone < faces_[index].viewsDone) index = i;
+    Face& f = faces_[index];
     if (!f.peeled) stats_.mergeMs += gpu::timeGpuMs([&] { peel(scene, f, index); });
-    while (f.viewsDone < config_.samples && budget > 0) {
-      const int first = f.viewsDone;
-      const int count = std::min({batch_->capacity(), config_.samples - first, budget});
-      stats_.viewsMs += gpu::timeGpuMs([&] {
-        batch_->render(scene, f.views, first, count);
-        // Keep the batch's views that belong to the resident subset.
-        while (f.fallbackDone < static_cast<int>(f.fallback.size()) && f.fallback[f.fallbackDone] < first + count) {
-          glCopyImageSubData(batch_->texture(), GL_TEXTURE_2D_ARRAY, 0, 0, 0, f.fallback[f.fallbackDone] - first,
-                             fallbackMaps_.id(), GL_TEXTURE_2D_ARRAY, 0, 0, 0, f.fallbackFirst + f.fallbackDone, r, r, 1);
-          ++f.fallbackDone;
-        }
-      });
-      stats_.mergeMs += gpu::timeGpuMs([&] { vote(f, index, first, count); });
-      f.viewsDone += count;
-      stats_.viewsDone += count;
-      budget -= count;
-    }
-    stats_.mergeMs += gpu::timeGpuMs([&] { finalize(f, index); });
+    touched[index] = 1;
+    const int first = f.viewsDone;
+    const int count = std::min({batch_->capacity(), config_.samples - first, budget});
+    stats_.viewsMs += gpu::timeGpuMs([&] {
+      batch_->render(scene, f.views, first, count);
+      // Keep the batch's views that belong to the resident subset.
+      while (f.fallbackDone < static_cast<int>(f.fallback.size()) && f.fallback[f.fallbackDone] < first + count) {
+        glCopyImageSubData(batch_->texture(), GL_TEXTURE_2D_ARRAY, 0, 0, 0, f.fallback[f.fallbackDone] - first,
+                           fallbackMaps_.id(), GL_TEXTURE_2D_ARRAY, 0, 0, 0, f.fallbackFirst + f.fallbackDone, r, r, 1);
+        ++f.fallbackDone;
+      }
+    });
+    stats_.mergeMs += gpu::timeGpuMs([&] { vote(f, index, first, count); });
+    f.viewsDone += count;
+    stats_.viewsDone += count;
+    budget -= count;
   }
+  for (int i = 0; i < faceCount(); ++i)
+    if (touched[i]) stats_.mergeMs += gpu::timeGpuMs([&] { finalize(faces_[i], i); });
   if (complete() && stats_.layersMax == 0) computeLayerStats();
   return complete();
 }

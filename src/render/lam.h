@@ -48,9 +48,9 @@ class Lam {
  public:
   Lam(const scene::Light& light, const Bounds3& region, const LamConfig& config);
 
-  // Continues the build: face by face, peels the face's centre view, then renders and votes
-  // its sample views, up to `maxViews` views in this call. True once every face's N views
-  // have voted.
+  // Continues the build, a batch at a time on the face with the fewest views so far: peels
+  // the face's centre view before its first batch, then renders and votes its sample views,
+  // up to `maxViews` views in this call. True once every face's N views have voted.
   bool build(const GpuScene& scene, int maxViews = INT_MAX);
   bool complete() const { return stats_.viewsDone == stats_.viewsTotal; }
   // Binds the LAM at texture unit 5 and sets lam_lookup.glsl's uniforms on `program`.

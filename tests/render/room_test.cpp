@@ -12,6 +12,7 @@
 #include "hard_cases_common.h"
 #include "raytrace/embree_scene.h"
 #include "raytrace/light_cells.h"
+#include "render/renderer.h"
 #include "scene/load.h"
 #include "shadow/plan.h"
 #include "shadow/shadow_region.h"
@@ -162,6 +163,44 @@ TEST(Room, EveryMethodAgreesWithRaytraceOnWhichFacesAreDark) {
     EXPECT_GT(lit, kW * kH / 50);
   }
   EXPECT_GT(unlit, kW * kH / 50);  // the view holds faces turned away from the light
+}
+
+// The previewer's progressive rebuild in the room: batch by batch on the face with the fewest
+// views, so once every face has had one batch no face is still dark where the full build is
+// lit; and the finished build is the full build's image.
+TEST(Room, ProgressiveRebuildReachesEveryFaceEarlyAndConverges) {
+  const scene::Scene s = room();
+  shadow::ShadowSettings st = hc::settingsFor(Method::kLam);
+  st.lightSamples = 64;
+  st.keepSamples = true;
+  st.lamSize = 256;
+  constexpr int w = 160, h = 120;
+  ensureContext();
+  render::Renderer full(s);
+  full.setSettings(st);
+  full.renderFrame(s.camera, w, h);
+  const Image reference = full.readShadow();
+  ASSERT_EQ(full.lam()->faceCount(), 5);
+
+  render::Renderer prog(s);
+  prog.setSettings(st);
+  for (int k = 0; k < 5; ++k) ASSERT_FALSE(prog.precompute(32));  // one batch per face
+  prog.renderFrame(s.camera, w, h);
+  const Image partial = prog.readShadow();
+  int lit = 0, dark = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      if (reference.at(x, y, 0) > 0.5f) {
+        ++lit;
+        dark += partial.at(x, y, 0) < 0.1f;
+      }
+  EXPECT_GT(lit, w * h / 4);
+  EXPECT_LE(dark, lit / 100) << dark << " of " << lit << " lit pixels still dark after a batch per face";
+  while (!prog.precompute(32)) {
+  }
+  prog.renderFrame(s.camera, w, h);
+  const Image done = prog.readShadow();
+  for (size_t i = 0; i < done.data().size(); ++i) ASSERT_NEAR(done.data()[i], reference.data()[i], 1e-6f);
 }
 
 }  // namespace
