@@ -168,6 +168,28 @@ TEST_F(WindowTest, MovingTheCameraRunsNoPrecomputeChangingNAndTheLightDo) {
   EXPECT_EQ(v.quit(), 0);
 }
 
+// The room: the previewer builds the ceiling panel's five hemicube faces and walks through the
+// room with its soft shadows, no precompute re-run by the walk.
+TEST_F(WindowTest, TheRoomBuildsItsFacesAndWalksWithoutAPrecompute) {
+  Viewer v(*x_, scene("room.json"), kSmall);
+  ASSERT_TRUE(v.hasWindow());
+  ASSERT_TRUE(v.waitFor(lamComplete, 90));
+  const Json lam = v.stats()["lam"];
+  EXPECT_EQ(lam["views_total"].get<int>(), 5 * 16) << lam.dump();
+  const int starts = v.stats()["precompute_starts"].get<int>();
+  ASSERT_TRUE(v.waitFrames(3, 20));
+  Image before = v.screenshot("room_before");
+  v.xdo("keydown w");
+  sleepS(0.5);
+  v.xdo("keyup w");
+  ASSERT_TRUE(v.sync());
+  ASSERT_TRUE(v.waitFrames(5, 30));
+  Image after = v.screenshot("room_after");
+  EXPECT_GT(penumbra::test::meanDifference(before, after), 0.005);
+  EXPECT_EQ(v.stats()["precompute_starts"].get<int>(), starts) << "walking re-ran the precompute";
+  EXPECT_EQ(v.quit(), 0);
+}
+
 TEST_F(WindowTest, SettingsPersistAcrossRunsAndFlagsOverrideThem) {
   const std::string config = x_->dir() + "/persist";
   {
