@@ -46,9 +46,11 @@ std::vector<glm::vec3> Light::outline(int segments) const {
     glm::vec3 hr = 0.5f * size.x * r, hu = 0.5f * size.y * u;
     out = {position - hr - hu, position - hr + hu, position + hr + hu, position + hr - hu};
   } else if (type == LightType::kDisk) {
+    const double n = segments;
+    const float equalArea = static_cast<float>(std::sqrt(2.0 * M_PI / (n * std::sin(2.0 * M_PI / n))));
     for (int i = 0; i < segments; ++i) {
       float a = -2.0f * kPi * i / segments;
-      out.push_back(position + radius * (std::cos(a) * r + std::sin(a) * u));
+      out.push_back(position + radius * equalArea * (std::cos(a) * r + std::sin(a) * u));
     }
   } else {
     out.push_back(position);

@@ -36,9 +36,13 @@ struct Light {
   // Point on the light for u in [0, 1)^2: the rect is mapped affinely (u = (0.5, 0.5) is the
   // centre), the disk concentrically. A point light returns its position.
   glm::vec3 pointAt(const glm::vec2& u) const;
-  // The light's outline, counter-clockwise seen from the emitting side (4 vertices for a
-  // rect, `segments` for a disk, inscribed), world space.
-  std::vector<glm::vec3> outline(int segments = 64) const;
+  // The light's outline, counter-clockwise seen from the emitting side, world space: 4
+  // vertices for a rect; for a disk a regular `segments`-gon of the disk's area (its radius
+  // scaled by sqrt(2 pi / (n sin(2 pi / n)))), whose Lambert irradiance matches the disk's
+  // within 3e-5 relative at 32 vertices (the inscribed 64-gon was 1.6e-3 low; tested in
+  // tests/scene/light_test.cpp against a double-precision integral of the disk).
+  std::vector<glm::vec3> outline(int segments = kDiskOutlineVertices) const;
+  static constexpr int kDiskOutlineVertices = 32;
   // Makes direction unit length and up orthogonal to it; false if either is degenerate.
   bool orthonormalize();
 };
@@ -49,7 +53,7 @@ std::vector<glm::vec3> lightSamples(const Light& light, int n, uint32_t seed = 1
 
 // Unoccluded irradiance factor at p with unit normal n: for area lights the integral of
 // cos_i cos_l / r^2 dA over the part of the light above p's tangent plane, computed exactly
-// for the polygon by Lambert's formula (disk: its 64-gon outline); for a point light
+// for the polygon by Lambert's formula (disk: its equal-area 32-gon outline); for a point light
 // max(cos_i, 0) / r^2. Multiply by color * intensity for irradiance.
 float unoccludedIrradianceFactor(const Light& light, const glm::vec3& p, const glm::vec3& n);
 

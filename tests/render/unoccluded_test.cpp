@@ -74,10 +74,6 @@ namespace penumbra::test {
 struct ShadingCase {
   scene::LightType type;
   float elevationDeg;
-  // Relative tolerance: 1e-4 (the issue's), except the disk at grazing light, whose 64 edge
-  // terms summed in float on the GPU cancel to a small E and measured 1.5e-4: stated as 2e-4,
-  // and the README names the gap.
-  double tolerance = 1e-4;
 };
 
 class ShadedIrradiance : public ::testing::TestWithParam<ShadingCase> {};
@@ -107,14 +103,16 @@ TEST_P(ShadedIrradiance, MatchesLambertsFormulaOnTheCpu) {
       ++tested;
     }
   EXPECT_GT(tested, 1000);
-  EXPECT_LE(worst, c.tolerance) << "largest relative difference of pi R from the CPU's E";
+  EXPECT_LE(worst, 1e-4) << "largest relative difference of pi R from the CPU's E";
+  RecordProperty("worst_relative", std::to_string(worst));
+  std::printf("[shading] worst relative difference %g\n", worst);
 }
 
 INSTANTIATE_TEST_SUITE_P(LightsAndAngles, ShadedIrradiance,
                          ::testing::Values(ShadingCase{scene::LightType::kRect, 8.0f},
                                            ShadingCase{scene::LightType::kRect, 30.0f},
                                            ShadingCase{scene::LightType::kRect, 90.0f},
-                                           ShadingCase{scene::LightType::kDisk, 8.0f, 2e-4},
+                                           ShadingCase{scene::LightType::kDisk, 8.0f},
                                            ShadingCase{scene::LightType::kDisk, 90.0f}),
                          [](const ::testing::TestParamInfo<ShadingCase>& i) {
                            return std::string(i.param.type == scene::LightType::kRect ? "Rect" : "Disk") +

@@ -1,6 +1,9 @@
 // Tests for scene/light: samples on the light, and Lambert's formula against brute force.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
 #include "scene/light.h"
 
 namespace penumbra::scene {
@@ -173,6 +176,60 @@ TEST(UnoccludedIrradiance, PointLightIsInverseSquareCosine) {
   glm::vec3 p(2, 0, 0);  // r^2 = 8, cos = 2 / sqrt(8)
   EXPECT_NEAR(unoccludedIrradianceFactor(l, p, {0, 1, 0}), (2.0f / std::sqrt(8.0f)) / 8.0f, 1e-6f);
   EXPECT_EQ(unoccludedIrradianceFactor(l, p, {0, -1, 0}), 0.0f);
+}
+
+}  // namespace
+}  // namespace penumbra::scene
+
+namespace penumbra::scene {
+namespace {
+
+// The disk's outline (the regular 32-gon of its area) against the disk itself: its Lambert
+// irradiance within 1e-4 relative of a double-precision midpoint integral over the true disk
+// (polar grid, 600 x 600), at points from which the whole disk is above the horizon, near and
+// far, head-on and oblique; and on the axis against the closed form pi R^2 / (h^2 + R^2).
+TEST(Light, DiskOutlineIrradianceMatchesTheTrueDisk) {
+  Light l;
+  l.type = LightType::kDisk;
+  l.position = {0.3f, 2.0f, -0.2f};
+  l.direction = glm::normalize(glm::vec3(0.1f, -1.0f, 0.2f));
+  l.up = {0.0f, 0.0f, -1.0f};
+  ASSERT_TRUE(l.orthonormalize());
+  l.radius = 0.4f;
+  const glm::dvec3 c(l.position), nl(l.direction), r(l.right()), u(l.upOrtho());
+  auto exact = [&](const glm::dvec3& p, const glm::dvec3& n) {
+    const int kr = 600, ka = 600;
+    double sum = 0.0;
+    for (int i = 0; i < kr; ++i)
+      for (int j = 0; j < ka; ++j) {
+        double rad = l.radius * (i + 0.5) / kr, a = 2.0 * M_PI * (j + 0.5) / ka;
+        glm::dvec3 q = c + rad * (std::cos(a) * r + std::sin(a) * u);
+        glm::dvec3 d = q - p;
+        double d2 = glm::dot(d, d), len = std::sqrt(d2);
+        double cosI = glm::dot(n, d) / len, cosL = -glm::dot(nl, d) / len;
+        sum += std::max(cosI, 0.0) * std::max(cosL, 0.0) / d2 * rad;  // dA = rad drad da
+      }
+    return sum * (double(l.radius) / kr) * (2.0 * M_PI / ka);
+  };
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> uni(-1.0f, 1.0f);
+  int tested = 0;
+  for (int t = 0; t < 40; ++t) {
+    glm::vec3 p = l.position + glm::vec3(2.5f * uni(rng), -0.1f - 2.0f * std::abs(uni(rng)), 2.5f * uni(rng));
+    glm::vec3 n = glm::normalize(glm::vec3(0.6f * uni(rng), 1.0f, 0.6f * uni(rng)));
+    bool above = true;  // the whole disk above p's horizon (the integrand is smooth there)
+    for (const glm::vec3& v : l.outline(256)) above = above && glm::dot(n, v - p) > 0.0f;
+    if (!above || glm::dot(p - l.position, l.direction) <= 0.0f) continue;
+    const double e = exact(glm::dvec3(p), glm::dvec3(n));
+    EXPECT_NEAR(unoccludedIrradianceFactor(l, p, n), e, 1e-4 * e) << "at " << p.x << " " << p.y << " " << p.z;
+    ++tested;
+  }
+  EXPECT_GT(tested, 15);
+  for (float h : {0.1f, 0.5f, 3.0f}) {
+    const glm::vec3 p = l.position + h * l.direction;
+    const double closed = M_PI * l.radius * l.radius / (h * h + l.radius * l.radius);
+    EXPECT_NEAR(unoccludedIrradianceFactor(l, p, -l.direction), closed, 1e-4 * closed) << "h = " << h;
+  }
 }
 
 }  // namespace
