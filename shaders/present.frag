@@ -5,6 +5,7 @@ in vec2 vUv;
 layout(binding = BIND_TEX_PASS_INPUT) uniform sampler2D uImage;
 uniform float uExposure;
 uniform int uGrey;  // 1: show channel R as grey (attenuation views)
+uniform vec3 uBackground;  // linear, behind the image where A < 1 (colour views)
 out vec4 outColor;
 vec3 toSrgb(vec3 c) {
   c = clamp(c, 0.0, 1.0);
@@ -12,6 +13,6 @@ vec3 toSrgb(vec3 c) {
 }
 void main() {
   vec4 v = texture(uImage, vUv);
-  vec3 c = uGrey != 0 ? vec3(v.r) : v.rgb * uExposure;
+  vec3 c = uGrey != 0 ? vec3(v.r) : v.rgb * uExposure + (1.0 - v.a) * uBackground;
   outColor = vec4(uGrey != 0 ? clamp(c, 0.0, 1.0) : toSrgb(c), 1.0);
 }

@@ -127,6 +127,7 @@ class Viewer {
     ui::ViewMode view = ui::ViewMode::kColor;
     int layer = 0;
     float exposure = 0.0f, errorScale = 0.0f, swipe = 0.0f;
+    glm::vec3 background{0.0f};
     bool showStill = false, compare = false, stillAvailable = false, panels = false, stillMatches = false;
     bool operator==(const DisplayKey&) const = default;
   };

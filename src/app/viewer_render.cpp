@@ -102,6 +102,7 @@ void Viewer::present(int fw, int fh) {
   key.view = state_.settings.view;
   key.layer = state_.settings.layer;
   key.exposure = state_.settings.exposure;
+  key.background = state_.settings.background;
   key.errorScale = state_.settings.errorScale;
   key.swipe = state_.swipe;
   key.showStill = state_.showStill;
@@ -149,11 +150,11 @@ void Viewer::drawView(int fw, int fh) {
         return;
       case M::kColor: break;
     }
-    presenter_->draw(r.colorTexture(), 0, 0, fw, fh, s.exposure, false);
+    presenter_->draw(r.colorTexture(), 0, 0, fw, fh, s.exposure, false, s.background);
   };
   auto drawStill = [&] {
     if (s.view == ui::ViewMode::kAttenuation) presenter_->draw(still->shadowTexture(), 0, 0, fw, fh, 1.0f, true);
-    else presenter_->draw(still->colorTexture(), 0, 0, fw, fh, s.exposure, false);
+    else presenter_->draw(still->colorTexture(), 0, 0, fw, fh, s.exposure, false, s.background);
   };
   // The still replaces the colour and ATT views only; the other views are the interactive
   // renderer's own (the error view shows both).
@@ -280,7 +281,10 @@ void Viewer::saveStill() {
     const std::string stem = uniqueStem(folder, "still-" + sceneStem(info_.scenePath), ".exr");
     Image colour = loaded_.stillRenderer->readColor();
     writeExr(stem + ".exr", withChannel(withChannel(colour, still_.attenuation, "Y"), still_.rays, "rays"));
-    writePng(stem + ".png", exposed(colour, state_.settings.exposure), PngEncoding::kSrgbColor);
+    Image shown = exposed(colour, state_.settings.exposure);
+    const glm::vec3 bg = state_.settings.background;
+    if (bg != glm::vec3(0.0f)) compositeOver(shown, bg.x, bg.y, bg.z);  // as the window shows it
+    writePng(stem + ".png", shown, PngEncoding::kSrgbColor);
     stillsSaved_.push_back(stem + ".exr");
     state_.message = "saved " + stem + ".exr and .png";
     state_.messageIsError = false;

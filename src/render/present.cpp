@@ -10,12 +10,14 @@ Presenter::Presenter() : program_(gpu::Program::graphics("fullscreen.vert", "pre
   vao_ = gpu::VertexArray(vao);
 }
 
-void Presenter::draw(GLuint texture, int x, int y, int width, int height, float exposure, bool grey) const {
+void Presenter::draw(GLuint texture, int x, int y, int width, int height, float exposure, bool grey,
+                     const glm::vec3& background) const {
   glViewport(x, y, width, height);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
   program_.set("uExposure", exposure);
   program_.set("uGrey", grey ? 1 : 0);
+  program_.set("uBackground", background);
   program_.use();
   glBindTextureUnit(BIND_TEX_PASS_INPUT, texture);
   glBindVertexArray(vao_.id());

@@ -140,6 +140,23 @@ const std::vector<Entry>& entries() {
     add("exposure", "linear multiplier before display, 0.01..100",
         [](ViewerSettings& s, const std::string& v) { s.exposure = parseFloat("exposure", v, 0.01f, 100.0f); },
         [](const ViewerSettings& s) { return Json(s.exposure); });
+    add("background", "linear R,G,B behind the scene where nothing is drawn, each 0..1e6 (as render --background)",
+        [](ViewerSettings& s, const std::string& text) {
+          // R,G,B on the command line; the settings file's JSON array [R,G,B] reads the same.
+          const bool bracketed = text.size() >= 2 && text.front() == '[' && text.back() == ']';
+          const std::string v = bracketed ? text.substr(1, text.size() - 2) : text;
+          glm::vec3 c(0.0f);
+          size_t start = 0;
+          for (int i = 0; i < 3; ++i) {
+            size_t comma = v.find(',', start);
+            if ((i < 2) != (comma != std::string::npos)) bad("background", "expected R,G,B");
+            c[i] = parseFloat("background", v.substr(start, comma == std::string::npos ? std::string::npos : comma - start),
+                              0.0f, 1e6f);
+            start = comma + 1;
+          }
+          s.background = c;
+        },
+        [](const ViewerSettings& s) { return Json::array({s.background.x, s.background.y, s.background.z}); });
     add("error-scale", "error heat map gain: |dATT| * scale = 1 is red, 1..100",
         [](ViewerSettings& s, const std::string& v) { s.errorScale = parseFloat("error-scale", v, 1.0f, 100.0f); },
         [](const ViewerSettings& s) { return Json(s.errorScale); });

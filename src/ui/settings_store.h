@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/math.h"
 #include "shadow/settings.h"
 
 namespace penumbra::ui {
@@ -28,6 +29,8 @@ struct ViewerSettings {
   ViewMode view = ViewMode::kColor;
   int layer = 0;                 // LAM layer shown by the layer views, 0 = nearest the light
   float exposure = 1.0f;         // linear multiplier before sRGB encoding
+  glm::vec3 background{0.0f};    // linear RGB behind the scene where nothing is drawn (as
+                                 // `render --background`; black by default in both)
   float errorScale = 4.0f;       // heat map: |dATT| * errorScale = 1 is full red
   float renderScale = 1.0f;      // 3-D view resolution as a fraction of the window's
   bool adaptiveResolution = true;  // lower the resolution while the view moves, for targetFps

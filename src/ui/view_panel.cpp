@@ -40,6 +40,7 @@ void drawViewPanel(ViewerState& s, const FrameInfo& info, PanelChanges& c) {
                           3.0 / v.errorScale);
   }
   ImGui::SliderFloat("exposure", &v.exposure, 0.05f, 20.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
+  ImGui::ColorEdit3("background", &v.background.x, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR);
   ImGui::SliderFloat("resolution", &v.renderScale, 0.125f, 1.0f, "%.3f x window");
   ImGui::Checkbox("adaptive while moving", &v.adaptiveResolution);
   if (v.adaptiveResolution) {

@@ -21,6 +21,7 @@ TEST(SettingsStore, EveryKeyRoundTripsThroughJson) {
   ui::setSetting(s, "still-method", "raytrace");
   ui::setSetting(s, "screenshot-dir", "/tmp/shots");
   ui::setSetting(s, "adaptive-resolution", "false");
+  ui::setSetting(s, "background", "0.25,0.5,2");
   nlohmann::json j = ui::toJson(s);
   EXPECT_EQ(j.size(), ui::settingKeys().size());
   ViewerSettings t;
@@ -33,6 +34,9 @@ TEST(SettingsStore, EveryKeyRoundTripsThroughJson) {
   EXPECT_EQ(t.stillMethod, shadow::Method::kRaytrace);
   EXPECT_EQ(t.screenshotDir, "/tmp/shots");
   EXPECT_FALSE(t.adaptiveResolution);
+  EXPECT_EQ(t.background, glm::vec3(0.25f, 0.5f, 2.0f));
+  for (const char* bad : {"1,2", "1,2,3,4", "a,b,c", "-1,0,0", "nan,0,0"})
+    EXPECT_THROW(ui::setSetting(t, "background", bad), InputError) << bad;
 }
 
 TEST(SettingsStore, KeysAreTheFlagNames) {
