@@ -411,7 +411,13 @@ TEST_F(Hostile, HugeImagesSayTheSizeLimit) {
 // 10^5 and 10^6 instances of one triangle: the shadow region was quadratic in them (minutes
 // at 10^5); now seconds (10^6: about 14 s and 1 GB on the 2-core VM, the cap on instances).
 TEST_F(Hostile, ManyInstancesPlanInSeconds) {
-  for (int count : {100'000, 1'000'000}) {
+#if defined(__SANITIZE_ADDRESS__)
+  // The unoptimized sanitizer build takes minutes over 10^6; 10^5 runs the same code path.
+  const std::vector<int> counts = {100'000};
+#else
+  const std::vector<int> counts = {100'000, 1'000'000};
+#endif
+  for (int count : counts) {
     std::string nodes = "[", roots = "[";
     for (int i = 0; i < count; ++i) {
       nodes += (i ? ", " : "") + std::string(R"({"mesh": 0, "translation": [)") + std::to_string(i % 317) + ", 0, " +

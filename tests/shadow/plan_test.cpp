@@ -244,10 +244,17 @@ TEST(ShadowRegion, ManyPlanarMeshesAreFast) {
   s.meshes.erase(s.meshes.begin());  // the tiles are the floor
   for (int i = 0; i < 100'000; ++i)
     s.meshes.push_back(scene::makePlane(0.1f, 0.1f, placed({-15.8f + 0.1f * (i % 317), 0.0f, -15.8f + 0.1f * (i / 317)})));
+  // A hang guard, not a benchmark: seconds on the optimized build (the quadratic version took
+  // minutes); the unoptimized sanitizer build runs about 5x slower.
+#if defined(__SANITIZE_ADDRESS__)
+  const double limit = 15.0;
+#else
+  const double limit = 3.0;
+#endif
   auto start = std::chrono::steady_clock::now();
   Bounds3 r = shadowRegion(s, s.lights[0]);
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  EXPECT_LT(seconds, 3.0);
+  EXPECT_LT(seconds, limit);
   EXPECT_LT(r.extent().x, 4.0f);  // the tiles are receivers only: the region is the box's shadow
   EXPECT_LT(r.extent().z, 4.0f);
 
@@ -257,7 +264,7 @@ TEST(ShadowRegion, ManyPlanarMeshesAreFast) {
   start = std::chrono::steady_clock::now();
   Bounds3 t = shadowRegion(stack, stack.lights[0]);
   seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  EXPECT_LT(seconds, 3.0);
+  EXPECT_LT(seconds, limit);
   EXPECT_GE(t.hi.y, 1.5f + 1e-4f * 19'999 - 1e-4f);  // shelves below others cast: the top one is in
 }
 
