@@ -18,14 +18,22 @@ layout(binding = BIND_TEX_SHADOW_INPUT) uniform sampler2D uShadowTexture;
 
 // n: the geometric normal of the side the camera sees; a light below its horizon is blocked
 // by the surface itself (shaders/common.glsl).
-// The face whose window holds p answers; a point in none is unshadowed (outside the region).
+// The slot of the light's face (maps slot .. slot + faces - 1) whose window holds p; -1 if
+// none (outside the region). A single face answers everywhere, as one map always has.
+int hardFace(int slot, int faces, vec3 p) {
+  if (faces == 1) return slot;
+  for (int f = slot; f < slot + faces; ++f)
+    if (inWindow(hardViews[f], p)) return f;
+  return -1;
+}
+
+// A point in no face is unshadowed.
 float hardShadow(int slot, int faces, vec3 p, vec3 n, vec3 eye) {
   if (dot(n, eye - p) <= 0.0) return 0.0;
-  for (int f = 0; f < faces; ++f) {
-    LightViewGpu v = hardViews[slot + f];
-    if (faces == 1 || inWindow(v, p)) return litFromView(v, uHardMaps, slot + f, offsetReceiver(v, p, n), uBiasRel);
-  }
-  return 1.0;
+  int f = hardFace(slot, faces, p);
+  if (f < 0) return 1.0;
+  LightViewGpu v = hardViews[f];
+  return litFromView(v, uHardMaps, f, offsetReceiver(v, p, n), uBiasRel);
 }
 
 float shadowFactor(int l, vec3 p, vec3 n, LightGpu L, ivec2 px) {
@@ -36,9 +44,8 @@ float shadowFactor(int l, vec3 p, vec3 n, LightGpu L, ivec2 px) {
   // PCSS filters the shadow map of light 0's face that holds p.
   if (l == 0 && L.position.w != 0.0) {
     if (dot(n, L.position.xyz - p) <= 0.0) return 0.0;
-    for (int f = 0; f < faces; ++f)
-      if (faces == 1 || inWindow(hardViews[slot + f], p)) return pcssShadow(slot + f, p, n, L);
-    return 1.0;
+    int f = hardFace(slot, faces, p);
+    return f < 0 ? 1.0 : pcssShadow(f, p, n, L);
   }
 #endif
   if (l == 0 && slot < 0) {  // light 0's soft method (a point light 0 has a hard slot)

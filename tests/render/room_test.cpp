@@ -8,14 +8,12 @@
 #include <sstream>
 
 #include "../raytrace/double_tracer.h"
-#include "../raytrace/test_scenes.h"
 #include "hard_cases_common.h"
 #include "raytrace/embree_scene.h"
 #include "raytrace/light_cells.h"
 #include "render/renderer.h"
 #include "scene/load.h"
 #include "shadow/plan.h"
-#include "shadow/shadow_region.h"
 
 namespace penumbra::test {
 namespace {
