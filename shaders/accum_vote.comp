@@ -19,7 +19,6 @@ uniform ivec2 uSize;
 uniform int uViewFirst;
 uniform int uViewCount;
 uniform float uBiasRel;
-uniform vec3 uLightCentre;
 uniform vec3 uLightDir;
 uniform int uWeighted;   // 1: irradiance weighting
 uniform int uFace;       // the face whose views this batch holds

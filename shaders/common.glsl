@@ -13,12 +13,15 @@ struct LightViewGpu {
 
 // Light (scene/light.h). position.w = type (0 point, 1 rect, 2 disk); direction.w = shadowed;
 // radiance = colour * intensity; outline = (first vertex, vertex count) in the outline buffer,
-// first hard shadow-map slot (-1 none), hard slots (one per face).
+// first hard shadow-map slot (-1 none), hard slots (one per face); shade = (the shade pass
+// that adds this light, its PCSS filter width in metres (0: not filtered), its shadow-test
+// depth tolerance as a fraction of view depth, 0).
 struct LightGpu {
   vec4 position;
   vec4 direction;
   vec4 radiance;
   ivec4 outline;
+  vec4 shade;
 };
 
 // View-space distance (metres) from a reversed-Z depth-buffer value.

@@ -2,7 +2,8 @@
 // from the light's centre (hard slot 0), a blocker search over the region the light's
 // extent projects to, then a percentage-closer filter whose width follows from similar
 // triangles: w = lightSize * (d_receiver - d_blocker) / d_blocker.
-uniform float uPcssLightSize;  // light's width (metres): sqrt(area) of a rect, a disk's diameter
+// L.shade.y: the light's width (metres): sqrt(area) of a rect, a disk's diameter; L.shade.z:
+// the depth tolerance.
 
 const int kPcssBlockerTaps = 16;
 const int kPcssFilterTaps = 32;
@@ -48,7 +49,7 @@ float pcssShadow(int slot, vec3 p, vec3 n, LightGpu L) {
   vec2 gradW = abs(determinant(J)) > 1e-12 && c1.w > 0.0 && c2.w > 0.0 ? dw * inverse(J) : vec2(0.0);
 
   // 1. Blocker search: the light's extent seen from q, on the near plane, in texels (radius).
-  float searchTexels = min(0.5 * uPcssLightSize * (dq - v.params.x) / (dq * v.params.x) / texelAngle,
+  float searchTexels = min(0.5 * L.shade.y * (dq - v.params.x) / (dq * v.params.x) / texelAngle,
                            kPcssMaxRadiusTexels);
   float blockerSum = 0.0;
   int blockers = 0;
@@ -57,7 +58,7 @@ float pcssShadow(int slot, vec3 p, vec3 n, LightGpu L) {
     float z = texture(uHardMaps, vec3(t, float(slot))).r;
     if (z <= 0.0) continue;
     float stored = linearDepthRz(z, v.params.x, v.params.y);
-    if (stored * (1.0 + uBiasRel) < planeDepth(dq, gradW, t - uv)) {
+    if (stored * (1.0 + L.shade.z) < planeDepth(dq, gradW, t - uv)) {
       blockerSum += stored;
       ++blockers;
     }
@@ -66,7 +67,7 @@ float pcssShadow(int slot, vec3 p, vec3 n, LightGpu L) {
   float blocker = blockerSum / float(blockers);
 
   // 2. Penumbra half-width (similar triangles), projected back to the map, in texels.
-  float filterTexels = clamp(0.5 * uPcssLightSize * (dq - blocker) / (blocker * dq) / texelAngle, 1.0,
+  float filterTexels = clamp(0.5 * L.shade.y * (dq - blocker) / (blocker * dq) / texelAngle, 1.0,
                              kPcssMaxRadiusTexels);
 
   // 3. Percentage-closer filter.
@@ -75,7 +76,7 @@ float pcssShadow(int slot, vec3 p, vec3 n, LightGpu L) {
     vec2 t = uv + vogelTap(i, kPcssFilterTaps, phi) * filterTexels / res;
     float z = texture(uHardMaps, vec3(t, float(slot))).r;
     float stored = z <= 0.0 ? 1e30 : linearDepthRz(z, v.params.x, v.params.y);
-    lit += planeDepth(dq, gradW, t - uv) <= stored * (1.0 + uBiasRel) ? 1.0 : 0.0;
+    lit += planeDepth(dq, gradW, t - uv) <= stored * (1.0 + L.shade.z) ? 1.0 : 0.0;
   }
   return lit / float(kPcssFilterTaps);
 }

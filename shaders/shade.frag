@@ -1,8 +1,10 @@
 #version 450
 // Deferred shading: Lambertian diffuse under every light with its exact unoccluded
 // irradiance (Lambert's polygon formula), times the light's shadow factor, plus ambient.
-// One SHADOW_* define picks how light 0's shadow factor is found; lights 1.. with shadows
-// use hard shadow maps.
+// The renderer draws one pass per soft light (render/renderer.h), added together: pass 0
+// shades the ambient term, every light without a soft input (no shadow, shadow maps, PCSS)
+// and the first soft light; pass k > 0 one more soft light. SHADOW_* defines pick the soft
+// input the pass binds (shadow_lookup.glsl).
 #include "common.glsl"
 #include "shadow_lookup.glsl"
 
@@ -14,10 +16,12 @@ layout(binding = BIND_TEX_GBUFFER_ALBEDO) uniform sampler2D gAlbedo;
 layout(std430, binding = BIND_SSBO_LIGHTS) readonly buffer Lights { LightGpu lights[]; };
 layout(std430, binding = BIND_SSBO_OUTLINES) readonly buffer Outlines { vec4 outlineVertices[]; };
 uniform int uLightCount;
-uniform vec3 uAmbient;
+uniform vec3 uAmbient;    // zero in passes after the first
+uniform int uPass;        // this pass: it adds the lights whose shade.x is uPass
+uniform int uShadowLight; // the light whose shadow factor outShadow carries
 
-layout(location = 0) out vec4 outColor;   // linear RGB, A = coverage
-layout(location = 1) out vec4 outShadow;  // R = light 0's shadow factor, G = coverage
+layout(location = 0) out vec4 outColor;   // linear RGB, A = coverage (added over passes)
+layout(location = 1) out vec4 outShadow;  // R = light uShadowLight's shadow factor, G = coverage
 
 const float kPi = 3.14159265358979;
 
@@ -80,13 +84,15 @@ void main() {
   vec3 albedo = texelFetch(gAlbedo, px, 0).rgb;
 
   vec3 color = albedo * uAmbient;
-  float shadow0 = 0.0;
+  float shadowOut = 0.0;
   for (int l = 0; l < uLightCount; ++l) {
+    if (int(lights[l].shade.x) != uPass) continue;
     float s = shadowFactor(l, p, ng, lights[l], px);
-    if (l == 0) shadow0 = s;
+    if (l == uShadowLight) shadowOut = s;
     if (s <= 0.0) continue;
     color += albedo / kPi * lights[l].radiance.rgb * irradianceFactor(l, p, n) * s;
   }
-  outColor = vec4(color, 1.0);
-  outShadow = vec4(shadow0, 1.0, 0.0, 0.0);
+  float coverage = uPass == 0 ? 1.0 : 0.0;
+  outColor = vec4(color, coverage);
+  outShadow = vec4(shadowOut, coverage, 0.0, 0.0);
 }

@@ -1,18 +1,21 @@
-// Light shadow factors for shade.frag. Light 0 uses the method picked by a SHADOW_* define;
-// other lights use hard shadow maps: lights[l].outline.z is the first slot (-1 for none) and
-// outline.w the light's face count, one map per face (shadow/light_view.h).
+// Light shadow factors for shade.frag. The light uSoftLight gets the soft input a define
+// binds (SHADOW_LAM: its LAM; SHADOW_TEXTURE: its per-pixel factor); SHADOW_PCSS filters
+// the lights whose shade.y is a width; the others use hard shadow maps: lights[l].outline.z
+// is the first slot (-1 for none) and outline.w the light's face count, one map per face
+// (shadow/light_view.h).
 #include "light_views.glsl"
 
 layout(binding = BIND_TEX_VIEW_MAPS) uniform sampler2DArray uHardMaps;
 layout(std430, binding = BIND_SSBO_HARD_VIEWS) readonly buffer HardViews { LightViewGpu hardViews[]; };
-uniform float uBiasRel;  // shadow-test depth tolerance, fraction of view depth
+uniform int uSoftLight;  // the light whose soft input is bound (-1: none)
 
 #if defined(SHADOW_TEXTURE)
 // Precomputed per pixel (accumulated shadow maps, or a CPU tracer): RG = (sum, weight).
 layout(binding = BIND_TEX_SHADOW_INPUT) uniform sampler2D uShadowTexture;
 #elif defined(SHADOW_LAM)
 #include "lam_lookup.glsl"
-#elif defined(SHADOW_PCSS)
+#endif
+#if defined(SHADOW_PCSS)
 #include "pcss.glsl"
 #endif
 
@@ -28,35 +31,33 @@ int hardFace(int slot, int faces, vec3 p) {
 }
 
 // A point in no face is unshadowed.
-float hardShadow(int slot, int faces, vec3 p, vec3 n, vec3 eye) {
+float hardShadow(int slot, int faces, vec3 p, vec3 n, vec3 eye, float biasRel) {
   if (dot(n, eye - p) <= 0.0) return 0.0;
   int f = hardFace(slot, faces, p);
   if (f < 0) return 1.0;
   LightViewGpu v = hardViews[f];
-  return litFromView(v, uHardMaps, f, offsetReceiver(v, p, n), uBiasRel);
+  return litFromView(v, uHardMaps, f, offsetReceiver(v, p, n), biasRel);
 }
 
 float shadowFactor(int l, vec3 p, vec3 n, LightGpu L, ivec2 px) {
   if (L.position.w != 0.0 && dot(p - L.position.xyz, L.direction.xyz) <= 0.0) return 0.0;
-  if (L.direction.w == 0.0) return 1.0;  // "shadows": false
+  if (L.direction.w == 0.0) return 1.0;  // no shadow pass
   int slot = L.outline.z, faces = max(L.outline.w, 1);
 #if defined(SHADOW_PCSS)
-  // PCSS filters the shadow map of light 0's face that holds p.
-  if (l == 0 && L.position.w != 0.0) {
+  // PCSS filters the shadow map of the light's face that holds p.
+  if (L.shade.y > 0.0) {
     if (dot(n, L.position.xyz - p) <= 0.0) return 0.0;
     int f = hardFace(slot, faces, p);
     return f < 0 ? 1.0 : pcssShadow(f, p, n, L);
   }
 #endif
-  if (l == 0 && slot < 0) {  // light 0's soft method (a point light 0 has a hard slot)
-#if defined(SHADOW_NONE)
-    return 1.0;
-#elif defined(SHADOW_TEXTURE)
+  if (l == uSoftLight) {
+#if defined(SHADOW_TEXTURE)
     vec2 s = texelFetch(uShadowTexture, px, 0).rg;
     return s.g > 0.0 ? clamp(s.r / s.g, 0.0, 1.0) : 0.0;
 #elif defined(SHADOW_LAM)
     return lamShadow(p, n);
 #endif
   }
-  return slot >= 0 ? hardShadow(slot, faces, p, n, L.position.xyz) : 1.0;
+  return slot >= 0 ? hardShadow(slot, faces, p, n, L.position.xyz, L.shade.z) : 1.0;
 }

@@ -324,7 +324,7 @@ int runBench() {
         row.frameMs = t.frameMs;
         row.totalMs = t.precomputeMs + t.frameMs;
         const bool sampled = run.settings.method == Method::kLam || run.settings.method == Method::kAccum;
-        row.samples = sampled ? renderer.plan().samples : 1;
+        row.samples = sampled ? renderer.plan().lights[0].samples : 1;
         row.frames = o.frames;
         if (const render::Lam* lam = renderer.lam()) row.layersMean = lam->stats().layersMean;
       }

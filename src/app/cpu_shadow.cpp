@@ -1,66 +1,97 @@
-// computeCpuShadow: G-buffer receivers -> raytrace integrators -> light 0's shadow factor.
+// computeCpuShadow: the renderer's CPU passes with progress bars, and their statistics as JSON.
 #include "app/cpu_shadow.h"
+
+#include <memory>
 
 #include "app/progress_bar.h"
 #include "core/error.h"
 #include "core/timer.h"
 #include "raytrace/embree_scene.h"
-#include "raytrace/primary_hits.h"
 #include "raytrace/trace_light.h"
+#include "render/cpu_pass.h"
 
 namespace penumbra::app {
 
 CpuShadowResult computeCpuShadow(const scene::Scene& scene, render::Renderer& renderer,
                                  const shadow::ShadowSettings& s, const scene::Camera& camera, int width,
-                                 int height, bool irradianceRatio, bool compareBruteForce) {
-  // Primary visibility from the rasterized G-buffer, so every method sees the same points.
-  renderer.renderFrame(camera, width, height);
-  raytrace::Receivers receivers = raytrace::receiversFromImages(renderer.readPositions(), renderer.readNormals());
+                                 int height, bool irradianceRatio, bool compareBruteForce, int lightIndex) {
+  renderer.setSettings(s);
   CpuShadowResult out;
   Stopwatch bvh;
   raytrace::EmbreeScene embree(scene);
-  double bvhMs = bvh.elapsedMs();
-  raytrace::refineReceivers(embree, camera, receivers);  // exact points and their error bounds
-
-  const scene::Light& light = scene.lights.at(0);
-  ProgressBar bar(s.method == shadow::Method::kRaytrace ? "raytrace" : "cbrt");
-  raytrace::ProgressCallback progress = [&](float f) { return bar.update(f); };
-  raytrace::VisibilityResult v;
+  const double bvhMs = bvh.elapsedMs();
+  std::vector<std::unique_ptr<ProgressBar>> bars;
+  const std::string name = s.method == shadow::Method::kRaytrace ? "raytrace" : "cbrt";
+  render::CpuPassResult traced;
   try {
-    v = raytrace::traceLight(embree, scene, light, receivers, s.method, s, progress);
+    traced = render::runCpuPasses(renderer, embree, camera, width, height, [&](int l) {
+      if (!bars.empty()) bars.back()->finish();
+      bars.push_back(std::make_unique<ProgressBar>(name + (scene.lights.size() > 1 ? " light " + std::to_string(l) : "")));
+      ProgressBar* bar = bars.back().get();
+      return raytrace::ProgressCallback([bar](float f) { return bar->update(f); });
+    });
   } catch (const raytrace::Cancelled&) {
-    bar.finish();
+    if (!bars.empty()) bars.back()->finish();
     throw Interrupted("interrupted: no file written");
   }
-  bar.finish();
-  out.factor = irradianceRatio ? v.irradianceRatio : v.attenuation;
-  out.rays = v.raysPerPixel;
-  out.precomputeMs = bvhMs + v.stats.depthImagesMs;
-  out.traceMs = v.stats.tracingMs;
+  if (!bars.empty()) bars.back()->finish();
+
+  out.factors.resize(scene.lights.size());
+  out.rays = Image(width, height, {"Y"});
+  double depthMs = 0.0;
+  nlohmann::json perLight = nlohmann::json::array();
+  raytrace::Stats total;
+  for (size_t l = 0; l < traced.lights.size(); ++l) {
+    if (!traced.lights[l].traced) {
+      perLight.push_back(nullptr);
+      continue;
+    }
+    const raytrace::VisibilityResult& v = traced.lights[l].result;
+    out.factors[l] = irradianceRatio ? v.irradianceRatio : v.attenuation;
+    for (size_t i = 0; i < out.rays.data().size(); ++i) out.rays.data()[i] += v.raysPerPixel.data()[i];
+    depthMs += v.stats.depthImagesMs;
+    out.traceMs += v.stats.tracingMs;
+    total.raysTotal += v.stats.raysTotal;
+    total.raysPerPixelMax = std::max(total.raysPerPixelMax, v.stats.raysPerPixelMax);
+    total.raysPerPixelMean += v.stats.raysPerPixelMean;
+    total.shadedPixels = std::max(total.shadedPixels, v.stats.shadedPixels);
+    perLight.push_back({{"rays_per_pixel_mean", v.stats.raysPerPixelMean}, {"tracing_ms", v.stats.tracingMs}});
+  }
+  PENUMBRA_CHECK(lightIndex >= 0 && lightIndex < static_cast<int>(out.factors.size()), "light index");
+  out.factor = out.factors[lightIndex];
+  if (out.factor.width() == 0) {  // a light not traced (no shadow pass): unshadowed where covered
+    out.factor = Image(width, height, {"Y", "A"});
+    const Image pos = renderer.readPositions();
+    for (int y = 0; y < height; ++y)
+      for (int x = 0; x < width; ++x) out.factor.at(x, y, 0) = out.factor.at(x, y, 1) = pos.at(x, y, 3);
+  }
+  out.precomputeMs = bvhMs + depthMs;
   const int cells = s.lightCells * s.lightCells;
-  if (compareBruteForce && s.method == shadow::Method::kCbrt && s.coherence) {
+  if (compareBruteForce && s.method == shadow::Method::kCbrt && s.coherence && traced.lights[lightIndex].traced) {
     // The speed-up over brute force with the same tracer, measured: the same run, coherence off.
     raytrace::CbrtSettings bs = raytrace::cbrtSettings(s);
     bs.coherence = false;
     ProgressBar bruteBar("brute force");
     raytrace::VisibilityResult b;
+    const double tracedMs = traced.lights[lightIndex].result.stats.tracingMs;
     try {
-      b = raytrace::traceCbrt(embree, scene, light, receivers, bs, [&](float f) { return bruteBar.update(f); });
+      b = raytrace::traceCbrt(embree, scene, renderer.lights()[lightIndex], traced.receivers, bs,
+                              [&](float f) { return bruteBar.update(f); });
     } catch (const raytrace::Cancelled&) {
       throw Interrupted("interrupted: no file written");
     }
     out.stats["brute_force"] = {{"tracing_ms", b.stats.tracingMs},
                                 {"rays_per_pixel_mean", b.stats.raysPerPixelMean},
-                                {"speedup", v.stats.tracingMs > 0 ? b.stats.tracingMs / v.stats.tracingMs : 0.0}};
+                                {"speedup", tracedMs > 0 ? b.stats.tracingMs / tracedMs : 0.0}};
   }
-  out.stats["rays"] = {{"total", v.stats.raysTotal},
-                       {"per_pixel_mean", v.stats.raysPerPixelMean},
-                       {"per_pixel_max", v.stats.raysPerPixelMax},
+  out.stats["rays"] = {{"total", total.raysTotal},
+                       {"per_pixel_mean", total.raysPerPixelMean},
+                       {"per_pixel_max", total.raysPerPixelMax},
                        {"cells", cells},
-                       {"shaded_pixels", v.stats.shadedPixels},
-                       {"ray_ratio_vs_brute_force",
-                        v.stats.raysPerPixelMean > 0 ? cells / v.stats.raysPerPixelMean : 0.0}};
-  out.stats["cpu_ms"] = {{"bvh", bvhMs}, {"depth_images", v.stats.depthImagesMs}, {"tracing", v.stats.tracingMs}};
+                       {"shaded_pixels", total.shadedPixels},
+                       {"ray_ratio_vs_brute_force", total.raysPerPixelMean > 0 ? cells / total.raysPerPixelMean : 0.0},
+                       {"per_light", perLight}};
+  out.stats["cpu_ms"] = {{"bvh", bvhMs}, {"depth_images", depthMs}, {"tracing", out.traceMs}};
   return out;
 }
 

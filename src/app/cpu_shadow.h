@@ -1,5 +1,6 @@
-// The CPU methods (raytrace, cbrt) inside `penumbra render` and the previewer's stills: the
-// renderer's G-buffer gives the receivers, the raytrace module gives light 0's shadow factor.
+// The CPU methods (raytrace, cbrt) inside `penumbra render` and the bench: the renderer's
+// G-buffer gives the receivers, the raytrace module gives each traced light's shadow factor,
+// which is handed back to the renderer for shading.
 #pragma once
 #include <nlohmann/json.hpp>
 
@@ -11,8 +12,9 @@
 namespace penumbra::app {
 
 struct CpuShadowResult {
-  Image factor;  // Y = ATT (or the irradiance ratio), A = coverage; row 0 at the top
-  Image rays;    // Y = shadow rays traced per pixel
+  Image factor;  // light `light`'s: Y = ATT (or the irradiance ratio), A = coverage; row 0 at the top
+  std::vector<Image> factors;  // per light: as factor; empty for a light the plan does not trace
+  Image rays;    // Y = shadow rays traced per pixel, all lights together
   double precomputeMs = 0.0;  // BVH and depth images
   double traceMs = 0.0;
   nlohmann::json stats;
@@ -20,8 +22,11 @@ struct CpuShadowResult {
 
 CpuShadowResult computeCpuShadow(const scene::Scene& scene, render::Renderer& renderer,
                                  const shadow::ShadowSettings& settings, const scene::Camera& camera,
-                                 int width, int height, bool irradianceRatio, bool compareBruteForce = false);
-// compareBruteForce (cbrt with coherence on): also trace every cell with the same tracer and
+                                 int width, int height, bool irradianceRatio, bool compareBruteForce = false,
+                                 int light = 0);
+// Traces every light whose plan pass is the CPU trace and sets its factor on the renderer
+// (Renderer::setShadowImage), so the next renderFrame shades with them. compareBruteForce
+// (cbrt with coherence on): also trace every cell of light `light` with the same tracer and
 // report the measured speed-up in stats["brute_force"].
 
 }  // namespace penumbra::app

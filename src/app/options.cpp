@@ -81,6 +81,21 @@ void addShadowOptions(CLI::App& cmd, RenderOptions& o) {
                "keep N light samples even where the plan finds fewer resolve the penumbrae");
   cmd.add_flag("--single-view", o.shadow.singleView,
                "one view per light point even where the scene needs a hemicube's faces (a room), for comparison");
+  cmd.add_option("--lam-budget", o.shadow.lamBudgetMiB,
+                 "GPU memory for all LAMs together (MiB): the least important lights' LAMs get coarser first")
+      ->check(integerIn(1, 1 << 20))->capture_default_str();
+  cmd.add_option("--light-mode", o.lightModeArgs,
+                 "I=auto|soft|hard|off: light I's shadow mode, over the scene file's \"shadow_mode\" (repeatable)");
+}
+
+void checkLightIndices(const RenderOptions& o, size_t lightCount) {
+  for (const auto& [i, mode] : o.shadow.lightModes)
+    if (i >= static_cast<int>(lightCount))
+      throw InputError("--light-mode: light " + std::to_string(i) + " does not exist (the scene has " +
+                       std::to_string(lightCount) + " lights)");
+  if (o.light >= static_cast<int>(lightCount))
+    throw InputError("--light: light " + std::to_string(o.light) + " does not exist (the scene has " +
+                     std::to_string(lightCount) + " lights)");
 }
 
 void finishShadowOptions(RenderOptions& o) {
@@ -91,6 +106,18 @@ void finishShadowOptions(RenderOptions& o) {
                                                        : shadow::LamWeighting::kUniform;
   o.shadow.embreeTracer = o.tracerName == "embree";
   o.shadow.coherence = o.coherenceName == "on";
+  o.shadow.lightModes.clear();
+  for (const std::string& a : o.lightModeArgs) {
+    const size_t eq = a.find('=');
+    const std::string index = a.substr(0, eq);
+    char* end = nullptr;
+    long i = eq == std::string::npos || index.empty() ? -1 : std::strtol(index.c_str(), &end, 10);
+    std::optional<scene::ShadowMode> mode =
+        eq == std::string::npos ? std::nullopt : scene::parseShadowMode(a.substr(eq + 1));
+    if (i < 0 || i > 1000000 || (end && *end != '\0') || !mode)
+      throw InputError("--light-mode " + a + ": expected I=auto|soft|hard|off with I a light index");
+    o.shadow.lightModes[static_cast<int>(i)] = *mode;
+  }
 }
 
 }  // namespace penumbra::app

@@ -39,6 +39,8 @@ struct RenderOptions {
   bool updateExpected = false;  // --update-expected: rewrite the golden file instead
   CompareFlags expect;
   std::vector<float> background;  // --background R,G,B: colour output made opaque over it
+  int light = 0;                  // --light: the light --output attenuation / irradiance-ratio shows
+  std::vector<std::string> lightModeArgs;  // --light-mode I=MODE, as given
 
   OutputKind output() const;
 };
@@ -54,6 +56,9 @@ CLI::Validator numberIn(double lo, double hi);
 // --seed) to `cmd`, writing into `o`.
 void addShadowOptions(CLI::App& cmd, RenderOptions& o);
 // Checks ranges and converts the names into o.shadow; throws InputError naming the flag.
+// Light indices the flags name (--light-mode, --light) against the scene's light count:
+// InputError naming the flag when one does not exist.
+void checkLightIndices(const RenderOptions& o, size_t lightCount);
 void finishShadowOptions(RenderOptions& o);
 
 }  // namespace penumbra::app

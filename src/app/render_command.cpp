@@ -22,8 +22,10 @@ CLI::App* addRenderCommand(CLI::App& cli, RenderOptions& o) {
   CLI::App* c = cli.add_subcommand("render", "render a still headless (EGL) to an EXR or PNG file");
   c->add_option("scene", o.scene, "scene file (.json, .gltf, .glb)")->required();
   c->add_option("--out", o.out, "output image: FILE.exr or FILE.png")->required();
-  c->add_option("--output", o.outputName, "color | attenuation (ATT of light 0) | irradiance-ratio")
+  c->add_option("--output", o.outputName, "color | attenuation (ATT of light --light) | irradiance-ratio")
       ->check(CLI::IsMember({"color", "attenuation", "irradiance-ratio"}))->capture_default_str();
+  c->add_option("--light", o.light, "the light whose shadow factor --output attenuation / irradiance-ratio writes")
+      ->check(integerIn(0, 1000000))->capture_default_str();
   c->add_option("--width", o.width, "image width (pixels)")->check(integerIn(1, 16384))->capture_default_str();
   c->add_option("--height", o.height, "image height (pixels)")->check(integerIn(1, 16384))->capture_default_str();
   c->add_option("--frames", o.frames, "frames to render; timings report their median")
@@ -79,6 +81,7 @@ int runRender(RenderOptions& o) {
   stats.triangles = scene.triangleCount();
   stats.lights = scene.lights.size();
   checkOutputFiles(outputs, scene.files);  // nor any model, buffer or image it read
+  checkLightIndices(o, scene.lights.size());
 
   auto context = platform::createHeadlessContext();
   gpu::enableDebugOutputIfRequested();
@@ -86,18 +89,21 @@ int runRender(RenderOptions& o) {
   stats.clock = gpu::gpuClockName();
   render::Renderer renderer(scene);
   renderer.setSettings(o.shadow);
+  renderer.setShadowOutputLight(o.light);
+  renderer.setView(scene.camera, o.width, o.height);  // no precompute for a light out of view
 
   const OutputKind kind = o.output();
   Image shadowImage, raysImage;
+  std::vector<Image> lightFactors;  // CPU methods: per light
   if (shadow::isCpuMethod(o.shadow.method)) {
     CpuShadowResult cpu = computeCpuShadow(scene, renderer, o.shadow, scene.camera, o.width, o.height,
-                                           kind == OutputKind::kIrradianceRatio, o.compareBruteForce);
+                                           kind == OutputKind::kIrradianceRatio, o.compareBruteForce, o.light);
     stats.precomputeMs = cpu.precomputeMs;
     stats.frameMs.push_back(cpu.traceMs);
     stats.extra = cpu.stats;
     shadowImage = cpu.factor;
     raysImage = cpu.rays;
-    renderer.setShadowImage(cpu.factor.channel(0));
+    lightFactors = cpu.factors;
     renderer.renderFrame(scene.camera, o.width, o.height);
   } else {
     stats.precomputeMs = gpu::timeGpuMs([&] { renderer.precompute(); });
@@ -106,24 +112,38 @@ int runRender(RenderOptions& o) {
       stats.frameMs.push_back(gpu::timeGpuMs([&] { renderer.renderFrame(scene.camera, o.width, o.height); }));
     stats.precomputeViewsMs = renderer.precomputeTimings().viewsMs;
     stats.precomputeMergeMs = renderer.precomputeTimings().mergeMs;
-    if (const render::Lam* lam = renderer.lam()) {
-      const render::LamStats& ls = lam->stats();
-      stats.extra["lam"] = {{"views", ls.viewsTotal},    {"faces", ls.faces}, {"resolution", lam->config().resolution},
-                            {"layers_mean", ls.layersMean}, {"layers_max", ls.layersMax},
-                            {"layers_used", ls.layersUsed}, {"bytes", ls.bytes},
-                            {"scratch_bytes", ls.scratchBytes}, {"views_ms", ls.viewsMs},
-                            {"merge_ms", ls.mergeMs}};
+    // "lam": the first LAM's (light 0's in a one-light scene); "lams": per light, null
+    // for a light without one.
+    auto lamJson = [](const render::Lam& lam) {
+      const render::LamStats& ls = lam.stats();
+      return nlohmann::json{{"views", ls.viewsTotal},         {"faces", ls.faces},
+                            {"resolution", lam.config().resolution}, {"samples", lam.config().samples},
+                            {"layers_mean", ls.layersMean},   {"layers_max", ls.layersMax},
+                            {"layers_used", ls.layersUsed},   {"bytes", ls.bytes},
+                            {"scratch_bytes", ls.scratchBytes}, {"fallback_bytes", ls.fallbackBytes},
+                            {"views_ms", ls.viewsMs},         {"merge_ms", ls.mergeMs}};
+    };
+    if (const render::Lam* lam = renderer.lam()) stats.extra["lam"] = lamJson(*lam);
+    nlohmann::json lams = nlohmann::json::array();
+    for (size_t l = 0; l < scene.lights.size(); ++l) {
+      const render::Lam* lam = renderer.lam(static_cast<int>(l));
+      lams.push_back(lam ? lamJson(*lam) : nlohmann::json(nullptr));
     }
+    stats.extra["lams"] = lams;
     stats.extra["epsilon_m"] = renderer.epsilonMetres();
-    // Per light, the faces its views are split into (shadow/light_view.h); empty: no views.
-    nlohmann::json faces = nlohmann::json::array();
-    for (const shadow::LightPlan& lp : renderer.plan().lights) {
-      nlohmann::json names = nlohmann::json::array();
-      for (const shadow::LightFace& f : lp.faces) names.push_back(shadow::faceName(f.kind));
-      faces.push_back(names);
-    }
-    stats.extra["light_faces"] = faces;
   }
+  // Per light: its pass and why, and the faces its views are split into (shadow/light_view.h;
+  // empty: no views).
+  nlohmann::json faces = nlohmann::json::array(), lightPasses = nlohmann::json::array();
+  for (const shadow::LightPlan& lp : renderer.plan().lights) {
+    nlohmann::json names = nlohmann::json::array();
+    for (const shadow::LightFace& f : lp.faces) names.push_back(shadow::faceName(f.kind));
+    faces.push_back(names);
+    lightPasses.push_back({{"pass", shadow::passName(lp.pass)}, {"why", lp.why}, {"samples", lp.samples},
+                           {"resolution", lp.resolution}});
+  }
+  stats.extra["light_faces"] = faces;
+  stats.extra["light_passes"] = lightPasses;
   stats.frameMedianMs = median(stats.frameMs);
   stats.passes = renderer.passLog();
 
@@ -133,13 +153,21 @@ int runRender(RenderOptions& o) {
   if (kind == OutputKind::kColor && o.background.size() == 3)
     compositeOver(out, o.background[0], o.background[1], o.background[2]);
   if (kind == OutputKind::kColor && raysImage.width() > 0 && ext == ".exr") {
-    // Offline stills also carry the attenuation (Y) and the shadow rays per pixel.
-    Image full(out.width(), out.height(), {"R", "G", "B", "A", "Y", "rays"});
+    // Offline stills also carry the attenuation (Y: light --light's; with several lights
+    // also Y0, Y1, ... one per light, 1 for a light not traced) and the shadow rays per pixel.
+    std::vector<std::string> names = {"R", "G", "B", "A", "Y"};
+    const size_t n = lightFactors.size() > 1 ? lightFactors.size() : 0;
+    for (size_t l = 0; l < n; ++l) names.push_back("Y" + std::to_string(l));
+    names.push_back("rays");
+    Image full(out.width(), out.height(), names);
     for (int y = 0; y < out.height(); ++y)
       for (int x = 0; x < out.width(); ++x) {
         for (int c = 0; c < 4; ++c) full.at(x, y, c) = out.at(x, y, c);
         full.at(x, y, 4) = shadowImage.at(x, y, 0);
-        full.at(x, y, 5) = raysImage.at(x, y, 0);
+        for (size_t l = 0; l < n; ++l)
+          full.at(x, y, 5 + static_cast<int>(l)) =
+              lightFactors[l].width() > 0 ? lightFactors[l].at(x, y, 0) : out.at(x, y, 3);
+        full.at(x, y, 5 + static_cast<int>(n)) = raysImage.at(x, y, 0);
       }
     out = std::move(full);
   }

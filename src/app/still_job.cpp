@@ -56,18 +56,28 @@ void StillJob::work(StillRequest req) {
     Stopwatch setup;
     if (!embree_) embree_ = std::make_unique<raytrace::EmbreeScene>(scene_);
     const double bvhMs = setup.elapsedMs();
-    raytrace::ProgressCallback progress = [this](float f) {
-      progress_ = f;
-      return !cancel_.load();
-    };
     raytrace::refineReceivers(*embree_, req.camera, req.receivers);
-    raytrace::VisibilityResult v;
-    v = raytrace::traceLight(*embree_, scene_, req.light, req.receivers, req.method, req.settings, progress);
-    res.attenuation = std::move(v.attenuation);
-    res.rays = std::move(v.raysPerPixel);
-    res.precomputeMs = bvhMs + v.stats.depthImagesMs;
-    res.traceMs = v.stats.tracingMs;
-    res.raysPerPixel = v.stats.raysPerPixelMean;
+    const size_t n = scene_.lights.size();
+    res.lightAttenuations.resize(n);
+    res.precomputeMs = bvhMs;
+    for (size_t l = 0; l < n; ++l) {
+      const scene::Light& light = l == 0 ? req.light : scene_.lights[l];
+      if (!light.isArea() || !light.shadows) continue;
+      raytrace::ProgressCallback progress = [this, l, n](float f) {
+        progress_ = (static_cast<float>(l) + f) / static_cast<float>(n);
+        return !cancel_.load();
+      };
+      raytrace::VisibilityResult v =
+          raytrace::traceLight(*embree_, scene_, light, req.receivers, req.method, req.settings, progress);
+      res.lightAttenuations[l] = std::move(v.attenuation);
+      res.precomputeMs += v.stats.depthImagesMs;
+      res.traceMs += v.stats.tracingMs;
+      if (l == 0) {
+        res.rays = std::move(v.raysPerPixel);
+        res.raysPerPixel = v.stats.raysPerPixelMean;
+      }
+    }
+    res.attenuation = res.lightAttenuations[0];
     req.receivers = {};
     res.request = std::move(req);
   } catch (const raytrace::Cancelled&) {

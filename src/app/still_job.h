@@ -1,5 +1,5 @@
-// The previewer's still: light 0's attenuation of the current view traced offline (cbrt or
-// raytrace) on a worker thread, cancellable, while the window keeps drawing. Only the
+// The previewer's still: every area light's attenuation of the current view traced offline
+// (cbrt or raytrace) on a worker thread, cancellable, while the window keeps drawing. Only the
 // receivers are read on the GL thread; the worker touches no GL.
 #pragma once
 #include <atomic>
@@ -31,8 +31,10 @@ struct StillRequest {
 
 struct StillResult {
   StillRequest request;  // receivers emptied
-  Image attenuation;     // Y = ATT, A = coverage; row 0 at the top
-  Image rays;            // Y = shadow rays per pixel
+  Image attenuation;     // light 0's: Y = ATT, A = coverage; row 0 at the top
+  std::vector<Image> lightAttenuations;  // per light (0 as edited): as attenuation; empty for a
+                                         // light not traced (a point light, "shadows": false)
+  Image rays;            // Y = shadow rays per pixel (light 0's)
   double precomputeMs = 0.0;  // BVH (first still only) and depth images
   double traceMs = 0.0;
   double raysPerPixel = 0.0;  // mean over shaded pixels

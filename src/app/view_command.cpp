@@ -67,6 +67,8 @@ void applyExplicitFlags(const ViewOptions& o, ui::ViewerSettings& s) {
   if (given("--seed")) s.shadow.seed = f.seed;
   if (given("--keep-samples")) s.shadow.keepSamples = f.keepSamples;
   if (given("--single-view")) s.shadow.singleView = f.singleView;
+  if (given("--lam-budget")) s.shadow.lamBudgetMiB = f.lamBudgetMiB;
+  if (given("--light-mode")) s.shadow.lightModes = f.lightModes;
   if (given("--width")) s.width = o.render.width;
   if (given("--height")) s.height = o.render.height;
 }

@@ -160,7 +160,7 @@ void Viewer::frame() {
       if (!r.precomputeValid()) sinceRestart_.reset();  // a change the precompute depends on
     }
     stepPrecompute();
-    rebuilding = r.lam() && !r.lam()->complete();
+    rebuilding = r.plan().runsLamPrecompute() && !r.precomputeComplete();
     if (fw > 0 && fh > 0) {
       renderView(fw, fh);
       present(fw, fh);

@@ -57,21 +57,18 @@ void Viewer::stepPrecompute() {
       views = std::clamp(static_cast<int>(viewCreditMs_ / msPerView_), 1, 256);
     }
   }
-  const render::Lam* before = r.lam();
-  const int doneBefore = before ? before->stats().viewsDone : 0;
+  const int doneBefore = r.lamViewsDone();
   Stopwatch clock;
   r.precompute(views);
   info_.precomputeFrameMs = clock.elapsedMs();
   renderDirty_ = true;
   if (restartedThisFrame_) return;  // the restart's cost is not a view's
   viewCreditMs_ -= info_.precomputeFrameMs;
-  if (const render::Lam* lam = r.lam()) {
-    const int done = lam->stats().viewsDone - doneBefore;
-    if (done > 0) {
-      // Wall time, as that is what the frame waits for; smoothed over frames.
-      double perView = info_.precomputeFrameMs / done;
-      msPerView_ = msPerView_ > 0.0 ? 0.5 * (msPerView_ + perView) : perView;
-    }
+  const int done = r.lamViewsDone() - doneBefore;
+  if (done > 0) {
+    // Wall time, as that is what the frame waits for; smoothed over frames.
+    double perView = info_.precomputeFrameMs / done;
+    msPerView_ = msPerView_ > 0.0 ? 0.5 * (msPerView_ + perView) : perView;
   }
 }
 
@@ -80,7 +77,7 @@ void Viewer::renderView(int fw, int fh) {
   const ui::ViewerSettings& s = state_.settings;
   float scale = s.renderScale;
   if (s.view == ui::ViewMode::kError) scale = 1.0f;  // compared pixel for pixel with the still
-  else if (s.adaptiveResolution && (interacting_ || (r.lam() && !r.lam()->complete())))
+  else if (s.adaptiveResolution && (interacting_ || !r.precomputeComplete()))
     scale = std::min(scale, adaptiveScale_);  // moving, or the LAM still being rebuilt
   const int rw = std::max(16, static_cast<int>(std::lround(fw * scale)));
   const int rh = std::max(16, static_cast<int>(std::lround(fh * scale)));
@@ -213,7 +210,7 @@ void Viewer::pollStill() {
     state_.messageIsError = o == StillJob::Outcome::kFailed;
     return;
   }
-  // Shade the still with the renderer's own shading, its ATT in place of light 0's shadows.
+  // Shade the still with the renderer's own shading, its ATT in place of each light's shadows.
   if (!loaded_.stillRenderer) loaded_.stillRenderer = std::make_unique<render::Renderer>(*loaded_.scene);
   render::Renderer& sr = *loaded_.stillRenderer;
   shadow::ShadowSettings ss = res.request.settings;
@@ -222,7 +219,8 @@ void Viewer::pollStill() {
   sr.setLight(0, res.request.light);
   const int w = res.attenuation.width(), h = res.attenuation.height();
   sr.renderFrame(res.request.camera, w, h);
-  sr.setShadowImage(res.attenuation.channel(0));
+  for (size_t l = 0; l < res.lightAttenuations.size(); ++l)
+    if (res.lightAttenuations[l].width() > 0) sr.setShadowImage(static_cast<int>(l), res.lightAttenuations[l].channel(0));
   sr.renderFrame(res.request.camera, w, h);
   still_ = std::move(res);
   stillAvailable_ = true;

@@ -4,6 +4,7 @@
 #include "render/gpu_layouts.h"
 
 #include <algorithm>
+#include <sstream>
 
 #include "core/error.h"
 #include "core/projection.h"
@@ -19,17 +20,13 @@ using shadow::Method;
 
 constexpr int kAccumBatch = 32;
 
-const char* shadowDefine(Method m) {
-  switch (m) {
-    case Method::kNone: return "SHADOW_NONE";
-    case Method::kHard: return "SHADOW_HARD";
-    case Method::kPcss: return "SHADOW_PCSS";
-    case Method::kLam: return "SHADOW_LAM";
-    case Method::kAccum:
-    case Method::kRaytrace:
-    case Method::kCbrt: return "SHADOW_TEXTURE";
-  }
-  return "SHADOW_NONE";
+// The define that binds a soft pass's input in shade.frag (shaders/shadow_lookup.glsl).
+const char* softDefine(shadow::ShadowPass p) {
+  return p == shadow::ShadowPass::kLam ? "SHADOW_LAM" : "SHADOW_TEXTURE";  // accum, CPU: a factor per pixel
+}
+
+bool isSoftPass(shadow::ShadowPass p) {
+  return p == shadow::ShadowPass::kLam || p == shadow::ShadowPass::kAccum || p == shadow::ShadowPass::kCpu;
 }
 
 Image readTexture(GLuint tex, int w, int h, int comps, std::vector<std::string> names) {
@@ -47,7 +44,6 @@ Image readTexture(GLuint tex, int w, int h, int comps, std::vector<std::string> 
 
 Renderer::Renderer(const scene::Scene& scene)
     : scene_(scene), lights_(scene.lights), gpuScene_(std::make_unique<GpuScene>(scene)) {
-  region_ = gpuScene_->bounds();
   glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
   gbufferProgram_ = gpu::Program::graphics("mesh.vert", "gbuffer.frag");
   if (gpuScene_->hasTextures())
@@ -57,7 +53,7 @@ Renderer::Renderer(const scene::Scene& scene)
   emptyVao_ = gpu::VertexArray(vao);
   for (scene::Light& l : lights_)
     if (!l.isArea()) {  // a point light's views look at the scene
-      glm::vec3 d = region_.centre() - l.position;
+      glm::vec3 d = gpuScene_->bounds().centre() - l.position;
       if (glm::length(d) > 0.0f) l.direction = glm::normalize(d);
     }
 }
@@ -71,17 +67,17 @@ void Renderer::logPass(const std::string& name) {
 void Renderer::invalidate() {
   precomputeValid_ = false;
   precomputeTimings_ = {};
-  lam_.reset();
+  passes_.clear();
   hardMaps_.reset();
-  accumFaces_.clear();
+  hardKey_.clear();
 }
 
 void Renderer::setSettings(const shadow::ShadowSettings& s) {
   const shadow::ShadowSettings& o = settings_;
   bool changed = s.method != o.method || s.lightSamples != o.lightSamples || s.lamSize != o.lamSize ||
                  s.bias != o.bias || s.maxLayers != o.maxLayers || s.weighting != o.weighting ||
-                 s.seed != o.seed || s.keepSamples != o.keepSamples ||
-                 s.singleView != o.singleView;
+                 s.seed != o.seed || s.keepSamples != o.keepSamples || s.singleView != o.singleView ||
+                 s.lamBudgetMiB != o.lamBudgetMiB || s.lightModes != o.lightModes;
   settings_ = s;
   if (changed) invalidate();
 }
@@ -92,12 +88,61 @@ void Renderer::setLight(int i, const scene::Light& light) {
   invalidate();
 }
 
+void Renderer::setView(const scene::Camera& camera, int width, int height) {
+  glm::vec2 nf = scene_.nearFar(camera.position);
+  glm::mat4 viewProj = reversedZPerspective(camera.fovY, float(width) / float(height), nf.x, nf.y) * camera.view();
+  shadow::PlanView v = shadow::planView(camera, width, height, viewProj);
+  const bool same = haveView_ && v.viewProj == view_.viewProj && v.eye == view_.eye &&
+                    v.pixelsPerRadian == view_.pixelsPerRadian;
+  if (same) return;
+  view_ = v;
+  haveView_ = true;
+  if (precomputeValid_) replan();
+}
+
+void Renderer::setShadowOutputLight(int light) {
+  PENUMBRA_CHECK(light >= 0 && light < static_cast<int>(lights_.size()), "shadow output light index");
+  shadowLight_ = light;
+}
+
+const Lam* Renderer::lam(int light) const {
+  for (size_t l = 0; l < passes_.size() && l < plan_.lights.size(); ++l)
+    if ((light < 0 || static_cast<int>(l) == light) && plan_.lights[l].pass == shadow::ShadowPass::kLam &&
+        passes_[l].lam)
+      return passes_[l].lam.get();
+  return nullptr;
+}
+
+float Renderer::epsilonMetres(int light) const {
+  return light >= 0 && light < static_cast<int>(passes_.size()) ? passes_[light].epsilon : 0.0f;
+}
+
+int Renderer::lamViewsDone() const {
+  int n = 0;
+  for (size_t l = 0; l < passes_.size(); ++l)
+    if (const Lam* lam = this->lam(static_cast<int>(l))) n += lam->stats().viewsDone;
+  return n;
+}
+
 bool Renderer::precomputeComplete() const {
-  return precomputeValid_ && (!lam_ || lam_->complete());
+  if (!precomputeValid_) return false;
+  for (size_t l = 0; l < passes_.size(); ++l)
+    if (plan_.lights[l].pass == shadow::ShadowPass::kLam && !passes_[l].lam->complete()) return false;
+  return true;
 }
 
 void Renderer::buildHardMaps() {
+  std::string key;
+  for (size_t l = 0; l < lights_.size(); ++l) {
+    shadow::ShadowPass pass = plan_.lights[l].pass;
+    if (pass == shadow::ShadowPass::kHardMap || pass == shadow::ShadowPass::kPcss)
+      key += std::to_string(l) + ":" + std::to_string(plan_.lights[l].faces.size()) + " ";
+  }
+  key += std::to_string(settings_.lamSize);
+  if (key == hardKey_) return;
+  hardKey_ = key;
   hardViews_.clear();
+  hardMaps_.reset();
   hardSlot_.assign(lights_.size(), -1);
   hardFaces_.assign(lights_.size(), 0);
   for (size_t l = 0; l < lights_.size(); ++l) {
@@ -117,57 +162,105 @@ void Renderer::buildHardMaps() {
   logPass("hard_maps");
 }
 
+void Renderer::replan() {
+  plan_ = shadow::makePlan(lights_, regions_, gpuScene_->hasTextures(), settings_, haveView_ ? &view_ : nullptr);
+  passes_.resize(lights_.size());
+  shadePasses_.assign(1, ShadePass{});
+  bool anyPcss = false;
+  for (size_t l = 0; l < lights_.size(); ++l) {
+    const scene::Light& light = lights_[l];
+    const shadow::LightPlan& lp = plan_.lights[l];
+    const Bounds3& region = regions_[l].bounds;
+    LightPasses& st = passes_[l];
+    const shadow::LightFace face0 = lp.faces.empty() ? shadow::singleFace(light) : lp.faces[0];
+    const shadow::LightView centre = shadow::fitLightView(light, face0, light.position, region, lp.resolution);
+    st.epsilon = settings_.bias >= 0.0f ? settings_.bias : shadow::defaultEpsilon(centre, region);
+    st.epsilonRel = shadow::relativeEpsilon(st.epsilon, centre, region);
+    anyPcss |= lp.pass == shadow::ShadowPass::kPcss;
+    if (lp.pass == shadow::ShadowPass::kLam &&
+        (!st.lam || st.lamSamples != lp.samples || st.lamResolution != lp.resolution)) {
+      LamConfig c;
+      c.samples = lp.samples;
+      c.resolution = lp.resolution;
+      c.maxLayers = settings_.maxLayers;
+      c.epsilonRel = st.epsilonRel;
+      c.biasRel = st.epsilonRel;
+      c.weighted = settings_.weighting == shadow::LamWeighting::kIrradiance;
+      c.seed = settings_.seed;
+      c.faces = lp.faces;
+      st.lam = std::make_unique<Lam>(light, region, c);
+      st.lamSamples = lp.samples;
+      st.lamResolution = lp.resolution;
+      // Added by a camera move: one view now, so no frame shows it empty; precompute() goes on.
+      if (precomputeValid_) {
+        st.lam->build(*gpuScene_, 1);
+        precomputeTimings_.viewsMs += st.lam->stats().viewsMs;
+        precomputeTimings_.mergeMs += st.lam->stats().mergeMs;
+        logPass("lam_precompute");
+      }
+    }
+    if (lp.pass == shadow::ShadowPass::kAccum &&
+        (st.accumFaces.empty() || st.accumSamples != lp.samples || st.accumResolution != lp.resolution)) {
+      const std::vector<glm::vec3> eyes = scene::lightSamples(light, lp.samples, settings_.seed);
+      std::vector<shadow::LightView> centres;
+      st.accumFaces.clear();
+      for (const shadow::LightFace& f : lp.faces) {
+        AccumFace a;
+        a.views = shadow::fitLightViews(light, f, eyes, region, lp.resolution);
+        DepthViews::uploadViews(a.ssbo, a.views);
+        if (shadow::eyesOnViewPlane(f)) a.uniforms = std::make_unique<SampleViewsUniforms>(a.views, light.position);
+        st.accumFaces.push_back(std::move(a));
+        centres.push_back(shadow::fitLightView(light, f, light.position, region, lp.resolution));
+      }
+      DepthViews::uploadViews(st.accumFaceViews, centres);
+      st.accumBatch = std::make_unique<DepthViews>(lp.resolution, std::min(kAccumBatch, lp.samples));
+      st.accumSamples = lp.samples;
+      st.accumResolution = lp.resolution;
+      if (!accumProgram_.id()) accumProgram_ = gpu::Program::compute("accum_vote.comp");
+    }
+    if (isSoftPass(lp.pass)) {
+      if (shadePasses_[0].softLight < 0) {
+        shadePasses_[0].softLight = static_cast<int>(l);
+        shadePasses_[0].defines = softDefine(lp.pass);
+      } else {
+        shadePasses_.push_back({softDefine(lp.pass), static_cast<int>(l)});
+      }
+    }
+  }
+  if (anyPcss) shadePasses_[0].defines += shadePasses_[0].defines.empty() ? "SHADOW_PCSS" : " SHADOW_PCSS";
+  buildHardMaps();
+  uploadLights();  // after the hard-map slots and shade passes are known
+}
+
 bool Renderer::precompute(int maxLamViews) {
   if (!precomputeValid_) {
     PENUMBRA_CHECK(!lights_.empty(), "scene without lights");
     regions_.clear();
     for (const scene::Light& l : lights_) regions_.push_back(shadow::lightRegion(scene_, l));
-    region_ = regions_[0].bounds;
-    plan_ = shadow::makePlan(lights_, regions_, gpuScene_->hasTextures(), settings_);
-    const scene::Light& light0 = lights_[0];
-    const std::vector<shadow::LightFace>& faces0 = plan_.lights[0].faces;
-    shadow::LightView centre = shadow::fitLightView(light0, faces0.empty() ? shadow::singleFace(light0) : faces0[0],
-                                                    light0.position, region_, settings_.lamSize);
-    epsilon_ = settings_.bias >= 0.0f ? settings_.bias : shadow::defaultEpsilon(centre, region_);
-    epsilonRel_ = shadow::relativeEpsilon(epsilon_, centre, region_);
-    buildHardMaps();
-    if (plan_.lights[0].pass == shadow::ShadowPass::kLam) {
-      LamConfig c;
-      c.samples = plan_.samples;
-      c.resolution = settings_.lamSize;
-      c.maxLayers = settings_.maxLayers;
-      c.epsilonRel = epsilonRel_;
-      c.biasRel = epsilonRel_;
-      c.weighted = settings_.weighting == shadow::LamWeighting::kIrradiance;
-      c.seed = settings_.seed;
-      c.faces = faces0;
-      lam_ = std::make_unique<Lam>(light0, region_, c);
-    }
-    if (plan_.lights[0].pass == shadow::ShadowPass::kAccum) {
-      const std::vector<glm::vec3> eyes = scene::lightSamples(light0, plan_.samples, settings_.seed);
-      std::vector<shadow::LightView> centres;
-      for (const shadow::LightFace& f : faces0) {
-        AccumFace a;
-        a.views = shadow::fitLightViews(light0, f, eyes, region_, settings_.lamSize);
-        DepthViews::uploadViews(a.ssbo, a.views);
-        if (shadow::eyesOnViewPlane(f))
-          a.uniforms = std::make_unique<SampleViewsUniforms>(a.views, light0.position);
-        accumFaces_.push_back(std::move(a));
-        centres.push_back(shadow::fitLightView(light0, f, light0.position, region_, settings_.lamSize));
-      }
-      DepthViews::uploadViews(accumFaceViewsSsbo_, centres);
-      accumBatch_ = std::make_unique<DepthViews>(settings_.lamSize, std::min(kAccumBatch, plan_.samples));
-      if (!accumProgram_.id()) accumProgram_ = gpu::Program::compute("accum_vote.comp");
-    }
-    uploadLights();  // after the hard-map slots are known
+    replan();
     precomputeValid_ = true;
   }
-  if (lam_ && !lam_->complete()) {
-    LamStats before = lam_->stats();
-    lam_->build(*gpuScene_, maxLamViews);
-    precomputeTimings_.viewsMs += lam_->stats().viewsMs - before.viewsMs;
-    precomputeTimings_.mergeMs += lam_->stats().mergeMs - before.mergeMs;
+  // Progressive: the incomplete LAM nearest to done first, until the views are spent.
+  int budget = maxLamViews;
+  while (budget > 0) {
+    int pick = -1;
+    double best = -1.0;
+    for (size_t l = 0; l < passes_.size(); ++l) {
+      const Lam* lam = plan_.lights[l].pass == shadow::ShadowPass::kLam ? passes_[l].lam.get() : nullptr;
+      if (!lam || lam->complete()) continue;
+      double done = double(lam->stats().viewsDone) / double(std::max(lam->stats().viewsTotal, 1));
+      if (done > best) best = done, pick = static_cast<int>(l);
+    }
+    if (pick < 0) break;
+    Lam& lam = *passes_[pick].lam;
+    LamStats before = lam.stats();
+    lam.build(*gpuScene_, budget);
+    precomputeTimings_.viewsMs += lam.stats().viewsMs - before.viewsMs;
+    precomputeTimings_.mergeMs += lam.stats().mergeMs - before.mergeMs;
+    const int done = lam.stats().viewsDone - before.viewsDone;
     logPass("lam_precompute");
+    if (done <= 0) break;
+    if (budget != INT_MAX) budget -= done;
   }
   return precomputeComplete();
 }
@@ -182,7 +275,7 @@ void Renderer::ensureTargets(int w, int h) {
   depth_ = gpu::createTexture2D(GL_DEPTH_COMPONENT32F, w, h);
   color_ = gpu::createTexture2D(GL_RGBA32F, w, h, GL_LINEAR);
   shadow_ = gpu::createTexture2D(GL_RG32F, w, h);
-  shadowInput_ = gpu::createTexture2D(GL_RG32F, w, h);
+  for (LightPasses& st : passes_) st.shadowInput = {};  // recreated at the new size when used
   GLuint fbos[2];
   glCreateFramebuffers(2, fbos);
   gbufferFbo_ = gpu::Framebuffer(fbos[0]);
@@ -200,8 +293,22 @@ void Renderer::ensureTargets(int w, int h) {
   gpu::checkFramebuffer(fbos[1], "shade");
 }
 
-void Renderer::setShadowImage(const Image& factor) {
+namespace {
+// Light l's per-pixel factor target at the frame's size (zero: fully shadowed until written).
+gpu::Texture& shadowInputOf(gpu::Texture& t, int w, int h) {
+  if (!t) {
+    t = gpu::createTexture2D(GL_RG32F, w, h);
+    const float zero[4] = {0, 0, 0, 0};
+    glClearTexImage(t.id(), 0, GL_RG, GL_FLOAT, zero);
+  }
+  return t;
+}
+}  // namespace
+
+void Renderer::setShadowImage(int light, const Image& factor) {
+  PENUMBRA_CHECK(light >= 0 && light < static_cast<int>(lights_.size()), "shadow image light index");
   PENUMBRA_CHECK(factor.width() == width_ && factor.height() == height_, "shadow image size");
+  if (passes_.size() < lights_.size()) passes_.resize(lights_.size());
   std::vector<float> rg(static_cast<size_t>(width_) * height_ * 2);
   for (int y = 0; y < height_; ++y)
     for (int x = 0; x < width_; ++x) {
@@ -209,26 +316,28 @@ void Renderer::setShadowImage(const Image& factor) {
       rg[i] = factor.at(x, y, 0);
       rg[i + 1] = 1.0f;
     }
-  glTextureSubImage2D(shadowInput_.id(), 0, 0, 0, width_, height_, GL_RG, GL_FLOAT, rg.data());
+  gpu::Texture& t = shadowInputOf(passes_[light].shadowInput, width_, height_);
+  glTextureSubImage2D(t.id(), 0, 0, 0, width_, height_, GL_RG, GL_FLOAT, rg.data());
 }
 
-void Renderer::runAccumulation() {
+void Renderer::runAccumulation(int light) {
+  LightPasses& st = passes_[light];
+  gpu::Texture& target = shadowInputOf(st.shadowInput, width_, height_);
   const float zero[4] = {0, 0, 0, 0};
-  glClearTexImage(shadowInput_.id(), 0, GL_RG, GL_FLOAT, zero);
+  glClearTexImage(target.id(), 0, GL_RG, GL_FLOAT, zero);
   const gpu::Program& p = accumProgram_;
-  const int faces = static_cast<int>(accumFaces_.size());
+  const int faces = static_cast<int>(st.accumFaces.size());
   for (int face = 0; face < faces; ++face) {
-    const AccumFace& af = accumFaces_[face];
+    const AccumFace& af = st.accumFaces[face];
     const int n = static_cast<int>(af.views.size());
-    for (int first = 0; first < n; first += accumBatch_->capacity()) {
-      int count = std::min(accumBatch_->capacity(), n - first);
-      accumBatch_->render(*gpuScene_, af.views, first, count);
+    for (int first = 0; first < n; first += st.accumBatch->capacity()) {
+      int count = std::min(st.accumBatch->capacity(), n - first);
+      st.accumBatch->render(*gpuScene_, af.views, first, count);
       glProgramUniform2i(p.id(), p.location("uSize"), width_, height_);
       p.set("uViewFirst", first);
       p.set("uViewCount", count);
-      p.set("uBiasRel", epsilonRel_);
-      p.set("uLightCentre", lights_[0].position);
-      p.set("uLightDir", lights_[0].direction);
+      p.set("uBiasRel", st.epsilonRel);
+      p.set("uLightDir", lights_[light].direction);
       p.set("uWeighted", settings_.weighting == shadow::LamWeighting::kIrradiance ? 1 : 0);
       p.set("uFace", face);
       p.set("uFaceCount", faces);
@@ -237,10 +346,10 @@ void Renderer::runAccumulation() {
       p.use();
       glBindTextureUnit(BIND_TEX_GBUFFER_POSITION, position_.id());
       glBindTextureUnit(BIND_TEX_GBUFFER_NORMAL, normal_.id());
-      glBindTextureUnit(BIND_TEX_VIEW_MAPS, accumBatch_->texture());
+      glBindTextureUnit(BIND_TEX_VIEW_MAPS, st.accumBatch->texture());
       glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BIND_SSBO_VIEWS, af.ssbo.id());
-      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BIND_SSBO_FACE_VIEWS, accumFaceViewsSsbo_.id());
-      glBindImageTexture(BIND_IMAGE_OUTPUT, shadowInput_.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RG32F);
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BIND_SSBO_FACE_VIEWS, st.accumFaceViews.id());
+      glBindImageTexture(BIND_IMAGE_OUTPUT, target.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RG32F);
       glDispatchCompute((width_ + 7) / 8, (height_ + 7) / 8, 1);
       glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     }
@@ -248,30 +357,37 @@ void Renderer::runAccumulation() {
   logPass("accum_views");
 }
 
-const gpu::Program& Renderer::shadeProgram() {
-  int m = static_cast<int>(settings_.method);
-  if (shadeProgramMethod_ != m) {
-    shadeProgram_ = gpu::Program::graphics("fullscreen.vert", "shade.frag", {shadowDefine(settings_.method)});
-    shadeProgramMethod_ = m;
-  }
-  return shadeProgram_;
+const gpu::Program& Renderer::shadeProgram(const std::string& defines) {
+  for (const auto& [key, program] : shadePrograms_)
+    if (key == defines) return program;
+  std::vector<std::string> list;
+  std::istringstream in(defines);
+  for (std::string d; in >> d;) list.push_back(d);
+  shadePrograms_.emplace_back(defines, gpu::Program::graphics("fullscreen.vert", "shade.frag", list));
+  return shadePrograms_.back().second;
 }
 
 void Renderer::uploadLights() {
+  std::vector<int> shadePass(lights_.size(), 0);
+  for (size_t k = 1; k < shadePasses_.size(); ++k) shadePass[shadePasses_[k].softLight] = static_cast<int>(k);
   std::vector<LightGpu> gl;
   std::vector<glm::vec4> outline;
   for (size_t l = 0; l < lights_.size(); ++l) {
     const scene::Light& L = lights_[l];
+    const shadow::ShadowPass pass = plan_.lights[l].pass;
     LightGpu g{};
     float type = L.type == scene::LightType::kPoint ? 0.0f : L.type == scene::LightType::kRect ? 1.0f : 2.0f;
     g.position = glm::vec4(L.position, type);
-    g.direction = glm::vec4(L.direction, L.shadows && settings_.method != Method::kNone ? 1.0f : 0.0f);
+    g.direction = glm::vec4(L.direction, pass != shadow::ShadowPass::kNone ? 1.0f : 0.0f);
     g.radiance = glm::vec4(L.color * L.intensity, 0.0f);
-    g.outline = glm::ivec4(static_cast<int>(outline.size()), 0, l < hardSlot_.size() ? hardSlot_[l] : -1,
-                           l < hardFaces_.size() ? hardFaces_[l] : 0);
+    g.outline = glm::ivec4(static_cast<int>(outline.size()), 0, hardSlot_[l], hardFaces_[l]);
     if (L.isArea())
       for (const glm::vec3& v : L.outline()) outline.emplace_back(v, 1.0f);
     g.outline.y = static_cast<int>(outline.size()) - g.outline.x;
+    const float pcssWidth = L.type == scene::LightType::kDisk ? 2.0f * L.radius : std::sqrt(L.area());
+    g.shade = glm::vec4(static_cast<float>(shadePass[l]),
+                        pass == shadow::ShadowPass::kPcss && L.isArea() ? pcssWidth : 0.0f, passes_[l].epsilonRel,
+                        0.0f);
     gl.push_back(g);
   }
   lightsSsbo_ = gpu::createBuffer(static_cast<GLsizeiptr>(gl.size() * sizeof(LightGpu)), gl.data(), 0);
@@ -280,13 +396,11 @@ void Renderer::uploadLights() {
 }
 
 void Renderer::renderFrame(const scene::Camera& camera, int width, int height) {
+  setView(camera, width, height);
   if (!precomputeValid_) precompute();  // a progressive caller has already started it
   ensureTargets(width, height);
-  eye_ = camera.position;
 
   // G-buffer.
-  glm::vec2 nf = scene_.nearFar(camera.position);
-  glm::mat4 viewProj = reversedZPerspective(camera.fovY, float(width) / float(height), nf.x, nf.y) * camera.view();
   glBindFramebuffer(GL_FRAMEBUFFER, gbufferFbo_.id());
   glViewport(0, 0, width, height);
   glEnable(GL_DEPTH_TEST);
@@ -299,40 +413,50 @@ void Renderer::renderFrame(const scene::Camera& camera, int width, int height) {
   glClearNamedFramebufferfv(gbufferFbo_.id(), GL_DEPTH, 0, zero);
   for (const gpu::Program* p : {&gbufferProgram_, &gbufferTexturedProgram_}) {
     if (!p->id()) continue;
-    p->set("uViewProj", viewProj);
+    p->set("uViewProj", view_.viewProj);
     p->set("uEye", camera.position);
   }
   glEnable(GL_FRAMEBUFFER_SRGB);  // encode albedo into its sRGB target
   gpuScene_->drawShaded(gbufferProgram_, gbufferTexturedProgram_.id() ? gbufferTexturedProgram_ : gbufferProgram_);
   logPass("gbuffer");
-
   glDisable(GL_FRAMEBUFFER_SRGB);
 
   // Per-frame shadow passes.
-  if (settings_.method == Method::kAccum && !accumFaces_.empty()) runAccumulation();
+  for (size_t l = 0; l < lights_.size(); ++l)
+    if (plan_.lights[l].pass == shadow::ShadowPass::kAccum) runAccumulation(static_cast<int>(l));
 
-  // Shading.
-  const gpu::Program& shade = shadeProgram();
+  // Shading: pass 0 replaces, the others add.
   glBindFramebuffer(GL_FRAMEBUFFER, shadeFbo_.id());
   glDisable(GL_DEPTH_TEST);
-  shade.set("uLightCount", static_cast<int>(lights_.size()));
-  shade.set("uAmbient", scene_.ambient);
-  shade.set("uBiasRel", epsilonRel_);
-  if (settings_.method == Method::kPcss && !lights_.empty())
-    shade.set("uPcssLightSize", lights_[0].type == scene::LightType::kDisk ? 2.0f * lights_[0].radius
-                                                                            : std::sqrt(lights_[0].area()));
-  glBindTextureUnit(BIND_TEX_GBUFFER_POSITION, position_.id());
-  glBindTextureUnit(BIND_TEX_GBUFFER_NORMAL, normal_.id());
-  glBindTextureUnit(BIND_TEX_GBUFFER_ALBEDO, albedo_.id());
-  if (hardMaps_) glBindTextureUnit(BIND_TEX_VIEW_MAPS, hardMaps_->texture());
-  glBindTextureUnit(BIND_TEX_SHADOW_INPUT, shadowInput_.id());
-  if (lam_) lam_->bindForDisplay(shade);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BIND_SSBO_LIGHTS, lightsSsbo_.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BIND_SSBO_OUTLINES, outlinesSsbo_.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BIND_SSBO_HARD_VIEWS, hardViewsSsbo_.id());
-  shade.use();
-  glBindVertexArray(emptyVao_.id());
-  glDrawArrays(GL_TRIANGLES, 0, 3);
+  for (size_t k = 0; k < shadePasses_.size(); ++k) {
+    const ShadePass& sp = shadePasses_[k];
+    const gpu::Program& shade = shadeProgram(sp.defines);
+    shade.set("uLightCount", static_cast<int>(lights_.size()));
+    shade.set("uAmbient", k == 0 ? scene_.ambient : glm::vec3(0.0f));
+    shade.set("uPass", static_cast<int>(k));
+    shade.set("uShadowLight", shadowLight_);
+    shade.set("uSoftLight", sp.softLight);
+    glBindTextureUnit(BIND_TEX_GBUFFER_POSITION, position_.id());
+    glBindTextureUnit(BIND_TEX_GBUFFER_NORMAL, normal_.id());
+    glBindTextureUnit(BIND_TEX_GBUFFER_ALBEDO, albedo_.id());
+    if (hardMaps_) glBindTextureUnit(BIND_TEX_VIEW_MAPS, hardMaps_->texture());
+    if (sp.softLight >= 0) {
+      LightPasses& st = passes_[sp.softLight];
+      if (plan_.lights[sp.softLight].pass == shadow::ShadowPass::kLam) st.lam->bindForDisplay(shade);
+      else glBindTextureUnit(BIND_TEX_SHADOW_INPUT, shadowInputOf(st.shadowInput, width_, height_).id());
+    }
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BIND_SSBO_LIGHTS, lightsSsbo_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BIND_SSBO_OUTLINES, outlinesSsbo_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BIND_SSBO_HARD_VIEWS, hardViewsSsbo_.id());
+    if (k == 1) {
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_ONE, GL_ONE);
+    }
+    shade.use();
+    glBindVertexArray(emptyVao_.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+  }
+  glDisable(GL_BLEND);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   logPass("shade");
 }

@@ -25,6 +25,11 @@ struct PrecomputeTimings {
   double totalMs() const { return viewsMs + mergeMs; }
 };
 
+// Every light gets the pass its plan (shadow/plan.h) names: area lights the method's soft
+// pass each (a LAM, an accumulation or a CPU-traced factor per light), point lights and
+// sub-pixel penumbrae shadow maps, lights with nothing to shadow or out of view none. Shading
+// draws one pass for the lights without a soft input plus the first soft light, then one
+// additive pass per further soft light (shaders/shade.frag).
 class Renderer {
  public:
   // Uploads the scene; needs a current GL 4.5 context. The scene must outlive the renderer.
@@ -35,11 +40,18 @@ class Renderer {
   // move never does.
   void setSettings(const shadow::ShadowSettings& settings);
   const shadow::ShadowSettings& settings() const { return settings_; }
-  // Replaces light i (moved, resized, recoloured): invalidates that light's precompute.
+  // Replaces light i (moved, resized, recoloured): invalidates the precompute.
   void setLight(int i, const scene::Light& light);
+  // The view the plan's view-dependent choices follow (a light out of view gets no pass, a
+  // sub-pixel penumbra a shadow map). renderFrame sets it; set it before precompute() so that
+  // no light out of view is precomputed. A change re-plans; a light's precompute, once built,
+  // is kept while the plan asks for the same one (so a light that comes back into view does
+  // not rebuild).
+  void setView(const scene::Camera& camera, int width, int height);
 
-  // Brings the precompute up to date: hard shadow maps and, for lam, the LAM; `maxLamViews`
-  // bounds the LAM views voted in this call (progressive rebuild). True when complete.
+  // Brings the precompute up to date: hard shadow maps and the LAMs; `maxLamViews` bounds the
+  // LAM views voted in this call (progressive rebuild), spent on the LAM nearest to done
+  // first. True when complete.
   bool precompute(int maxLamViews = INT_MAX);
   bool precomputeComplete() const;
   // The plan in force: valid after precompute().
@@ -49,23 +61,28 @@ class Renderer {
 
   // Renders one frame (G-buffer, the per-frame shadow passes, shading) at width x height.
   // Runs precompute() in full first if it was invalidated and not restarted since; a LAM
-  // still being built progressively is used as it is (normalized by the views so far).
+  // still being built progressively is used as it is (normalized by the views so far), and so
+  // is one the camera's move has just added (one view voted: precompute() builds the rest).
   void renderFrame(const scene::Camera& camera, int width, int height);
 
-  // For CPU methods (raytrace, cbrt): light 0's shadow factor per pixel (row 0 at the top),
-  // used by the next renderFrame's shading.
-  void setShadowImage(const Image& factor);
+  // For CPU passes (raytrace, cbrt): light `light`'s shadow factor per pixel (row 0 at the
+  // top), used by the next renderFrame's shading. The frame's size must be set (renderFrame).
+  void setShadowImage(int light, const Image& factor);
+  // Which light's shadow factor readShadow() and shadowTexture() carry (default 0).
+  void setShadowOutputLight(int light);
+  int shadowOutputLight() const { return shadowLight_; }
   // G-buffer read-back (row 0 at the top): world position (X, Y, Z, A coverage) and the
   // shading (NX, NY, NZ) and geometric (GX, GY, GZ) unit normals, facing the camera.
   Image readPositions() const;
   Image readNormals() const;
-  // Colour (R, G, B, A linear) and light 0's shadow factor (Y, A coverage), row 0 at the top.
+  // Colour (R, G, B, A linear) and the output light's shadow factor (Y, A coverage), row 0
+  // at the top.
   Image readColor() const;
   Image readShadow() const;
   GLuint colorTexture() const { return color_.id(); }
-  // The last frame's other targets (GL names), for the previewer's debug views: light 0's
-  // shadow factor (RG32F: factor, coverage), world positions (RGBA32F: XYZ, coverage) and the
-  // octahedral normals (RGBA16F: shading, geometric); and their size in pixels.
+  // The last frame's other targets (GL names), for the previewer's debug views: the output
+  // light's shadow factor (RG32F: factor, coverage), world positions (RGBA32F: XYZ, coverage)
+  // and the octahedral normals (RGBA16F: shading, geometric); and their size in pixels.
   GLuint shadowTexture() const { return shadow_.id(); }
   GLuint positionTexture() const { return position_.id(); }
   GLuint normalTexture() const { return normal_.id(); }
@@ -77,63 +94,83 @@ class Renderer {
   // Names of the passes run since the last clearPassLog(), in order, each once.
   const std::vector<std::string>& passLog() const { return passLog_; }
   void clearPassLog() { passLog_.clear(); }
-  const Lam* lam() const { return lam_.get(); }
+  // Light `light`'s LAM while the plan gives it one, else null; -1: the first light's that has one.
+  const Lam* lam(int light = -1) const;
+  // Views voted so far over every LAM the plan has (the progressive rebuild's progress).
+  int lamViewsDone() const;
   const scene::Scene& scene() const { return scene_; }
+  const std::vector<scene::Light>& lights() const { return lights_; }
   const GpuScene& gpuScene() const { return *gpuScene_; }
   size_t triangleCount() const { return gpuScene_->triangleCount(); }
-  // Epsilon in metres in use (settings().bias, or the derived default once precomputed).
-  float epsilonMetres() const { return epsilon_; }
+  // Epsilon in metres in use for light `light` (settings().bias, or the derived default once
+  // precomputed).
+  float epsilonMetres(int light = 0) const;
 
  private:
   void logPass(const std::string& name);
   void invalidate();
+  void replan();
   void ensureTargets(int width, int height);
   void buildHardMaps();
-  void runAccumulation();
-  const gpu::Program& shadeProgram();
+  void runAccumulation(int light);
+  const gpu::Program& shadeProgram(const std::string& defines);
   void uploadLights();
 
-  const scene::Scene& scene_;
-  std::vector<scene::Light> lights_;
-  shadow::ShadowSettings settings_;
-  std::unique_ptr<GpuScene> gpuScene_;
-  Bounds3 region_;  // what light 0's views cover: shadow::shadowRegion (valid after precompute)
-  std::vector<shadow::LightRegion> regions_;  // every light's (regions_[0].bounds == region_)
-
-  // Precompute state.
-  bool precomputeValid_ = false;
-  shadow::RenderPlan plan_;
-  PrecomputeTimings precomputeTimings_;
-  float epsilon_ = 0.0f;
-  float epsilonRel_ = 0.0f;
-  std::unique_ptr<Lam> lam_;
-  std::unique_ptr<DepthViews> hardMaps_;
-  std::vector<shadow::LightView> hardViews_;
-  std::vector<int> hardSlot_;   // per light: its first hard map, -1 for none
-  std::vector<int> hardFaces_;  // per light: its hard maps, one per face
-  gpu::Buffer hardViewsSsbo_;
-
-  // Accumulation (per frame): per face of light 0, its N sample views.
+  // Accumulation (per frame): per face of a light, its N sample views.
   struct AccumFace {
     std::vector<shadow::LightView> views;
     gpu::Buffer ssbo;
     std::unique_ptr<SampleViewsUniforms> uniforms;  // null for a side face (lam.h)
   };
-  std::vector<AccumFace> accumFaces_;
-  gpu::Buffer accumFaceViewsSsbo_;  // the faces' centre views: which face a pixel belongs to
-  std::unique_ptr<DepthViews> accumBatch_;
+  // One light's passes and what they were built for: kept across re-plans that ask for the
+  // same (a camera move), rebuilt when the plan asks for a different one.
+  struct LightPasses {
+    float epsilon = 0.0f, epsilonRel = 0.0f;
+    std::unique_ptr<Lam> lam;
+    int lamSamples = 0, lamResolution = 0;
+    std::vector<AccumFace> accumFaces;
+    gpu::Buffer accumFaceViews;  // the faces' centre views: which face a pixel belongs to
+    std::unique_ptr<DepthViews> accumBatch;
+    int accumSamples = 0, accumResolution = 0;
+    gpu::Texture shadowInput;  // RG32F at the frame's size: accumulated or CPU-traced factor
+  };
+  // One shade pass: its defines and the soft light whose input it binds (-1: none).
+  struct ShadePass {
+    std::string defines;
+    int softLight = -1;
+  };
+
+  const scene::Scene& scene_;
+  std::vector<scene::Light> lights_;
+  shadow::ShadowSettings settings_;
+  std::unique_ptr<GpuScene> gpuScene_;
+  std::vector<shadow::LightRegion> regions_;  // per light: what its views cover
+
+  // Precompute state.
+  bool precomputeValid_ = false;
+  bool haveView_ = false;
+  shadow::PlanView view_;
+  shadow::RenderPlan plan_;
+  PrecomputeTimings precomputeTimings_;
+  std::vector<LightPasses> passes_;  // per light
+  std::vector<ShadePass> shadePasses_;
+  std::unique_ptr<DepthViews> hardMaps_;
+  std::vector<shadow::LightView> hardViews_;
+  std::vector<int> hardSlot_;   // per light: its first hard map, -1 for none
+  std::vector<int> hardFaces_;  // per light: its hard maps, one per face
+  std::string hardKey_;         // which lights and faces hardMaps_ holds
+  gpu::Buffer hardViewsSsbo_;
   gpu::Program accumProgram_;
 
   // Frame targets.
   int width_ = 0, height_ = 0;
+  int shadowLight_ = 0;
   gpu::Framebuffer gbufferFbo_, shadeFbo_;
-  gpu::Texture position_, normal_, albedo_, depth_, color_, shadow_, shadowInput_;
+  gpu::Texture position_, normal_, albedo_, depth_, color_, shadow_;
   gpu::Program gbufferProgram_, gbufferTexturedProgram_;
-  gpu::Program shadeProgram_;
-  int shadeProgramMethod_ = -1;
+  std::vector<std::pair<std::string, gpu::Program>> shadePrograms_;  // by defines
   gpu::Buffer lightsSsbo_, outlinesSsbo_;
   gpu::VertexArray emptyVao_;
-  glm::vec3 eye_{0.0f};
   std::vector<std::string> passLog_;
 };
 

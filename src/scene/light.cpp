@@ -6,6 +6,27 @@
 
 namespace penumbra::scene {
 
+namespace {
+constexpr struct {
+  ShadowMode mode;
+  const char* name;
+} kShadowModes[] = {{ShadowMode::kAuto, "auto"}, {ShadowMode::kSoft, "soft"}, {ShadowMode::kHard, "hard"},
+                    {ShadowMode::kOff, "off"}};
+}  // namespace
+
+const char* shadowModeName(ShadowMode m) {
+  for (const auto& e : kShadowModes)
+    if (e.mode == m) return e.name;
+  return "?";
+}
+
+std::optional<ShadowMode> parseShadowMode(const std::string& name) {
+  for (const auto& e : kShadowModes)
+    if (name == e.name) return e.mode;
+  return std::nullopt;
+}
+
+
 float Light::area() const {
   switch (type) {
     case LightType::kRect: return size.x * size.y;

@@ -1,5 +1,7 @@
 // Lights: point, rect and disk area lights, their geometry and sampling. Units: metres.
 #pragma once
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "core/math.h"
@@ -12,6 +14,12 @@ enum class LightType { kPoint, kRect, kDisk };
 // nothing from it. Emission: `color * intensity` is the radiance L of an area light
 // (uniform, Lambertian emitter) and the radiant intensity I of a point light, so that the
 // unoccluded irradiance is E = L * integral cos_i cos_l / r^2 dA, or E = I cos_i / r^2.
+// How much of the run's shadow method one light gets: auto (the plan decides, see
+// shadow/plan.h), soft (the method, never lowered), hard (a shadow map), off (unshadowed).
+enum class ShadowMode { kAuto, kSoft, kHard, kOff };
+const char* shadowModeName(ShadowMode m);
+std::optional<ShadowMode> parseShadowMode(const std::string& name);  // nullopt: unknown
+
 struct Light {
   LightType type = LightType::kRect;
   glm::vec3 position{0.0f, 3.0f, 0.0f};   // centre
@@ -22,6 +30,7 @@ struct Light {
   glm::vec3 color{1.0f};
   float intensity = 1.0f;
   bool shadows = true;
+  ShadowMode shadowMode = ShadowMode::kAuto;  // scene files: "shadow_mode"
 
   bool isArea() const { return type != LightType::kPoint; }
   // right = normalize(cross(direction, up)); up' = cross(right, direction) (= up once

@@ -64,7 +64,7 @@ struct Scene {
   std::vector<Mesh> meshes;
   std::vector<Material> materials;
   std::vector<Texture> textures;
-  std::vector<Light> lights;  // lights[0] is the light attenuation outputs refer to
+  std::vector<Light> lights;  // attenuation outputs show light --light (default 0)
   Camera camera;
   bool hasCamera = false;  // false: camera was framed from the bounds
   glm::vec3 ambient{0.0f}; // ambient irradiance-like term: colour = albedo * ambient + ...

@@ -230,16 +230,18 @@ Light readLight(const Reader& r, const json& o, const std::string& at) {
   r.object(o, at);
   std::string type = r.string(r.require(o, "type", at), sub(at, "type"));
   Light l;
-  Keys all = {"type", "position", "direction", "up", "size", "radius", "color", "intensity", "shadows"};
+  Keys all = {"type", "position", "direction", "up", "size", "radius", "color", "intensity", "shadows", "shadow_mode"};
   if (type == "rect") {
     l.type = LightType::kRect;
-    r.keys(o, at, {"type", "position", "direction", "up", "size", "color", "intensity", "shadows"}, all, "a rect light");
+    r.keys(o, at, {"type", "position", "direction", "up", "size", "color", "intensity", "shadows", "shadow_mode"}, all,
+           "a rect light");
   } else if (type == "disk") {
     l.type = LightType::kDisk;
-    r.keys(o, at, {"type", "position", "direction", "radius", "color", "intensity", "shadows"}, all, "a disk light");
+    r.keys(o, at, {"type", "position", "direction", "radius", "color", "intensity", "shadows", "shadow_mode"}, all,
+           "a disk light");
   } else if (type == "point") {
     l.type = LightType::kPoint;
-    r.keys(o, at, {"type", "position", "color", "intensity", "shadows"}, all, "a point light");
+    r.keys(o, at, {"type", "position", "color", "intensity", "shadows", "shadow_mode"}, all, "a point light");
   } else {
     r.fail(sub(at, "type"), "unknown light type \"" + type + "\" (expected \"rect\", \"disk\" or \"point\")");
   }
@@ -269,6 +271,12 @@ Light readLight(const Reader& r, const json& o, const std::string& at) {
     if (l.intensity < 0.0f) r.fail(sub(at, "intensity"), "must be >= 0");
   }
   if (auto it = o.find("shadows"); it != o.end()) l.shadows = r.boolean(*it, sub(at, "shadows"));
+  if (auto it = o.find("shadow_mode"); it != o.end()) {
+    std::string m = r.string(*it, sub(at, "shadow_mode"));
+    std::optional<ShadowMode> mode = parseShadowMode(m);
+    if (!mode) r.fail(sub(at, "shadow_mode"), "unknown mode \"" + m + "\" (expected auto, soft, hard or off)");
+    l.shadowMode = *mode;
+  }
   if (!l.orthonormalize()) r.fail(sub(at, "up"), "must not be parallel to direction");
   return l;
 }

@@ -1,6 +1,7 @@
 // makePlan and formatPlan.
 #include "shadow/plan.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -22,7 +23,28 @@ const char* passName(ShadowPass p) {
 }
 
 bool RenderPlan::runsLamPrecompute() const {
-  return !lights.empty() && lights[0].pass == ShadowPass::kLam;
+  for (const LightPlan& l : lights)
+    if (l.pass == ShadowPass::kLam) return true;
+  return false;
+}
+
+size_t lamMemoryBytes(int resolution, int layers, int faces, int samples) {
+  // Per texel: display entries (RG32UI, 8 bytes) and the build's peel and vote layers (two
+  // RGBA32F, 32 bytes) per layer and face; the previous-layer and peel-depth targets (20);
+  // up to 16 resident fallback views per face and a batch of up to 32 sample views (DEPTH32F).
+  const size_t texels = static_cast<size_t>(resolution) * resolution;
+  const size_t perTexel = static_cast<size_t>(layers) * faces * 40 + 20 +
+                          4 * static_cast<size_t>(std::min(samples, 32)) +
+                          4 * static_cast<size_t>(faces) * std::min(samples, 16);
+  return texels * perTexel;
+}
+
+PlanView planView(const scene::Camera& camera, int, int height, const glm::mat4& viewProj) {
+  PlanView v;
+  v.viewProj = viewProj;
+  v.eye = camera.position;
+  v.pixelsPerRadian = static_cast<float>(height) / (2.0f * std::tan(0.5f * camera.fovY));
+  return v;
 }
 
 namespace {
@@ -34,26 +56,99 @@ LightPlan makeLightPlan(ShadowPass pass, std::string why) {
   return p;
 }
 
-LightPlan planLight(size_t index, const scene::Light& l, Method m) {
-  if (!l.shadows) return makeLightPlan(ShadowPass::kNone, "the light has \"shadows\": false");
-  if (m == Method::kNone) return makeLightPlan(ShadowPass::kNone, "method none renders without shadows");
-  if (!l.isArea()) return makeLightPlan(ShadowPass::kHardMap, "a point light casts hard shadows: one shadow map");
-  if (index > 0) return makeLightPlan(ShadowPass::kHardMap, "only light 0 gets the soft method; others a shadow map from their centre");
+ShadowPass softPass(Method m) {
   switch (m) {
-    case Method::kHard: return makeLightPlan(ShadowPass::kHardMap, "method hard: one shadow map from the light's centre");
-    case Method::kPcss: return makeLightPlan(ShadowPass::kPcss, "method pcss: centre shadow map, blocker search, filter");
-    case Method::kLam: return makeLightPlan(ShadowPass::kLam, "area light: layered attenuation map");
-    case Method::kAccum: return makeLightPlan(ShadowPass::kAccum, "method accum: N shadow maps per frame");
+    case Method::kNone: return ShadowPass::kNone;
+    case Method::kHard: return ShadowPass::kHardMap;
+    case Method::kPcss: return ShadowPass::kPcss;
+    case Method::kLam: return ShadowPass::kLam;
+    case Method::kAccum: return ShadowPass::kAccum;
     case Method::kRaytrace:
-    case Method::kCbrt: return makeLightPlan(ShadowPass::kCpu, std::string("method ") + methodName(m) + ": traced on the CPU");
+    case Method::kCbrt: return ShadowPass::kCpu;
+  }
+  return ShadowPass::kNone;
+}
+
+std::string softWhy(Method m) {
+  switch (m) {
+    case Method::kHard: return "method hard: one shadow map from the light's centre";
+    case Method::kPcss: return "method pcss: centre shadow map, blocker search, filter";
+    case Method::kLam: return "area light: layered attenuation map";
+    case Method::kAccum: return "method accum: N shadow maps per frame";
+    case Method::kRaytrace:
+    case Method::kCbrt: return std::string("method ") + methodName(m) + ": traced on the CPU";
     case Method::kNone: break;
   }
-  return makeLightPlan(ShadowPass::kNone, "");
+  return "";
 }
+
+// Whether the box lies entirely outside one of the frustum's side planes (or behind the eye).
+bool outsideView(const Bounds3& b, const glm::mat4& viewProj) {
+  int out[5] = {0, 0, 0, 0, 0};
+  for (int c = 0; c < 8; ++c) {
+    glm::vec4 p = viewProj * glm::vec4((c & 1) ? b.hi.x : b.lo.x, (c & 2) ? b.hi.y : b.lo.y,
+                                       (c & 4) ? b.hi.z : b.lo.z, 1.0f);
+    out[0] += p.x < -p.w;
+    out[1] += p.x > p.w;
+    out[2] += p.y < -p.w;
+    out[3] += p.y > p.w;
+    out[4] += p.w <= 0.0f;
+  }
+  for (int k : out)
+    if (k == 8) return true;
+  return false;
+}
+
+float distanceToBox(const glm::vec3& p, const Bounds3& b) {
+  return glm::length(glm::max(glm::max(b.lo - p, p - b.hi), glm::vec3(0.0f)));
+}
+
+float farthestCorner(const glm::vec3& p, const Bounds3& b) {
+  return glm::length(glm::max(glm::abs(b.lo - p), glm::abs(b.hi - p)));
+}
+
+// The widest penumbra the light can cast, projected to the screen: an occluder at the
+// region's nearest distance d0 from the light and a receiver at its farthest d1 give a
+// penumbra of extent * (d1 - d0) / d0 metres, seen from no nearer than the region.
+float penumbraPixels(const scene::Light& l, const Bounds3& region, const PlanView& v) {
+  const float d0 = distanceToBox(l.position, region), d1 = farthestCorner(l.position, region);
+  const float dc = distanceToBox(v.eye, region);
+  if (!(d0 > 0.0f) || !(dc > 0.0f)) return kInfinity;
+  const float width = 2.0f * l.extentRadius() * (d1 - d0) / d0;
+  return width / dc * v.pixelsPerRadian;
+}
+
+LightPlan planLight(const scene::Light& l, scene::ShadowMode mode, const LightRegion* region, Method m,
+                    const PlanView* view) {
+  if (!l.shadows) return makeLightPlan(ShadowPass::kNone, "the light has \"shadows\": false");
+  if (m == Method::kNone) return makeLightPlan(ShadowPass::kNone, "method none renders without shadows");
+  if (mode == scene::ShadowMode::kOff) return makeLightPlan(ShadowPass::kNone, "shadow mode off");
+  if (view && region && outsideView(region->bounds, view->viewProj))
+    return makeLightPlan(ShadowPass::kNone, "its shadow region is outside the camera's view: no pass, no precompute");
+  if (region && !region->casters)
+    return makeLightPlan(ShadowPass::kNone, "nothing in its reach casts a shadow (every mesh is a receiver-only plane)");
+  if (!l.isArea()) return makeLightPlan(ShadowPass::kHardMap, "a point light casts hard shadows: one shadow map");
+  if (mode == scene::ShadowMode::kHard)
+    return makeLightPlan(ShadowPass::kHardMap, "shadow mode hard: one shadow map from the light's centre");
+  if (m == Method::kHard) return makeLightPlan(ShadowPass::kHardMap, softWhy(m));
+  if (mode == scene::ShadowMode::kAuto && view && region) {
+    float px = penumbraPixels(l, region->bounds, *view);
+    if (px < 1.0f) {
+      std::ostringstream why;
+      why << "its widest penumbra spans " << px << " px on screen: one shadow map from its centre";
+      LightPlan p = makeLightPlan(ShadowPass::kHardMap, why.str());
+      p.penumbraPixels = px;
+      return p;
+    }
+  }
+  return makeLightPlan(softPass(m), softWhy(m));
+}
+
+float luminance(const glm::vec3& c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; }
 
 }  // namespace
 
-RenderPlan makePlan(const scene::Scene& scene, const ShadowSettings& s) {
+RenderPlan makePlan(const scene::Scene& scene, const ShadowSettings& s, const PlanView* view) {
   bool textured = false;
   for (const scene::Mesh& m : scene.meshes)
     if (m.material >= 0 && m.material < static_cast<int>(scene.materials.size()) &&
@@ -61,27 +156,35 @@ RenderPlan makePlan(const scene::Scene& scene, const ShadowSettings& s) {
       textured = true;
   std::vector<LightRegion> regions;
   for (const scene::Light& l : scene.lights) regions.push_back(lightRegion(scene, l));
-  return makePlan(scene.lights, regions, textured, s);
+  return makePlan(scene.lights, regions, textured, s, view);
 }
 
 RenderPlan makePlan(const std::vector<scene::Light>& lights, const std::vector<LightRegion>& regions, bool textured,
-                    const ShadowSettings& s) {
+                    const ShadowSettings& s, const PlanView* view) {
   RenderPlan plan;
   plan.method = s.method;
   plan.texturedMaterials = textured;
+  plan.lamBudgetBytes = static_cast<size_t>(s.lamBudgetMiB) << 20;
   for (size_t i = 0; i < lights.size(); ++i) {
-    LightPlan lp = planLight(i, lights[i], s.method);
+    const scene::Light& light = lights[i];
+    const LightRegion* region = i < regions.size() ? &regions[i] : nullptr;
+    auto over = s.lightModes.find(static_cast<int>(i));
+    const scene::ShadowMode mode = over != s.lightModes.end() ? over->second : light.shadowMode;
+    LightPlan lp = planLight(light, mode, region, s.method, view);
+    lp.resolution = s.lamSize;
+    lp.requestedSamples = lp.samples = s.lightSamples;
+    lp.importance = light.intensity * luminance(light.color) * (light.isArea() ? light.area() : 1.0f);
     const bool rendersViews = lp.pass == ShadowPass::kHardMap || lp.pass == ShadowPass::kPcss ||
                               lp.pass == ShadowPass::kLam || lp.pass == ShadowPass::kAccum;
-    if (rendersViews && i < regions.size()) {
-      lp.faces = s.singleView ? std::vector<LightFace>{singleFace(lights[i])}
-                              : lightFaces(lights[i], regions[i].bounds, regions[i].parts);
-      float t = regionTan(lights[i], regions[i].bounds);
+    if (rendersViews && region) {
+      lp.faces = s.singleView ? std::vector<LightFace>{singleFace(light)}
+                              : lightFaces(light, region->bounds, region->parts);
+      float t = regionTan(light, region->bounds);
       std::ostringstream why;
       if (lp.faces.size() == 1 && lp.faces[0].kind == FaceKind::kSingle) {
         why << "1 view per light point";
-        if (s.singleView && lights[i].isArea()) why << " (--single-view)";
-        else if (lights[i].isArea())
+        if (s.singleView && light.isArea()) why << " (--single-view)";
+        else if (light.isArea())
           why << ": the shadow region lies within " << std::lround(glm::degrees(std::atan(t)))
               << " degrees of the light's axis";
       } else {
@@ -93,32 +196,62 @@ RenderPlan makePlan(const std::vector<scene::Light>& lights, const std::vector<L
       }
       lp.facesWhy = why.str();
     }
+    const bool sampled = lp.pass == ShadowPass::kLam || lp.pass == ShadowPass::kAccum;
+    if (light.isArea() && region && !lp.faces.empty()) {
+      // Widest penumbra in texels of the light's views: an occluder at the nearest depth d0
+      // and a receiver at the farthest d1 give extent * (1/d0 - 1/d1) at unit depth. Where
+      // that is under a texel, every sample sees the same texels.
+      LightView centre = fitLightView(light, lp.faces[0], light.position, region->bounds, s.lamSize);
+      lp.penumbraTexels =
+          2.0f * light.extentRadius() * (1.0f / centre.nearPlane - 1.0f / centre.farPlane) / centre.texelAngle;
+      if (sampled && !s.keepSamples && mode != scene::ShadowMode::kSoft) {
+        float w = std::ceil(std::max(lp.penumbraTexels, 1.0f));
+        int needed = static_cast<int>(std::min(w * w, 1024.0f));
+        if (needed < lp.samples) {
+          lp.samples = needed;
+          std::ostringstream why;
+          why << "light " << i << "'s penumbrae span at most " << lp.penumbraTexels << " texels at LAM size "
+              << s.lamSize << ": " << needed << " samples resolve them (--keep-samples keeps " << s.lightSamples << ")";
+          lp.samplesWhy = why.str();
+        }
+      }
+    }
+    if (lp.pass == ShadowPass::kLam)
+      lp.lamBytes = lamMemoryBytes(lp.resolution, s.maxLayers, static_cast<int>(lp.faces.size()), lp.samples);
     plan.lights.push_back(std::move(lp));
   }
-  const Bounds3 bounds = regions.empty() ? Bounds3{} : regions[0].bounds;
 
-  plan.requestedSamples = plan.samples = s.lightSamples;
-  if (lights.empty() || !lights[0].isArea()) return plan;
-  // Widest penumbra light 0 can cast, in texels of its views: an occluder at the nearest
-  // depth d0 and a receiver at the farthest d1 give a penumbra of extent * (1/d0 - 1/d1)
-  // at unit depth. Where that is under a texel, every sample sees the same texels.
-  const scene::Light& l = lights[0];
-  const LightFace face = plan.lights[0].faces.empty() ? singleFace(l) : plan.lights[0].faces[0];
-  LightView centre = fitLightView(l, face, l.position, bounds, s.lamSize);
-  float extent = 2.0f * l.extentRadius();
-  plan.penumbraTexels = extent * (1.0f / centre.nearPlane - 1.0f / centre.farPlane) / centre.texelAngle;
-  bool sampled = plan.lights[0].pass == ShadowPass::kLam || plan.lights[0].pass == ShadowPass::kAccum;
-  if (sampled && !s.keepSamples) {
-    float w = std::ceil(std::max(plan.penumbraTexels, 1.0f));
-    int needed = static_cast<int>(std::min(w * w, 1024.0f));
-    if (needed < plan.samples) {
-      plan.samples = needed;
-      std::ostringstream why;
-      why << "light 0's penumbrae span at most " << plan.penumbraTexels << " texels at LAM size " << s.lamSize
-          << ": " << needed << " samples resolve them (--keep-samples keeps " << s.lightSamples << ")";
-      plan.samplesWhy = why.str();
+  // The LAM memory budget: halve the least important LAM (ties: the later light) until all fit.
+  auto total = [&] {
+    size_t t = 0;
+    for (const LightPlan& lp : plan.lights) t += lp.lamBytes;
+    return t;
+  };
+  std::ostringstream budget;
+  while (total() > plan.lamBudgetBytes) {
+    int pick = -1;
+    for (size_t i = 0; i < plan.lights.size(); ++i) {
+      const LightPlan& lp = plan.lights[i];
+      if (lp.pass != ShadowPass::kLam || lp.resolution <= 64) continue;
+      if (pick < 0 || lp.importance <= plan.lights[pick].importance) pick = static_cast<int>(i);
     }
+    if (pick < 0) {
+      budget << (budget.tellp() > 0 ? "; " : "") << "the LAMs exceed the budget even at 64^2";
+      break;
+    }
+    LightPlan& lp = plan.lights[pick];
+    lp.resolution /= 2;
+    lp.lamBytes = lamMemoryBytes(lp.resolution, s.maxLayers, static_cast<int>(lp.faces.size()), lp.samples);
+    std::ostringstream why;
+    why << "lowered to " << lp.resolution << "^2 by the " << s.lamBudgetMiB
+        << " MiB LAM budget (the least important light first)";
+    lp.resolutionWhy = why.str();
   }
+  plan.lamBytes = total();
+  for (size_t i = 0; i < plan.lights.size(); ++i)
+    if (!plan.lights[i].resolutionWhy.empty())
+      budget << (budget.tellp() > 0 ? "; " : "") << "light " << i << " " << plan.lights[i].resolutionWhy;
+  plan.budgetWhy = budget.str();
   return plan;
 }
 
@@ -134,16 +267,21 @@ std::string formatPlan(const RenderPlan& plan, const scene::Scene& scene, const 
     const LightPlan& lp = plan.lights[i];
     o << "  light " << i << "      " << passName(lp.pass) << ": " << lp.why;
     if (lp.pass == ShadowPass::kLam)
-      o << "; precompute once per light/geometry/setting change: " << plan.samples * lp.faces.size()
-        << " views of " << s.lamSize << "^2, up to " << s.maxLayers << " layers";
+      o << "; precompute once per light/geometry/setting change: " << lp.samples * lp.faces.size()
+        << " views of " << lp.resolution << "^2, up to " << s.maxLayers << " layers, "
+        << (lp.lamBytes + (1u << 19)) / (1u << 20) << " MiB";
     if (lp.pass == ShadowPass::kAccum)
-      o << "; " << plan.samples * lp.faces.size() << " views of " << s.lamSize << "^2 every frame";
+      o << "; " << lp.samples * lp.faces.size() << " views of " << lp.resolution << "^2 every frame";
     if (lp.pass == ShadowPass::kCpu) o << "; " << s.lightCells << "x" << s.lightCells << " light cells";
     o << "\n";
     if (!lp.facesWhy.empty()) o << "               views: " << lp.facesWhy << "\n";
+    if (!lp.samplesWhy.empty()) o << "               note: " << lp.samplesWhy << "\n";
+    if (!lp.resolutionWhy.empty()) o << "               note: resolution " << lp.resolutionWhy << "\n";
   }
   o << "  shade        every frame   Lambert's polygon irradiance x shadow factor, per light\n";
-  if (!plan.samplesWhy.empty()) o << "note: " << plan.samplesWhy << "\n";
+  if (plan.runsLamPrecompute())
+    o << "LAM memory: " << (plan.lamBytes + (1u << 19)) / (1u << 20) << " MiB of the " << s.lamBudgetMiB
+      << " MiB budget\n";
   if (!plan.runsLamPrecompute()) o << "note: no LAM precompute runs for this scene and method\n";
   return o.str();
 }

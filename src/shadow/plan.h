@@ -13,12 +13,12 @@
 namespace penumbra::shadow {
 
 enum class ShadowPass {
-  kNone,     // unshadowed: "shadows": false, or method none
-  kHardMap,  // one shadow map from the light's position (point lights; hard; lights after 0)
+  kNone,     // no shadow pass: "shadows": false, method none, or nothing to shadow (see why)
+  kHardMap,  // one shadow map from the light's position (point lights; hard; sub-pixel penumbrae)
   kPcss,     // a shadow map plus blocker search and filter
   kLam,      // LAM precompute (N views + peel + votes), lookup per frame
   kAccum,    // N shadow maps every frame, averaged
-  kCpu,      // light 0 traced offline (raytrace, cbrt)
+  kCpu,      // traced offline (raytrace, cbrt)
 };
 const char* passName(ShadowPass p);
 
@@ -29,25 +29,58 @@ struct LightPlan {
   // open scene, a hemicube's faces for a room; facesWhy says which and why.
   std::vector<LightFace> faces;
   std::string facesWhy;
+  int samples = 1;             // light samples its LAM / accumulation uses (N)
+  int requestedSamples = 1;    // N as set
+  std::string samplesWhy;      // why samples != requestedSamples, if so
+  float penumbraTexels = 0.0f; // its widest possible penumbra, in texels of its views
+  // Its widest possible penumbra on screen, pixels (infinite without a PlanView, or with the
+  // camera inside its shadow region).
+  float penumbraPixels = kInfinity;
+  int resolution = 0;          // texels per side of its views (the LAM budget may lower it)
+  std::string resolutionWhy;   // why resolution != settings.lamSize, if so
+  size_t lamBytes = 0;         // GPU memory of its LAM (lamMemoryBytes), 0 without one
+  float importance = 0.0f;     // radiant power, W-like (intensity x luminance x area): the
+                               // budget lowers the least important LAM first
 };
+
+// What the camera sees, for the plan's view-dependent decisions (a light whose region is
+// out of view gets no pass; a sub-pixel penumbra gets a hard map).
+struct PlanView {
+  glm::mat4 viewProj{1.0f};      // the camera's projection x view (clip w > 0 in front)
+  glm::vec3 eye{0.0f};           // metres
+  float pixelsPerRadian = 1.0f;  // image height / (2 tan(fovY / 2))
+};
+PlanView planView(const scene::Camera& camera, int width, int height, const glm::mat4& viewProj);
 
 struct RenderPlan {
   Method method = Method::kLam;
   std::vector<LightPlan> lights;  // one per scene light
-  int samples = 1;                // light samples the LAM/accum will use for light 0
-  int requestedSamples = 1;
-  std::string samplesWhy;         // why samples != requestedSamples, if so
   bool texturedMaterials = false; // a textured G-buffer variant is needed
-  float penumbraTexels = 0.0f;    // widest possible penumbra of light 0, in light-view texels
+  size_t lamBudgetBytes = 0;      // settings.lamBudgetMiB
+  size_t lamBytes = 0;            // all LAMs together
+  std::string budgetWhy;          // set when the budget lowered a light's resolution
 
-  bool runsLamPrecompute() const;
+  bool runsLamPrecompute() const;  // any light has a LAM
 };
 
-// Unless settings.keepSamples, N is reduced for a light whose penumbrae cannot span it.
+// GPU memory of one LAM (render/lam.h: display entries, build scratch, resident fallback
+// views and the sample-view batch), bytes.
+size_t lamMemoryBytes(int resolution, int layers, int faces, int samples);
+
+// Per light, in order (each decision says why in LightPlan::why):
+//  1. "shadows": false, method none, or mode off: no pass;
+//  2. with a view, a region entirely outside the camera's frustum: no pass, no precompute;
+//  3. nothing in its region can cast a shadow (shadow/shadow_region.h): no pass;
+//  4. a point light, mode hard, method hard, or (mode auto, with a view) a widest penumbra
+//     under one pixel on screen: a shadow map per face;
+//  5. otherwise the method's pass, with N reduced (unless settings.keepSamples) where its
+//     penumbrae cannot span N texels.
+// Then, while all LAMs together exceed settings.lamBudgetMiB, the least important LAM's
+// resolution halves (not below 64).
 // `regions`: per light, what its views cover (shadow::lightRegion).
 RenderPlan makePlan(const std::vector<scene::Light>& lights, const std::vector<LightRegion>& regions,
-                    bool texturedMaterials, const ShadowSettings& settings);
-RenderPlan makePlan(const scene::Scene& scene, const ShadowSettings& settings);
+                    bool texturedMaterials, const ShadowSettings& settings, const PlanView* view = nullptr);
+RenderPlan makePlan(const scene::Scene& scene, const ShadowSettings& settings, const PlanView* view = nullptr);
 // Human-readable: one line per pass with its reason and inputs.
 std::string formatPlan(const RenderPlan& plan, const scene::Scene& scene, const ShadowSettings& settings);
 

@@ -1,8 +1,11 @@
 // Shadow methods and their parameters: the same names on the command line and in the UI.
 #pragma once
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
+
+#include "scene/light.h"
 
 namespace penumbra::shadow {
 
@@ -35,6 +38,11 @@ struct ShadowSettings {
   // One view per light point even where the shadow region needs a hemicube's faces (a room):
   // the single frustum, clamped at kMaxViewTan (shadow/light_view.h), for comparison.
   bool singleView = false;
+  // All LAMs together stay within this GPU memory (MiB): the plan lowers the resolution of
+  // the least important lights first (shadow/plan.h).
+  int lamBudgetMiB = 512;
+  // Per light index, a mode that overrides the scene file's (scene::ShadowMode).
+  std::map<int, scene::ShadowMode> lightModes;
 };
 
 }  // namespace penumbra::shadow

@@ -120,7 +120,9 @@ class BoundsTree {
 
 }  // namespace
 
-Bounds3 shadowRegion(const scene::Scene& scene, const scene::Light& light) {
+namespace {
+
+Bounds3 regionOf(const scene::Scene& scene, const scene::Light& light, bool& anyCaster) {
   const Bounds3 all = scene.bounds();
   const float tol = 1e-5f * std::max(all.diagonal(), 1e-30f);
   std::vector<Bounds3> bounds;
@@ -132,9 +134,12 @@ Bounds3 shadowRegion(const scene::Scene& scene, const scene::Light& light) {
   lightPts.push_back(light.position);
 
   Bounds3 region;
-  bool anyCaster = false;
+  anyCaster = false;
+  const float lightPlane = glm::dot(light.direction, light.position);
   for (size_t i = 0; i < scene.meshes.size(); ++i) {
     if (bounds[i].empty()) continue;
+    // Behind a one-sided area light's plane, a mesh gets no light from it, so casts nothing.
+    if (light.isArea() && extremeOf(bounds[i], light.direction, lightPlane, 1) <= tol) continue;
     glm::vec3 n;
     float d;
     if (planeOf(scene.meshes[i], tol, n, d)) {
@@ -170,9 +175,16 @@ Bounds3 shadowRegion(const scene::Scene& scene, const scene::Light& light) {
   return region;
 }
 
+}  // namespace
+
+Bounds3 shadowRegion(const scene::Scene& scene, const scene::Light& light) {
+  bool casters = false;
+  return regionOf(scene, light, casters);
+}
+
 LightRegion lightRegion(const scene::Scene& scene, const scene::Light& light) {
   LightRegion r;
-  r.bounds = shadowRegion(scene, light);
+  r.bounds = regionOf(scene, light, r.casters);
   for (const scene::Mesh& m : scene.meshes) {
     Bounds3 b = meshBounds(m);
     b.lo = glm::max(b.lo, r.bounds.lo);

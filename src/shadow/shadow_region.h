@@ -14,6 +14,7 @@ namespace penumbra::shadow {
 // receiver-only mesh (a floor) cannot block light to anything. The region is the bounds of
 // every caster, extended along the light's rays from any point of the light past each caster
 // to the far side of the scene's bounds. Points outside it are never shadowed by the light.
+// A mesh wholly behind an area light's plane casts nothing (the light emits on one side).
 // If nothing casts, the scene's bounds.
 Bounds3 shadowRegion(const scene::Scene& scene, const scene::Light& light);
 
@@ -22,6 +23,7 @@ Bounds3 shadowRegion(const scene::Scene& scene, const scene::Light& light);
 struct LightRegion {
   Bounds3 bounds;
   std::vector<Bounds3> parts;
+  bool casters = true;  // false: every mesh is receiver-only, so nothing shadows this light
 };
 // More than kMaxRegionParts meshes are merged into that many boxes, neighbours along the
 // region's longest axis.

@@ -126,6 +126,9 @@ const std::vector<Entry>& entries() {
     add("single-view", "one view per light point even where the scene needs a hemicube's faces",
         [](ViewerSettings& s, const std::string& v) { s.shadow.singleView = parseBool("single-view", v); },
         [](const ViewerSettings& s) { return Json(s.shadow.singleView); });
+    add("lam-budget", "GPU memory for all LAMs together (MiB), 1..1048576",
+        [](ViewerSettings& s, const std::string& v) { s.shadow.lamBudgetMiB = parseInt("lam-budget", v, 1, 1 << 20); },
+        [](const ViewerSettings& s) { return Json(s.shadow.lamBudgetMiB); });
     add("still-method", "the still's tracer: cbrt|raytrace",
         [](ViewerSettings& s, const std::string& v) {
           s.stillMethod = parseChoice("still-method", v, {"cbrt", "raytrace"}) == 1 ? Method::kRaytrace : Method::kCbrt;
@@ -218,9 +221,38 @@ const std::vector<SettingKey>& settingKeys() {
   return keys;
 }
 
-void setSetting(ViewerSettings& s, const std::string& key, const std::string& value) { find(key).set(s, value); }
+namespace {
+// "light.I.mode": light I's shadow mode (scene::ShadowMode), for this session only (a scene's
+// light indices mean nothing in another scene, so the settings file does not keep them).
+// Returns -1 when `key` is not of that form.
+int lightModeIndex(const std::string& key) {
+  const std::string head = "light.", tail = ".mode";
+  if (key.size() <= head.size() + tail.size() || key.compare(0, head.size(), head) != 0 ||
+      key.compare(key.size() - tail.size(), tail.size(), tail) != 0)
+    return -1;
+  const std::string digits = key.substr(head.size(), key.size() - head.size() - tail.size());
+  if (digits.empty() || digits.size() > 6 || digits.find_first_not_of("0123456789") != std::string::npos) return -1;
+  return std::stoi(digits);
+}
+}  // namespace
 
-nlohmann::json getSetting(const ViewerSettings& s, const std::string& key) { return find(key).get(s); }
+void setSetting(ViewerSettings& s, const std::string& key, const std::string& value) {
+  if (int i = lightModeIndex(key); i >= 0) {
+    std::optional<scene::ShadowMode> m = scene::parseShadowMode(value);
+    if (!m) bad(key, "'" + value + "' is not one of auto|soft|hard|off");
+    s.shadow.lightModes[i] = *m;
+    return;
+  }
+  find(key).set(s, value);
+}
+
+nlohmann::json getSetting(const ViewerSettings& s, const std::string& key) {
+  if (int i = lightModeIndex(key); i >= 0) {
+    auto it = s.shadow.lightModes.find(i);
+    return Json(it == s.shadow.lightModes.end() ? "auto" : scene::shadowModeName(it->second));
+  }
+  return find(key).get(s);
+}
 
 void applySetArgument(ViewerSettings& s, const std::string& arg) {
   size_t eq = arg.find('=');

@@ -28,6 +28,14 @@ penumbra_add_test(room_test
   LABELS render)
 add_dependencies(room_test penumbra_shaders)
 
+# Several area lights: every method per light against the double tracer, the colour as the sum
+# of each light's term, the per-light plan (view culling, progressive build, memory budget).
+penumbra_add_test(two_lights_test
+  SOURCES render_fixture.cpp hard_cases_common.cpp two_lights_test.cpp
+  LIBS penumbra_render penumbra_platform penumbra_shadow penumbra_raytrace raytrace_test_scenes
+  LABELS render)
+add_dependencies(two_lights_test penumbra_shaders)
+
 # Not a test: prints the README's stability table (run by hand on scenes/hard/*.json).
 add_executable(stability_table stability_table.cpp render_fixture.cpp hard_cases_common.cpp)
 target_link_libraries(stability_table PRIVATE penumbra_render penumbra_platform penumbra_shadow penumbra_raytrace

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "raytrace/primary_hits.h"
-#include "raytrace/trace_light.h"
 #include "raytrace/embree_scene.h"
+#include "raytrace/primary_hits.h"
+#include "render/cpu_pass.h"
 #include "render/renderer.h"
 
 namespace penumbra::test::hc {
@@ -34,24 +34,25 @@ raytrace::Receivers cpuReceivers(const scene::Scene& scene, const Frame& f, cons
   return receivers;
 }
 
-Frame renderAny(const scene::Scene& scene, const shadow::ShadowSettings& s, int width, int height) {
+Frame renderAny(const scene::Scene& scene, const shadow::ShadowSettings& s, int width, int height, int light) {
   ensureContext();
   render::Renderer r(scene);
   r.setSettings(s);
-  r.renderFrame(scene.camera, width, height);
+  r.setShadowOutputLight(light);
   Frame f;
+  if (!shadow::isCpuMethod(s.method)) {
+    r.renderFrame(scene.camera, width, height);
+    f.att = r.readShadow();
+  } else {
+    raytrace::EmbreeScene embree(scene);
+    render::CpuPassResult traced = render::runCpuPasses(r, embree, scene.camera, width, height);
+    r.renderFrame(scene.camera, width, height);
+    f.att = r.readShadow();  // the traced factor as the renderer shades it (unshadowed if not traced)
+    if (traced.lights[light].traced) f.att = traced.lights[light].result.attenuation;
+  }
   f.positions = r.readPositions();
   f.normals = r.readNormals();
-  if (!shadow::isCpuMethod(s.method)) {
-    f.att = r.readShadow();
-    return f;
-  }
-  raytrace::EmbreeScene embree(scene);
-  raytrace::Receivers receivers = cpuReceivers(scene, f, embree);
-  const scene::Light& light = scene.lights.at(0);
-  raytrace::VisibilityResult v;
-  v = raytrace::traceLight(embree, scene, light, receivers, s.method, s);
-  f.att = v.attenuation;
+  f.color = r.readColor();
   return f;
 }
 

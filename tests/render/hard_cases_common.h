@@ -15,19 +15,19 @@
 
 namespace penumbra::test::hc {
 
-// Light 0's attenuation ("Y", "A" coverage) and the G-buffer it was computed on.
+// One light's attenuation ("Y", "A" coverage), the colour and the G-buffer they were computed on.
 struct Frame {
   Image att;        // Y = ATT, A = coverage; row 0 at the top
+  Image color;      // R, G, B, A (linear)
   Image positions;  // X, Y, Z, A
   Image normals;    // NX..NZ shading, GX..GZ geometric
 };
 
 // Default settings for `m` (the settings.h defaults) with the method set.
 shadow::ShadowSettings settingsFor(shadow::Method m);
-// Renders `scene` from scene.camera with any method. For raytrace and cbrt the receivers are
-// the G-buffer's positions and geometric normals (raytrace::receiversFromImages, as
-// app/cpu_shadow.cpp does).
-Frame renderAny(const scene::Scene& scene, const shadow::ShadowSettings& s, int width, int height);
+// Renders `scene` from scene.camera with any method, through the renderer's own program (the
+// CPU methods by render::runCpuPasses, as `penumbra render` does); att is light `light`'s.
+Frame renderAny(const scene::Scene& scene, const shadow::ShadowSettings& s, int width, int height, int light = 0);
 
 // The receivers the CPU methods trace for frame f of `scene` (drawn from scene.camera): its
 // G-buffer's positions and geometric normals, re-intersected with `embree` (as

@@ -10,6 +10,7 @@
 #include <cstring>
 
 #include "hard_cases_common.h"
+#include "shadow/plan.h"
 #include "scene/shapes.h"
 #include "shadow/exact_attenuation.h"
 
@@ -307,6 +308,8 @@ TEST_P(HardGrazingUnoccluded, PlaneIsExactlyOneAtOneDegree) {
     ASSERT_TRUE(l.orthonormalize());
     sc.lights.push_back(l);
     sc.camera = topDownCamera(6.0f, 2.2f, scale);
+    addCasterBelow(sc, scale);  // so the method's pass runs: the plane is a caster
+    ASSERT_NE(shadow::makePlan(sc, hc::settingsFor(m)).lights[0].pass, shadow::ShadowPass::kNone);
     Frame f = hc::renderAny(sc, hc::settingsFor(m), kW, kH);
     std::string tag = fmt("grazing1_unoccluded_%s_%g", hc::name(m), scale);
     expectValid(f, tag);

@@ -33,6 +33,7 @@ TEST(GpuLayouts, Std430StructsMatchTheShaders) {
   const std::pair<const char*, size_t> members[] = {
       {"lights[0].position", offsetof(LightGpu, position)},    {"lights[0].direction", offsetof(LightGpu, direction)},
       {"lights[0].radiance", offsetof(LightGpu, radiance)},    {"lights[0].outline", offsetof(LightGpu, outline)},
+      {"lights[0].shade", offsetof(LightGpu, shade)},
       {"views[0].viewProj", offsetof(LightViewGpu, viewProj)}, {"views[0].view", offsetof(LightViewGpu, view)},
       {"views[0].params", offsetof(LightViewGpu, params)},     {"views[0].eye", offsetof(LightViewGpu, eye)}};
   for (const auto& [name, offset] : members) EXPECT_EQ(offsetOf(p, name), static_cast<GLint>(offset)) << name;

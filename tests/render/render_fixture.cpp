@@ -54,6 +54,11 @@ scene::Camera topDownCamera(float height, float halfWidth, float scale) {
   return c;
 }
 
+void addCasterBelow(scene::Scene& scene, float s) {
+  scene.meshes.push_back(scene::makeBox(glm::vec3(0.4f * s, 0.2f * s, 0.4f * s),
+                                        glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, -0.2f * s, 0.0f))));
+}
+
 scene::Scene planeUnderTiltedLight(float elevationDeg, float s) {
   scene::Scene sc;
   sc.meshes.push_back(groundPlane(4.0f, s));
@@ -65,6 +70,7 @@ scene::Scene planeUnderTiltedLight(float elevationDeg, float s) {
   PENUMBRA_CHECK(l.orthonormalize(), "tilted test light");
   sc.lights.push_back(l);
   sc.camera = topDownCamera(6.0f, 2.2f, s);
+  addCasterBelow(sc, s);
   return sc;
 }
 

@@ -22,6 +22,10 @@ scene::Mesh squareOccluder(float side, float height, float thickness = 0.02f, fl
 scene::Light downRectLight(float side, float height, float scale = 1.0f);
 // An unoccluded 4 m plane (times `scale`) under a 0.8 m rect light 3 m away at elevation
 // `elevationDeg`, aimed at the origin; camera straight above. The no-acne scene.
+// A small box hidden under the plane y = 0 (0.1 to 0.3 x s below it): it makes the plane a
+// caster (shadow/shadow_region.h), so a test of an unoccluded plane runs the method's shadow
+// pass instead of the plan's "nothing to shadow" shortcut.
+void addCasterBelow(scene::Scene& scene, float s = 1.0f);
 scene::Scene planeUnderTiltedLight(float elevationDeg, float scale);
 // Camera straight above the origin looking down, framing a square of half-width `halfWidth`.
 scene::Camera topDownCamera(float height, float halfWidth, float scale = 1.0f);

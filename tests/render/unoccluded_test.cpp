@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "render_fixture.h"
+#include "shadow/plan.h"
 
 namespace penumbra::test {
 
@@ -23,6 +24,7 @@ TEST_P(Unoccluded, PlaneIsExactlyOne) {
   st.method = c.method;
   st.lightSamples = 16;
   st.lamSize = 256;
+  ASSERT_NE(shadow::makePlan(sc, st).lights[0].pass, shadow::ShadowPass::kNone);  // the box below makes it cast
   RenderResult r = renderMethod(sc, st, 96, 96);
   int front = 0, behind = 0, bad = 0;
   for (int y = 0; y < 96; ++y)

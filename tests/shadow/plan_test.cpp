@@ -37,7 +37,7 @@ TEST(Plan, AreaLightGetsALam) {
   ASSERT_EQ(p.lights.size(), 1u);
   EXPECT_EQ(p.lights[0].pass, ShadowPass::kLam);
   EXPECT_TRUE(p.runsLamPrecompute());
-  EXPECT_EQ(p.samples, 64);
+  EXPECT_EQ(p.lights[0].samples, 64);
 }
 
 TEST(Plan, PointLightGetsOneShadowMapAndNoLam) {
@@ -54,11 +54,115 @@ TEST(Plan, ShadowsFalseGetsNoPass) {
   EXPECT_FALSE(p.runsLamPrecompute());
 }
 
-TEST(Plan, SecondAreaLightGetsAShadowMap) {
+TEST(Plan, EveryAreaLightGetsTheSoftMethod) {
   scene::Scene s = floorAndBox(scene::LightType::kRect);
   s.lights.push_back(s.lights[0]);
+  s.lights[1].position = {3, 4, 0};
+  for (Method m : {Method::kLam, Method::kAccum, Method::kPcss, Method::kCbrt}) {
+    ShadowSettings st;
+    st.method = m;
+    RenderPlan p = makePlan(s, st);
+    EXPECT_EQ(p.lights[1].pass, p.lights[0].pass) << methodName(m);
+    EXPECT_NE(p.lights[1].pass, ShadowPass::kHardMap) << methodName(m);
+  }
+}
+
+TEST(Plan, ModesOverrideTheSceneFileAndTheSettingsOverrideBoth) {
+  scene::Scene s = floorAndBox(scene::LightType::kRect);
+  s.lights.push_back(s.lights[0]);
+  s.lights[1].shadowMode = scene::ShadowMode::kHard;
+  ShadowSettings st;
+  EXPECT_EQ(makePlan(s, st).lights[1].pass, ShadowPass::kHardMap);
+  st.lightModes[1] = scene::ShadowMode::kOff;
+  st.lightModes[0] = scene::ShadowMode::kHard;
+  RenderPlan p = makePlan(s, st);
+  EXPECT_EQ(p.lights[1].pass, ShadowPass::kNone);
+  EXPECT_EQ(p.lights[0].pass, ShadowPass::kHardMap);
+}
+
+// A camera 6 m south of the box, looking at it.
+PlanView viewOf(const scene::Scene& s, glm::vec3 eye, glm::vec3 target, int height = 480) {
+  scene::Camera c;
+  c.position = eye;
+  c.target = target;
+  glm::mat4 vp = c.projection(4.0f / 3.0f, 0.1f, 100.0f) * c.view();
+  (void)s;
+  return planView(c, height * 4 / 3, height, vp);
+}
+
+TEST(Plan, ALightWhoseRegionIsOutOfViewGetsNoPass) {
+  scene::Scene s = floorAndBox(scene::LightType::kRect);
+  // A second light 8 m east, facing east, onto a box 2 m beyond it: the first box is behind
+  // its plane, so its region is the second box and its shadow, east of x = 9.5.
+  s.meshes.push_back(scene::makeBox({1, 1, 1}, glm::translate(glm::mat4(1.0f), {8, 0.5f, 0})));
+  s.lights.push_back(s.lights[0]);
+  s.lights[1].position = {6, 1, 0};
+  s.lights[1].direction = {1, 0, 0};
+  s.lights[1].up = {0, 1, 0};
+  s.lights[1].size = {0.5f, 0.5f};
+  ASSERT_GT(shadowRegion(s, s.lights[1]).lo.x, 6.0f);
+  // The camera looks west at the first box.
+  PlanView v = viewOf(s, {0, 2, 6}, {-1, 0.5f, 0});
+  RenderPlan p = makePlan(s, ShadowSettings{}, &v);
+  EXPECT_EQ(p.lights[0].pass, ShadowPass::kLam);
+  EXPECT_EQ(p.lights[1].pass, ShadowPass::kNone) << p.lights[1].why;
+  EXPECT_NE(p.lights[1].why.find("outside the camera's view"), std::string::npos);
+  EXPECT_FALSE(p.lights[1].lamBytes);
+  // Turned east, it has one.
+  PlanView east = viewOf(s, {3, 2, 6}, {9, 0.5f, 0});
+  EXPECT_EQ(makePlan(s, ShadowSettings{}, &east).lights[1].pass, ShadowPass::kLam);
+}
+
+TEST(Plan, ALightWithNothingToShadowGetsNoPass) {
+  scene::Scene s;
+  s.meshes.push_back(scene::makePlane(10.0f, 10.0f));
+  s.lights.push_back(floorAndBox(scene::LightType::kRect).lights[0]);
   RenderPlan p = makePlan(s, ShadowSettings{});
-  EXPECT_EQ(p.lights[1].pass, ShadowPass::kHardMap);
+  EXPECT_EQ(p.lights[0].pass, ShadowPass::kNone);
+  EXPECT_NE(p.lights[0].why.find("casts a shadow"), std::string::npos);
+  EXPECT_FALSE(p.runsLamPrecompute());
+}
+
+TEST(Plan, ASubPixelPenumbraGetsAHardMapUnlessTheModeIsSoft) {
+  // A 1 cm light 3.5 m over a 1 m box, seen from 60 m at 240 px: the widest penumbra,
+  // 1 cm x (4 - 0) / 3 ~ 1.3 cm at 60 m, is about 0.07 px.
+  scene::Scene s = floorAndBox(scene::LightType::kRect, 0.01f);
+  PlanView far = viewOf(s, {0, 20, 60}, {0, 0.5f, 0}, 240);
+  RenderPlan p = makePlan(s, ShadowSettings{}, &far);
+  EXPECT_EQ(p.lights[0].pass, ShadowPass::kHardMap) << p.lights[0].why;
+  EXPECT_LT(p.lights[0].penumbraPixels, 1.0f);
+  // The same from 5 m at 1080 px is several pixels: soft.
+  PlanView near = viewOf(s, {0, 2, 5}, {0, 0.5f, 0}, 1080);
+  EXPECT_EQ(makePlan(s, ShadowSettings{}, &near).lights[0].pass, ShadowPass::kLam);
+  ShadowSettings soft;
+  soft.lightModes[0] = scene::ShadowMode::kSoft;
+  EXPECT_EQ(makePlan(s, soft, &far).lights[0].pass, ShadowPass::kLam);
+}
+
+TEST(Plan, TheBudgetLowersTheLeastImportantLightFirst) {
+  scene::Scene s = floorAndBox(scene::LightType::kRect);
+  s.lights.push_back(s.lights[0]);
+  s.lights.push_back(s.lights[0]);
+  s.lights[0].intensity = 4.0f;  // the key light
+  s.lights[1].intensity = 1.0f;  // the dimmest: lowered first
+  s.lights[2].intensity = 2.0f;
+  ShadowSettings st;
+  st.lamSize = 1024;
+  const size_t one = lamMemoryBytes(1024, st.maxLayers, 1, st.lightSamples);
+  // Room for two full LAMs and a bit: exactly one must give way, the dimmest.
+  st.lamBudgetMiB = static_cast<int>((2 * one + one / 2) >> 20);
+  RenderPlan p = makePlan(s, st);
+  EXPECT_EQ(p.lights[0].resolution, 1024);
+  EXPECT_EQ(p.lights[2].resolution, 1024);
+  EXPECT_EQ(p.lights[1].resolution, 512);
+  EXPECT_FALSE(p.lights[1].resolutionWhy.empty());
+  EXPECT_LE(p.lamBytes, p.lamBudgetBytes);
+  EXPECT_FALSE(p.budgetWhy.empty());
+  // A budget too small for anything lowers every LAM to 64^2 and says so.
+  st.lamBudgetMiB = 1;
+  RenderPlan tiny = makePlan(s, st);
+  for (const LightPlan& lp : tiny.lights) EXPECT_EQ(lp.resolution, 64);
+  EXPECT_NE(tiny.budgetWhy.find("even at 64"), std::string::npos);
 }
 
 TEST(Plan, TinyLightNeedsFewerSamplesUnlessKept) {
@@ -67,13 +171,15 @@ TEST(Plan, TinyLightNeedsFewerSamplesUnlessKept) {
   ShadowSettings st;
   st.lightSamples = 256;
   RenderPlan p = makePlan(s, st);
-  EXPECT_LT(p.penumbraTexels, 1.0f);
-  EXPECT_EQ(p.samples, 1);
-  EXPECT_FALSE(p.samplesWhy.empty());
+  EXPECT_LT(p.lights[0].penumbraTexels, 1.0f);
+  EXPECT_EQ(p.lights[0].samples, 1);
+  EXPECT_FALSE(p.lights[0].samplesWhy.empty());
   st.keepSamples = true;
-  EXPECT_EQ(makePlan(s, st).samples, 256);
+  EXPECT_EQ(makePlan(s, st).lights[0].samples, 256);
   // A 1 m light's penumbrae span many texels: all 256 samples are kept.
-  EXPECT_EQ(makePlan(floorAndBox(scene::LightType::kRect, 1.0f), ShadowSettings{.lightSamples = 256}).samples, 256);
+  ShadowSettings many;
+  many.lightSamples = 256;
+  EXPECT_EQ(makePlan(floorAndBox(scene::LightType::kRect, 1.0f), many).lights[0].samples, 256);
 }
 
 TEST(ShadowRegion, FloorOutsideTheCastersShadowIsLeftOut) {

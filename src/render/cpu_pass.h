@@ -1,0 +1,36 @@
+// The plan's CPU passes (raytrace, cbrt) as one step of the renderer's program: the G-buffer
+// gives the receivers, every light the plan traces is traced, and each factor goes back to the
+// renderer for the next frame's shading. `penumbra render`, the bench and the tests run it.
+#pragma once
+#include <functional>
+#include <vector>
+
+#include "raytrace/embree_scene.h"
+#include "raytrace/receivers.h"
+#include "raytrace/visibility.h"
+#include "render/renderer.h"
+#include "scene/scene.h"
+
+namespace penumbra::render {
+
+struct CpuPassResult {
+  // Per light: its trace (attenuation, irradiance ratio, rays, stats); traced false for a
+  // light whose plan pass is not the CPU trace (no pass, a shadow map).
+  struct Light {
+    bool traced = false;
+    raytrace::VisibilityResult result;
+  };
+  std::vector<Light> lights;
+  raytrace::Receivers receivers;  // what was traced: the G-buffer, re-intersected
+};
+
+// Draws the G-buffer of `camera` at width x height with the renderer's settings (a CPU
+// method), traces every light whose plan pass is kCpu through `embree` (built from the
+// renderer's scene), and sets each light's attenuation on the renderer (setShadowImage).
+// `progress(light)` gives the callback for that light's trace (may be empty); a callback
+// returning false throws raytrace::Cancelled.
+CpuPassResult runCpuPasses(Renderer& renderer, const raytrace::EmbreeScene& embree, const scene::Camera& camera,
+                           int width, int height,
+                           const std::function<raytrace::ProgressCallback(int light)>& progress = {});
+
+}  // namespace penumbra::render
