@@ -17,6 +17,7 @@ CLI::App* addPlanCommand(CLI::App& cli, RenderOptions& o) {
 int runPlan(RenderOptions& o) {
   finishShadowOptions(o);
   scene::Scene scene = scene::loadScene(o.scene);
+  checkLightIndices(o, scene.lights.size());
   shadow::RenderPlan plan = shadow::makePlan(scene, o.shadow);
   std::printf("%s", shadow::formatPlan(plan, scene, o.shadow).c_str());
   return 0;

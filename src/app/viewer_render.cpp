@@ -331,18 +331,24 @@ void Viewer::fillFrameInfo() {
   info_.precomputeMergeMs = r.precomputeTimings().mergeMs;
   info_.precomputeStarts = precomputeStarts_;
   info_.epsilonMetres = r.epsilonMetres();
-  const render::Lam* lam = r.lam();
-  info_.hasLam = lam != nullptr;
-  if (lam) {
+  info_.hasLam = r.lam() != nullptr;
+  info_.viewsDone = info_.viewsTotal = info_.layersUsed = info_.layersMax = 0;
+  info_.lamBytes = info_.fallbackBytes = info_.scratchBytes = 0;
+  info_.lightPlans.clear();
+  for (size_t l = 0; l < r.plan().lights.size(); ++l) {
+    const shadow::LightPlan& lp = r.plan().lights[l];
+    info_.lightPlans.push_back({shadow::passName(lp.pass), lp.why});
+    const render::Lam* lam = r.lam(static_cast<int>(l));
+    if (!lam) continue;
     const render::LamStats& s = lam->stats();
-    info_.viewsDone = s.viewsDone;
-    info_.viewsTotal = s.viewsTotal;
-    info_.layersUsed = s.layersUsed;
-    info_.layersMax = s.layersMax;
-    info_.layersMean = s.layersMean;
-    info_.lamBytes = s.bytes;
-    info_.fallbackBytes = s.fallbackBytes;
-    info_.scratchBytes = s.scratchBytes;
+    info_.viewsDone += s.viewsDone;
+    info_.viewsTotal += s.viewsTotal;
+    info_.layersUsed = std::max(info_.layersUsed, s.layersUsed);
+    info_.layersMax = std::max(info_.layersMax, s.layersMax);
+    if (lam == r.lam()) info_.layersMean = s.layersMean;  // the first LAM's
+    info_.lamBytes += s.bytes;
+    info_.fallbackBytes += s.fallbackBytes;
+    info_.scratchBytes += s.scratchBytes;
   }
   ui::StillInfo& si = info_.still;
   si.running = loaded_.still && loaded_.still->running();

@@ -63,11 +63,16 @@ struct FrameInfo {
   double precomputeViewsMs = 0.0, precomputeMergeMs = 0.0;
   int precomputeStarts = 0;   // how many times a precompute started (settings, light)
   bool hasLam = false;
-  int viewsDone = 0, viewsTotal = 0;
+  int viewsDone = 0, viewsTotal = 0;  // over every LAM
   int layersUsed = 0, layersMax = 0;
   double layersMean = 0.0;
-  size_t lamBytes = 0, fallbackBytes = 0, scratchBytes = 0;
+  size_t lamBytes = 0, fallbackBytes = 0, scratchBytes = 0;  // over every LAM
   float epsilonMetres = 0.0f;
+  // The plan in force, per light, live as the camera moves: its pass and why.
+  struct LightPlanLine {
+    std::string pass, why;
+  };
+  std::vector<LightPlanLine> lightPlans;
   StillInfo still;
   BenchView bench;
 };

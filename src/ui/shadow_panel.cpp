@@ -64,6 +64,28 @@ void drawShadowPanel(ViewerState& s, const FrameInfo& info, PanelChanges& c, Wid
                        ImGuiSliderFlags_Logarithmic);
     ImGui::TreePop();
   }
+  // Per light: the plan's pass and why (live), and its shadow mode (light.I.mode).
+  if (!info.lightPlans.empty() && ImGui::TreeNode("per light")) {
+    const char* modes[] = {"auto", "soft", "hard", "off"};
+    for (size_t l = 0; l < info.lightPlans.size(); ++l) {
+      ImGui::PushID(static_cast<int>(l));
+      auto it = sh.lightModes.find(static_cast<int>(l));
+      int mode = it == sh.lightModes.end() ? 0 : static_cast<int>(it->second);
+      char label[32];
+      std::snprintf(label, sizeof label, "light %zu", l);
+      ImGui::SetNextItemWidth(80.0f);
+      if (ImGui::Combo(label, &mode, modes, 4)) {
+        if (mode == 0) sh.lightModes.erase(static_cast<int>(l));
+        else sh.lightModes[static_cast<int>(l)] = static_cast<scene::ShadowMode>(mode);
+        c.settings = true;
+      }
+      ImGui::SameLine();
+      ImGui::Text("%s", info.lightPlans[l].pass.c_str());
+      ImGui::TextWrapped("%s", info.lightPlans[l].why.c_str());
+      ImGui::PopID();
+    }
+    ImGui::TreePop();
+  }
   if (info.hasLam) {
     char text[64];
     std::snprintf(text, sizeof text, "views %d/%d", info.viewsDone, info.viewsTotal);

@@ -172,3 +172,62 @@ TEST(Cli, ShadowsFalseRunsNoShadowPass) {
   std::vector<std::string> passes = nlohmann::json::parse(slurp(stats))["passes"];
   EXPECT_EQ(passes, (std::vector<std::string>{"gbuffer", "shade"}));
 }
+
+// Several lights: --stats lists each light's pass and LAM; --light picks the attenuation
+// written; a light index the scene does not have is exit 2 with one line.
+TEST(Cli, EveryLightHasItsPassInStatsAndLightPicksTheAttenuation) {
+  fs::path stats = tempDir() / "two.json";
+  CliRun r = runPenumbra("render " + scenePath("two_lights.json") + " --width 64 --height 48 --light-samples 8 "
+                         "--lam-size 128 --out two.png --stats '" + stats.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  nlohmann::json j = nlohmann::json::parse(slurp(stats));
+  ASSERT_EQ(j["light_passes"].size(), 2u);
+  for (int l = 0; l < 2; ++l) {
+    EXPECT_EQ(j["light_passes"][l]["pass"], "lam") << j["light_passes"][l].dump();
+    EXPECT_EQ(j["lams"][l]["views"].get<int>(), 8 * static_cast<int>(j["light_faces"][l].size()));
+  }
+  // Each light's attenuation differs (the shadows fall on different sides).
+  CliRun r0 = runPenumbra("render " + scenePath("two_lights.json") +
+                          " --width 64 --height 48 --light-samples 8 --lam-size 128 --output attenuation --out a0.exr");
+  ASSERT_EQ(r0.code, 0) << r0.err;
+  ASSERT_EQ(runPenumbra("render " + scenePath("two_lights.json") +
+                        " --width 64 --height 48 --light-samples 8 --lam-size 128 --output attenuation --light 1 --out a1.exr")
+                .code,
+            0);
+  penumbra::Image a0 = penumbra::readExr((tempDir() / "a0.exr").string());
+  penumbra::Image a1 = penumbra::readExr((tempDir() / "a1.exr").string());
+  const int c0 = a0.channelIndex("Y"), c1 = a1.channelIndex("Y");
+  ASSERT_GE(c0, 0);
+  ASSERT_GE(c1, 0);
+  int differ = 0;
+  for (int y = 0; y < 48; ++y)
+    for (int x = 0; x < 64; ++x) differ += std::abs(a0.at(x, y, c0) - a1.at(x, y, c1)) > 0.5f;
+  EXPECT_GT(differ, 20);
+  for (const char* bad : {"--light 2", "--light-mode 2=hard", "--light-mode 1=bogus", "--light-mode x=soft"}) {
+    CliRun b = runPenumbra("render " + scenePath("two_lights.json") + " --out bad.png " + bad);
+    EXPECT_EQ(b.code, 2) << bad;
+    EXPECT_EQ(lineCount(b.err), 1) << b.err;
+    EXPECT_NE(b.err.find("--light"), std::string::npos) << b.err;
+    EXPECT_FALSE(fs::exists(tempDir() / "bad.png"));
+  }
+}
+
+// An offline colour EXR of a two-light scene carries Y (light --light's), Y0 and Y1.
+TEST(Cli, OfflineStillsCarryOneAttenuationChannelPerLight) {
+  CliRun r = runPenumbra("render " + scenePath("two_lights.json") +
+                         " --method raytrace --light-cells 4 --width 48 --height 32 --out two.exr --light 1");
+  ASSERT_EQ(r.code, 0) << r.err;
+  penumbra::Image img = penumbra::readExr((tempDir() / "two.exr").string());
+  const int y = img.channelIndex("Y"), y0 = img.channelIndex("Y0"), y1 = img.channelIndex("Y1");
+  ASSERT_GE(y, 0);
+  ASSERT_GE(y0, 0);
+  ASSERT_GE(y1, 0);
+  ASSERT_GE(img.channelIndex("rays"), 0);
+  int differ = 0;
+  for (int j = 0; j < 32; ++j)
+    for (int i = 0; i < 48; ++i) {
+      EXPECT_EQ(img.at(i, j, y), img.at(i, j, y1));
+      differ += img.at(i, j, y0) != img.at(i, j, y1);
+    }
+  EXPECT_GT(differ, 10);
+}

@@ -313,3 +313,18 @@ TEST(SceneFileOrigin, ScenesNearTheOriginKeepWorldCoordinates) {
 
 }  // namespace
 }  // namespace penumbra::scene
+
+namespace penumbra::scene {
+// A light's "shadow_mode": each name, the default, and an unknown one refused by name.
+TEST(SceneFileLights, ShadowModeIsReadAndCheckedPerLight) {
+  const std::string light = R"({"type": "point", "position": [0, 3, 0])";
+  EXPECT_EQ(parseSceneFile(sceneText(std::string("[") + kBox + "]", "[" + light + "}]"), kPath).lights[0].shadowMode,
+            ShadowMode::kAuto);
+  for (const char* m : {"auto", "soft", "hard", "off"}) {
+    Scene s = parseSceneFile(sceneText(std::string("[") + kBox + "]", "[" + light + ", \"shadow_mode\": \"" + m + "\"}]"), kPath);
+    EXPECT_STREQ(shadowModeName(s.lights[0].shadowMode), m);
+  }
+  EXPECT_CONTAINS(lightError(light + R"(, "shadow_mode": "blurry"})"),
+                  "lights[0].shadow_mode: unknown mode \"blurry\" (expected auto, soft, hard or off)");
+}
+}  // namespace penumbra::scene

@@ -120,3 +120,23 @@ TEST(SettingsStore, DefaultPathFollowsXdg) {
   }
   if (old) ::setenv("XDG_CONFIG_HOME", saved.c_str(), 1);
 }
+
+namespace penumbra {
+// Per-light modes (light.I.mode) are set and read back by --set for the session and left out
+// of the settings file; lam-budget is an ordinary key.
+TEST(SettingsStore, LightModesAreSessionSettingsAndTheBudgetAKey) {
+  ui::ViewerSettings s;
+  EXPECT_EQ(ui::getSetting(s, "light.3.mode"), "auto");
+  ui::applySetArgument(s, "light.3.mode=hard");
+  ui::applySetArgument(s, "light.0.mode=off");
+  EXPECT_EQ(s.shadow.lightModes.at(3), scene::ShadowMode::kHard);
+  EXPECT_EQ(ui::getSetting(s, "light.0.mode"), "off");
+  EXPECT_FALSE(ui::toJson(s).contains("light.3.mode"));
+  EXPECT_THROW(ui::applySetArgument(s, "light.3.mode=blurry"), InputError);
+  EXPECT_THROW(ui::applySetArgument(s, "light.x.mode=hard"), InputError);
+  EXPECT_THROW(ui::applySetArgument(s, "light..mode=hard"), InputError);
+  ui::applySetArgument(s, "lam-budget=64");
+  EXPECT_EQ(s.shadow.lamBudgetMiB, 64);
+  EXPECT_THROW(ui::applySetArgument(s, "lam-budget=0"), InputError);
+}
+}  // namespace penumbra
