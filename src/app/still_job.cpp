@@ -4,7 +4,7 @@
 #include "core/error.h"
 #include "core/timer.h"
 #include "raytrace/primary_hits.h"
-#include "raytrace/trace_light.h"
+#include "render/cpu_pass.h"
 
 namespace penumbra::app {
 
@@ -58,24 +58,33 @@ void StillJob::work(StillRequest req) {
     const double bvhMs = setup.elapsedMs();
     raytrace::refineReceivers(*embree_, req.camera, req.receivers);
     const size_t n = scene_.lights.size();
+    std::vector<scene::Light> lights = scene_.lights;
+    lights[0] = req.light;
+    std::vector<bool> traced = req.traced;
+    if (traced.size() != n) {
+      traced.assign(n, false);
+      for (size_t l = 0; l < n; ++l) traced[l] = lights[l].isArea() && lights[l].shadows;
+    }
+    shadow::ShadowSettings ss = req.settings;
+    ss.method = req.method;
+    std::vector<render::CpuPassResult::Light> t =
+        render::traceCpuLights(*embree_, scene_, lights, traced, req.receivers, ss, [this, n](int l) {
+          return raytrace::ProgressCallback([this, l, n](float f) {
+            progress_ = (static_cast<float>(l) + f) / static_cast<float>(n);
+            return !cancel_.load();
+          });
+        });
     res.lightAttenuations.resize(n);
     res.precomputeMs = bvhMs;
     for (size_t l = 0; l < n; ++l) {
-      const scene::Light& light = l == 0 ? req.light : scene_.lights[l];
-      if (!light.isArea() || !light.shadows) continue;
-      raytrace::ProgressCallback progress = [this, l, n](float f) {
-        progress_ = (static_cast<float>(l) + f) / static_cast<float>(n);
-        return !cancel_.load();
-      };
-      raytrace::VisibilityResult v =
-          raytrace::traceLight(*embree_, scene_, light, req.receivers, req.method, req.settings, progress);
-      res.lightAttenuations[l] = std::move(v.attenuation);
-      res.precomputeMs += v.stats.depthImagesMs;
-      res.traceMs += v.stats.tracingMs;
-      if (l == 0) {
-        res.rays = std::move(v.raysPerPixel);
-        res.raysPerPixel = v.stats.raysPerPixelMean;
-      }
+      if (!t[l].traced) continue;
+      res.lightAttenuations[l] = std::move(t[l].result.attenuation);
+      res.precomputeMs += t[l].result.stats.depthImagesMs;
+      res.traceMs += t[l].result.stats.tracingMs;
+    }
+    if (t[0].traced) {
+      res.rays = std::move(t[0].result.raysPerPixel);
+      res.raysPerPixel = t[0].result.stats.raysPerPixelMean;
     }
     res.attenuation = res.lightAttenuations[0];
     req.receivers = {};

@@ -25,6 +25,8 @@ struct StillRequest {
   shadow::Method method = shadow::Method::kCbrt;  // cbrt or raytrace
   shadow::ShadowSettings settings;  // light cells, depth images, tracer, coherence, seed
   scene::Light light;               // light 0 as edited
+  std::vector<bool> traced;         // per light: trace it (the still's plan); empty: every area
+                                    // light with shadows
   scene::Camera camera;             // the view the receivers were read at
   raytrace::Receivers receivers;
 };

@@ -24,6 +24,17 @@ struct CpuPassResult {
   raytrace::Receivers receivers;  // what was traced: the G-buffer, re-intersected
 };
 
+// The CPU half, no GL (a worker thread may run it): traces `lights[l]` for every l where
+// `traced[l]` with the settings' method (raytrace or cbrt) at `receivers` (already refined).
+// `progress(light)` as below.
+std::vector<CpuPassResult::Light> traceCpuLights(const raytrace::EmbreeScene& embree, const scene::Scene& scene,
+                                                 const std::vector<scene::Light>& lights,
+                                                 const std::vector<bool>& traced, const raytrace::Receivers& receivers,
+                                                 const shadow::ShadowSettings& settings,
+                                                 const std::function<raytrace::ProgressCallback(int light)>& progress = {});
+// The lights whose plan pass is the CPU trace.
+std::vector<bool> cpuTracedLights(const shadow::RenderPlan& plan);
+
 // Draws the G-buffer of `camera` at width x height with the renderer's settings (a CPU
 // method), traces every light whose plan pass is kCpu through `embree` (built from the
 // renderer's scene), and sets each light's attenuation on the renderer (setShadowImage).

@@ -88,10 +88,14 @@ void Renderer::setLight(int i, const scene::Light& light) {
   invalidate();
 }
 
-void Renderer::setView(const scene::Camera& camera, int width, int height) {
+shadow::PlanView Renderer::planViewOf(const scene::Camera& camera, int width, int height) const {
   glm::vec2 nf = scene_.nearFar(camera.position);
   glm::mat4 viewProj = reversedZPerspective(camera.fovY, float(width) / float(height), nf.x, nf.y) * camera.view();
-  shadow::PlanView v = shadow::planView(camera, width, height, viewProj);
+  return shadow::planView(camera, width, height, viewProj);
+}
+
+void Renderer::setView(const scene::Camera& camera, int width, int height) {
+  shadow::PlanView v = planViewOf(camera, width, height);
   const bool same = haveView_ && v.viewProj == view_.viewProj && v.eye == view_.eye &&
                     v.pixelsPerRadian == view_.pixelsPerRadian;
   if (same) return;

@@ -48,6 +48,8 @@ class Renderer {
   // is kept while the plan asks for the same one (so a light that comes back into view does
   // not rebuild).
   void setView(const scene::Camera& camera, int width, int height);
+  // The plan's view of `camera` at width x height (the frame's projection, shadow::PlanView).
+  shadow::PlanView planViewOf(const scene::Camera& camera, int width, int height) const;
 
   // Brings the precompute up to date: hard shadow maps and the LAMs; `maxLamViews` bounds the
   // LAM views voted in this call (progressive rebuild), spent on the LAM nearest to done

@@ -105,6 +105,8 @@ struct ExactStats {
   double mean = 0.0, penumbraMean = 0.0;
   int count = 0, penumbraCount = 0;
   int hardMismatch = 0, hardCount = 0;  // umbra / fully lit pixels where ATT disagrees by > 0.5
+  int umbraCount = 0, umbraMismatch = 0;  // exact 0, and of those ATT >= 0.5
+  int litCount = 0, litMismatch = 0;      // exact 1, and of those ATT <= 0.5
   double unshadowedMean = 0.0;  // mean |1 - exact|: the error of ignoring the shadow altogether
   int deepPenumbra = 0, deepPenumbraSoft = 0;  // exact in [0.2, 0.8]; of those, ATT in (0.02, 0.98)
 };
@@ -136,6 +138,8 @@ ExactStats againstExact(const Frame& f, const ExactSetup& e, const std::function
       if (exact == 0.0f || exact == 1.0f) {
         ++s.hardCount;
         s.hardMismatch += err > 0.5;
+        ++(exact == 0.0f ? s.umbraCount : s.litCount);
+        (exact == 0.0f ? s.umbraMismatch : s.litMismatch) += err > 0.5;
       }
     }
   s.mean /= std::max(s.count, 1);
@@ -159,22 +163,84 @@ void expectValid(const Frame& f, const std::string& what) {
                     << hc::diagnose(what + "_invalid", f.att);
 }
 
+// Where the light centre's hard shadow of the planar quad falls, by similar triangles: the
+// segment from the centre c to p crosses the quad's plane at q = c + (p - c) dc / (dc - dp)
+// (dc, dp: signed distances of c and p to that plane), and (s, t) are q's coordinates along the
+// quad's two edges in units of their lengths. kInside: q lies in the quad shrunk by `margin`
+// on every side (p must be dark); kOutside: p is in front of the light and the segment misses
+// the quad grown by `margin` or does not reach its plane (p must be lit); kNear: the band
+// around the projected edge, points on the quad's own plane and behind the light (not judged).
+enum class CentreShadow { kInside, kOutside, kNear };
+
+CentreShadow centreShadow(const scene::Light& light, const std::vector<glm::vec3>& quad, const glm::vec3& point,
+                          double margin) {
+  const glm::dvec3 c(light.position), p(point), q0(quad[0]);
+  const glm::dvec3 e1 = glm::dvec3(quad[1]) - q0, e2 = glm::dvec3(quad[3]) - q0;
+  const glm::dvec3 n = glm::normalize(glm::cross(e1, e2));
+  if (glm::dot(p - c, glm::dvec3(light.direction)) <= 0.0) return CentreShadow::kNear;
+  const double dc = glm::dot(c - q0, n), dp = glm::dot(p - q0, n);
+  if (std::abs(dp) < 1e-3 * glm::length(e1)) return CentreShadow::kNear;  // the occluder itself
+  if ((dc > 0.0) == (dp > 0.0)) return CentreShadow::kOutside;           // both on the light's side
+  const glm::dvec3 q = c + (p - c) * (dc / (dc - dp));
+  const double s = glm::dot(q - q0, e1) / glm::dot(e1, e1), t = glm::dot(q - q0, e2) / glm::dot(e2, e2);
+  if (s > margin && s < 1.0 - margin && t > margin && t < 1.0 - margin) return CentreShadow::kInside;
+  if (s < -margin || s > 1.0 + margin || t < -margin || t > 1.0 + margin) return CentreShadow::kOutside;
+  return CentreShadow::kNear;
+}
+
+// The hard method's shadow is the light centre's: against centreShadow with a margin of 10% of
+// the occluder's side (several light-view texels and receiver pixels on every scene here),
+// every pixel well inside the projected quad is 0 and every pixel well outside it is 1, and
+// there are many of both (a missing, inverted, shifted or wrongly sized shadow fails).
+void expectCentresHardShadow(const Frame& f, const ExactSetup& e, const std::function<bool(int, int)>& use,
+                             const std::string& tag, const Image& exact) {
+  const scene::Light& light = e.scene.lights[0];
+  int inside = 0, outside = 0, insideLit = 0, outsideDark = 0;
+  for (int y = 0; y < f.att.height(); ++y)
+    for (int x = 0; x < f.att.width(); ++x) {
+      if (!use(x, y)) continue;
+      const float v = f.att.at(x, y, 0);
+      switch (centreShadow(light, e.quad, hc::positionAt(f.positions, x, y), 0.1)) {
+        case CentreShadow::kInside:
+          ++inside;
+          insideLit += v != 0.0f;
+          break;
+        case CentreShadow::kOutside:
+          ++outside;
+          outsideDark += v != 1.0f;
+          break;
+        case CentreShadow::kNear: break;
+      }
+    }
+  hc::report(tag + "_centre", fmt("well inside the centre's projection %d px, %d not 0; well outside %d px, %d not 1",
+                                  inside, insideLit, outside, outsideDark));
+  EXPECT_GT(inside, 40) << tag << ": too few pixels in the projected shadow to judge it";
+  EXPECT_GT(outside, 400) << tag;
+  EXPECT_EQ(insideLit, 0) << tag << ": lit inside the centre's shadow " << hc::diagnose(tag + "_centre", f.att, exact);
+  EXPECT_EQ(outsideDark, 0) << tag << ": dark outside the centre's shadow "
+                            << hc::diagnose(tag + "_centre", f.att, exact);
+}
+
 // Loose sanity bound on the mean error of hard and pcss against the exact answer: strictly
 // less than the error of ignoring the shadow (ATT = 1 everywhere, mean |1 - exact|). They are
 // approximations: a missing shadow scores exactly that, an inverted one more, but the centre's
 // hard shadow under a 2-D penumbra (an occluder whose shadow from p covers only part of the
-// light, as on the grazing scenes) legitimately comes close to it. The precise checks are
-// separate: hard is exact in the umbra and the fully lit region; pcss is soft.
+// light, as on the grazing scenes) legitimately comes close to it. The precise checks follow:
+// hard is the centre's shadow (expectCentresHardShadow) and exact in the umbra and the fully
+// lit region; pcss is soft, and right in the umbra and the fully lit region too.
 double approxBound(const ExactStats& s) { return s.unshadowedMean; }
 
 void expectApproxProperties(Method m, const ExactStats& s, const std::string& tag, const Image& att,
                             const Image& exact) {
   EXPECT_LT(s.mean, approxBound(s)) << tag << " " << hc::diagnose(tag, att, exact);
-  if (m == Method::kHard) {
-    // The centre's hard shadow edge lies inside the penumbra: in the umbra (exact 0) and the
-    // fully lit region (exact 1) it is right, but for texel quantization at most.
-    EXPECT_LE(s.hardMismatch, s.hardCount / 200) << tag << " " << hc::diagnose(tag + "_umbra_lit", att, exact);
-  }
+  // The centre's hard shadow edge lies inside the penumbra, and a parallel planar blocker is
+  // PCSS's model case: in the umbra (exact 0) and the fully lit region (exact 1) both are right
+  // but for texel quantization at most (ATT within 0.5 of the exact answer), each region
+  // counted on its own so that neither can hide the other.
+  EXPECT_GT(s.litCount, 400) << tag;
+  EXPECT_LE(s.litMismatch, s.litCount / 200) << tag << " " << hc::diagnose(tag + "_lit", att, exact);
+  EXPECT_LE(s.umbraMismatch, s.umbraCount / 200) << tag << " " << hc::diagnose(tag + "_umbra", att, exact);
+  EXPECT_LE(s.hardMismatch, s.hardCount / 200) << tag << " " << hc::diagnose(tag + "_umbra_lit", att, exact);
   if (m == Method::kPcss) {
     // A single planar blocker parallel to the light is PCSS's own model case (its blocker
     // depth estimate is exact): it must be soft, most of the deep penumbra (exact ATT in
@@ -197,19 +263,20 @@ TEST_P(HardExact, ParallelOccluderMatchesExactAttenuation) {
   Frame f = hc::renderAny(e.scene, exactSettings(m), kW, kH);
   expectValid(f, std::string("exact_") + hc::name(m));
   Image exact;
-  ExactStats s = againstExact(f, e, [&](int x, int y) { return hc::awayFromSilhouette(f.positions, x, y, 1e-3f); },
-                              &exact);
+  const auto use = [&](int x, int y) { return hc::awayFromSilhouette(f.positions, x, y, 1e-3f); };
+  ExactStats s = againstExact(f, e, use, &exact);
   hc::report(std::string("exact_") + hc::name(m),
              fmt("mean |ATT - exact| = %.5f over %d px (ignoring the shadow: %.5f), penumbra mean = %.5f over %d "
-                 "px, umbra/lit mismatches %d of %d, deep-penumbra px with intermediate ATT %d of %d",
-                 s.mean, s.count, s.unshadowedMean, s.penumbraMean, s.penumbraCount, s.hardMismatch, s.hardCount,
-                 s.deepPenumbraSoft, s.deepPenumbra));
+                 "px, umbra mismatches %d of %d, lit mismatches %d of %d, deep-penumbra px with intermediate ATT %d of %d",
+                 s.mean, s.count, s.unshadowedMean, s.penumbraMean, s.penumbraCount, s.umbraMismatch, s.umbraCount,
+                 s.litMismatch, s.litCount, s.deepPenumbraSoft, s.deepPenumbra));
   EXPECT_GT(s.count, 3000);
   EXPECT_GT(s.penumbraCount, 300);
   if (isSoft(m)) {
     EXPECT_LE(s.mean, 0.01) << hc::diagnose(std::string("exact_") + hc::name(m), f.att, exact);
   } else {
     expectApproxProperties(m, s, std::string("exact_") + hc::name(m), f.att, exact);
+    if (m == Method::kHard) expectCentresHardShadow(f, e, use, std::string("exact_") + hc::name(m), exact);
   }
 }
 
@@ -265,18 +332,20 @@ TEST_P(HardGrazing, MatchesExactAttenuationOnTheGround) {
   std::string tag = fmt("grazing%d_%s", c.elevDeg, hc::name(c.method));
   expectValid(f, tag);
   Image exact;
-  ExactStats s = againstExact(f, e, [&](int x, int y) { return hc::onPlaneInterior(f.positions, x, y, 0.0f, 1e-4f); },
-                              &exact);
+  const auto use = [&](int x, int y) { return hc::onPlaneInterior(f.positions, x, y, 0.0f, 1e-4f); };
+  ExactStats s = againstExact(f, e, use, &exact);
   hc::report(tag, fmt("mean |ATT - exact| = %.5f over %d ground px (ignoring the shadow: %.5f), penumbra mean = "
-                      "%.5f over %d px, umbra/lit mismatches %d of %d, deep-penumbra px with intermediate ATT %d of %d",
-                      s.mean, s.count, s.unshadowedMean, s.penumbraMean, s.penumbraCount, s.hardMismatch,
-                      s.hardCount, s.deepPenumbraSoft, s.deepPenumbra));
+                      "%.5f over %d px, umbra mismatches %d of %d, lit mismatches %d of %d, deep-penumbra px with "
+                      "intermediate ATT %d of %d",
+                      s.mean, s.count, s.unshadowedMean, s.penumbraMean, s.penumbraCount, s.umbraMismatch,
+                      s.umbraCount, s.litMismatch, s.litCount, s.deepPenumbraSoft, s.deepPenumbra));
   EXPECT_GT(s.count, kW * kH / 2);
   EXPECT_GT(s.penumbraCount, 200);
   if (isSoft(c.method))
     EXPECT_LE(s.mean, 0.02) << hc::diagnose(tag, f.att, exact);
   else
     expectApproxProperties(c.method, s, tag, f.att, exact);
+  if (c.method == Method::kHard) expectCentresHardShadow(f, e, use, tag, exact);
 }
 
 std::vector<GrazingCase> grazingCases() {

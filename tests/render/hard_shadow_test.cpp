@@ -10,11 +10,19 @@ namespace {
 
 // Counts pixels on the ground whose shadow test disagrees with the projection of the
 // occluder's top face (y = 1.01) from a light at `lightPos`; disagreements within one pixel
-// footprint of the projected edge are tolerated, others counted in `far`.
-void checkProjection(const RenderResult& r, const glm::vec3& lightPos, int& shadowed, int& lit, int& far) {
+// footprint of the projected edge are tolerated, others counted in `far`. `inside` and
+// `outside` count the ground pixels the projection puts more than a footprint inside and
+// outside that edge: the pixels `far` judges.
+struct Projection {
+  int shadowed = 0, lit = 0, far = 0, inside = 0, outside = 0;
+};
+
+void checkProjection(const RenderResult& r, const glm::vec3& lightPos, Projection& out) {
+  int& shadowed = out.shadowed;
+  int& lit = out.lit;
+  int& far = out.far;
   const float top = 1.01f;
   const float half = 0.5f * (lightPos.y - 0.0f) / (lightPos.y - top);  // projection scale
-  shadowed = lit = far = 0;
   const Image& pos = r.positions;
   for (int y = 1; y + 1 < pos.height(); ++y)
     for (int x = 1; x + 1 < pos.width(); ++x) {
@@ -27,8 +35,10 @@ void checkProjection(const RenderResult& r, const glm::vec3& lightPos, int& shad
       bool expected = std::abs(rel.x) < half && std::abs(rel.y) < half;
       bool actual = r.shadow.at(x, y, 0) < 0.5f;
       (actual ? shadowed : lit)++;
+      float edge = expected ? std::min(half - std::abs(rel.x), half - std::abs(rel.y))
+                            : std::max(std::abs(rel.x) - half, std::abs(rel.y) - half);  // distance to the edge
+      if (edge > footprint) ++(expected ? out.inside : out.outside);
       if (expected == actual) continue;
-      float edge = std::min(std::abs(std::abs(rel.x) - half), std::abs(std::abs(rel.y) - half));
       if (edge > footprint) ++far;
     }
 }
@@ -52,11 +62,13 @@ TEST(HardShadow, PointLightShadowIsTheOccludersProjection) {
   st.method = shadow::Method::kLam;  // a point light gets a hard shadow map whatever the method
   st.lamSize = 2048;
   RenderResult r = renderMethod(s, st, 256, 256);
-  int shadowed, lit, far;
-  checkProjection(r, s.lights[0].position, shadowed, lit, far);
-  EXPECT_GT(shadowed, 1000);
-  EXPECT_GT(lit, 1000);
-  EXPECT_EQ(far, 0) << writeDiagnostic("hard_point", r.shadow);
+  Projection p;
+  checkProjection(r, s.lights[0].position, p);
+  EXPECT_GT(p.shadowed, 1000);
+  EXPECT_GT(p.lit, 1000);
+  EXPECT_GT(p.inside, 1000);   // judged well inside the projected square: dark
+  EXPECT_GT(p.outside, 1000);  // judged well outside it: lit
+  EXPECT_EQ(p.far, 0) << writeDiagnostic("hard_point", r.shadow);
 }
 
 TEST(HardShadow, HardMethodUsesTheAreaLightsCentre) {
@@ -65,10 +77,13 @@ TEST(HardShadow, HardMethodUsesTheAreaLightsCentre) {
   st.method = shadow::Method::kHard;
   st.lamSize = 2048;
   RenderResult r = renderMethod(s, st, 256, 256);
-  int shadowed, lit, far;
-  checkProjection(r, s.lights[0].position, shadowed, lit, far);
-  EXPECT_GT(shadowed, 1000);
-  EXPECT_EQ(far, 0) << writeDiagnostic("hard_rect", r.shadow);
+  Projection p;
+  checkProjection(r, s.lights[0].position, p);
+  EXPECT_GT(p.shadowed, 1000);
+  EXPECT_GT(p.lit, 1000);
+  EXPECT_GT(p.inside, 1000);
+  EXPECT_GT(p.outside, 1000);
+  EXPECT_EQ(p.far, 0) << writeDiagnostic("hard_rect", r.shadow);
   // Hard shadows are binary.
   Image factor = r.shadow.channel(0);
   for (float v : factor.data()) ASSERT_TRUE(v == 0.0f || v == 1.0f);
