@@ -32,7 +32,7 @@ int runInitTest(InitTestOptions& o) {
   const fs::path golden = dir / (name + ".png"), snippet = dir / (name + ".cmake");
   RenderOptions r;
   r.scene = o.scene;
-  r.methodName = o.method;
+  r.shadowArgs.emplace_back("method", o.method);
   r.width = o.width;
   r.height = o.height;
   r.out = golden.string();

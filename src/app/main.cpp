@@ -12,6 +12,7 @@
 #include "core/interrupt.h"
 #include "core/parallel.h"
 #include "core/text.h"
+#include "shadow/settings_schema.h"
 
 namespace {
 
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
   CLI::App* compareCmd = app::addCompareCommand(cli, compare);
   app::InitTestOptions initTest;
   CLI::App* initTestCmd = app::addInitTestCommand(cli, initTest);
+  CLI::App* flagsCmd = cli.add_subcommand("flags", "print the shadow flags as a Markdown table (the README's)");
   // `penumbra SCENE` is `penumbra view SCENE`.
   std::string bareScene;
   cli.add_option("scene", bareScene, "scene file (.json, .gltf, .glb): opens the previewer");
@@ -66,6 +68,7 @@ int main(int argc, char** argv) {
     if (benchCmd->parsed()) return finished(app::runBench());
     if (compareCmd->parsed()) return finished(app::runCompare(compare));
     if (initTestCmd->parsed()) return finished(app::runInitTest(initTest));
+    if (flagsCmd->parsed()) return std::printf("%s", shadow::settingsMarkdown().c_str()) < 0 ? 1 : 0;
     if (!bareScene.empty()) {
       view.scene = bareScene;
       return finished(app::runView(view));

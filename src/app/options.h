@@ -24,16 +24,15 @@ struct CompareFlags {
 struct RenderOptions {
   std::string scene;
   std::string out;
-  std::string methodName = "lam";
   std::string outputName = "color";
   int width = 1280;
   int height = 720;
   int frames = 1;
   std::string statsPath;
   shadow::ShadowSettings shadow;
-  std::string weightingName = "uniform";
-  std::string tracerName = "embree";
-  std::string coherenceName = "on";
+  // The shadow settings given on the command line, (name, value) in order, as the settings
+  // table (shadow/settings_schema.h) names them; finishShadowOptions applies them to `shadow`.
+  std::vector<std::pair<std::string, std::string>> shadowArgs;
   bool compareBruteForce = false;  // --compare-brute-force: cbrt also traces every cell, for its speed-up
   std::string expectPath;       // --expect: compare the image with this golden file
   bool updateExpected = false;  // --update-expected: rewrite the golden file instead
@@ -51,14 +50,15 @@ struct RenderOptions {
 CLI::Validator integerIn(long long lo, long long hi);
 CLI::Validator numberIn(double lo, double hi);
 
-// Adds the shadow-method flags (--method, --light-samples, --lam-size, --bias, --max-layers,
-// --lam-weighting, --light-cells, --depth-images, --depth-image-size, --tracer, --coherence,
-// --seed) to `cmd`, writing into `o`.
+// Adds one flag per row of the shadow settings table (shadow/settings_schema.h: --method,
+// --light-samples, ...; booleans as flags without a value), each checked by the table and
+// recorded in o.shadowArgs, and --light-mode.
 void addShadowOptions(CLI::App& cmd, RenderOptions& o);
-// Checks ranges and converts the names into o.shadow; throws InputError naming the flag.
 // Light indices the flags name (--light-mode, --light) against the scene's light count:
 // InputError naming the flag when one does not exist.
 void checkLightIndices(const RenderOptions& o, size_t lightCount);
+// Applies o.shadowArgs to o.shadow, and the --light-mode arguments; throws InputError naming
+// the flag.
 void finishShadowOptions(RenderOptions& o);
 
 }  // namespace penumbra::app

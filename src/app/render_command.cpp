@@ -70,7 +70,7 @@ int runRender(RenderOptions& o) {
   checkExpectOptions(o);
   Stopwatch total;
   RunStats stats;
-  stats.method = o.methodName;
+  stats.method = shadow::methodName(o.shadow.method);
   stats.width = o.width;
   stats.height = o.height;
   stats.scenePath = o.scene;

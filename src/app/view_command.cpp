@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "app/commands.h"
+#include "shadow/settings_schema.h"
 #include "app/viewer.h"
 #include "core/error.h"
 #include "core/text.h"
@@ -34,7 +35,7 @@ std::string settingsHelp() {
     name.resize(std::max<size_t>(name.size() + 1, 21), ' ');
     s += "  " + name + what + "\n";
   };
-  for (const ui::SettingKey& k : ui::settingKeys()) line(k.name, k.help);
+  for (const ui::SettingKey& k : ui::settingKeys()) line(k.name, k.help.c_str());
   s += "\nKeys in the window (F1 shows them there):\n";
   for (const ui::KeyBinding& k : ui::keyBindings()) line(k.keys, k.action);
   return s;
@@ -43,32 +44,18 @@ std::string settingsHelp() {
 // Flags given on the command line override the settings file, key by key.
 void applyExplicitFlags(const ViewOptions& o, ui::ViewerSettings& s) {
   const CLI::App& c = *extras().command;
-  const shadow::ShadowSettings& f = o.render.shadow;
   auto given = [&](const char* flag) { return c.count(flag) > 0; };
-  if (given("--method")) {
-    if (shadow::isCpuMethod(f.method)) {
-      s.stillMethod = f.method;  // offline: the still's tracer; the view keeps its method
+  for (const auto& [name, value] : o.render.shadowArgs) {
+    std::optional<shadow::Method> m = name == "method" ? shadow::parseMethod(value) : std::nullopt;
+    if (m && shadow::isCpuMethod(*m)) {
+      s.stillMethod = *m;  // offline: the still's tracer; the view keeps its method
       std::fprintf(stderr, "penumbra: --method %s is offline: it is the still's tracer (Space)\n",
-                   shadow::methodName(f.method));
-    } else {
-      s.shadow.method = f.method;
+                   shadow::methodName(*m));
+      continue;
     }
+    shadow::setShadowSetting(s.shadow, name, value);  // checked when parsed
   }
-  if (given("--light-samples")) s.shadow.lightSamples = f.lightSamples;
-  if (given("--lam-size")) s.shadow.lamSize = f.lamSize;
-  if (given("--bias")) s.shadow.bias = f.bias;
-  if (given("--max-layers")) s.shadow.maxLayers = f.maxLayers;
-  if (given("--lam-weighting")) s.shadow.weighting = f.weighting;
-  if (given("--light-cells")) s.shadow.lightCells = f.lightCells;
-  if (given("--depth-images")) s.shadow.depthImages = f.depthImages;
-  if (given("--depth-image-size")) s.shadow.depthImageSize = f.depthImageSize;
-  if (given("--tracer")) s.shadow.embreeTracer = f.embreeTracer;
-  if (given("--coherence")) s.shadow.coherence = f.coherence;
-  if (given("--seed")) s.shadow.seed = f.seed;
-  if (given("--keep-samples")) s.shadow.keepSamples = f.keepSamples;
-  if (given("--single-view")) s.shadow.singleView = f.singleView;
-  if (given("--lam-budget")) s.shadow.lamBudgetMiB = f.lamBudgetMiB;
-  if (given("--light-mode")) s.shadow.lightModes = f.lightModes;
+  for (const auto& [i, mode] : o.render.shadow.lightModes) s.shadow.lightModes[i] = mode;
   if (given("--width")) s.width = o.render.width;
   if (given("--height")) s.height = o.render.height;
 }
@@ -77,11 +64,9 @@ void applyExplicitFlags(const ViewOptions& o, ui::ViewerSettings& s) {
 int renderHeadless(const ViewOptions& o, const ui::ViewerSettings& s) {
   RenderOptions r = o.render;
   r.scene = o.scene;
-  r.shadow = s.shadow;
-  r.methodName = shadow::methodName(s.shadow.method);
-  r.weightingName = s.shadow.weighting == shadow::LamWeighting::kIrradiance ? "irradiance" : "uniform";
-  r.tracerName = s.shadow.embreeTracer ? "embree" : "image";
-  r.coherenceName = s.shadow.coherence ? "on" : "off";
+  r.shadow = s.shadow;  // the flags are in it already
+  r.shadowArgs.clear();
+  r.lightModeArgs.clear();
   r.width = s.width;
   r.height = s.height;
   std::error_code ec;

@@ -10,6 +10,7 @@
 #include "core/projection.h"
 #include "gpu/timing.h"
 #include "shadow/bias.h"
+#include "shadow/settings_schema.h"
 #include "shadow/shadow_region.h"
 
 namespace penumbra::render {
@@ -73,11 +74,7 @@ void Renderer::invalidate() {
 }
 
 void Renderer::setSettings(const shadow::ShadowSettings& s) {
-  const shadow::ShadowSettings& o = settings_;
-  bool changed = s.method != o.method || s.lightSamples != o.lightSamples || s.lamSize != o.lamSize ||
-                 s.bias != o.bias || s.maxLayers != o.maxLayers || s.weighting != o.weighting ||
-                 s.seed != o.seed || s.keepSamples != o.keepSamples || s.singleView != o.singleView ||
-                 s.lamBudgetMiB != o.lamBudgetMiB || s.lightModes != o.lightModes;
+  const bool changed = shadow::precomputeSettingsDiffer(s, settings_);  // derived from the settings table
   settings_ = s;
   if (changed) invalidate();
 }

@@ -3,6 +3,7 @@
 add_library(penumbra_shadow STATIC
   light_view.cpp
   settings.cpp
+  settings_schema.cpp
   bias.cpp
   plan.cpp
   shadow_region.cpp

@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "core/json_depth.h"
 #include "scene/load.h"
+#include "shadow/settings_schema.h"
 
 namespace penumbra::ui {
 
@@ -82,53 +83,25 @@ const std::vector<Entry>& entries() {
           s.shadow.method = *shadow::parseMethod(kInteractiveMethods[parseChoice("method", v, kInteractiveMethods)]);
         },
         [](const ViewerSettings& s) { return Json(shadow::methodName(s.shadow.method)); });
-    add("light-samples", "N light samples (lam, accum), 1..1024",
-        [](ViewerSettings& s, const std::string& v) { s.shadow.lightSamples = parseInt("light-samples", v, 1, 1024); },
-        [](const ViewerSettings& s) { return Json(s.shadow.lightSamples); });
-    add("lam-size", "resolution of light views (texels), 16..8192",
-        [](ViewerSettings& s, const std::string& v) { s.shadow.lamSize = parseInt("lam-size", v, 16, 8192); },
-        [](const ViewerSettings& s) { return Json(s.shadow.lamSize); });
-    add("bias", "epsilon in metres, or auto (derived from the scene and texel size)",
-        [](ViewerSettings& s, const std::string& v) { s.shadow.bias = v == "auto" ? -1.0f : parseFloat("bias", v, 0.0f, 1e9f); },
-        [](const ViewerSettings& s) { return s.shadow.bias < 0.0f ? Json("auto") : Json(s.shadow.bias); });
-    add("max-layers", "LAM layers per texel, 1..16",
-        [](ViewerSettings& s, const std::string& v) { s.shadow.maxLayers = parseInt("max-layers", v, 1, 16); },
-        [](const ViewerSettings& s) { return Json(s.shadow.maxLayers); });
-    add("lam-weighting", "uniform (the paper's ATT) | irradiance",
-        [](ViewerSettings& s, const std::string& v) {
-          s.shadow.weighting = parseChoice("lam-weighting", v, {"uniform", "irradiance"}) == 1
-                                   ? shadow::LamWeighting::kIrradiance : shadow::LamWeighting::kUniform;
-        },
-        [](const ViewerSettings& s) {
-          return Json(s.shadow.weighting == shadow::LamWeighting::kIrradiance ? "irradiance" : "uniform");
-        });
-    add("light-cells", "K: K x K light cells of the still (raytrace, cbrt), 1..64",
-        [](ViewerSettings& s, const std::string& v) { s.shadow.lightCells = parseInt("light-cells", v, 1, 64); },
-        [](const ViewerSettings& s) { return Json(s.shadow.lightCells); });
-    add("depth-images", "cbrt depth images, 1..16",
-        [](ViewerSettings& s, const std::string& v) { s.shadow.depthImages = parseInt("depth-images", v, 1, 16); },
-        [](const ViewerSettings& s) { return Json(s.shadow.depthImages); });
-    add("depth-image-size", "cbrt depth image resolution, 16..8192",
-        [](ViewerSettings& s, const std::string& v) { s.shadow.depthImageSize = parseInt("depth-image-size", v, 16, 8192); },
-        [](const ViewerSettings& s) { return Json(s.shadow.depthImageSize); });
-    add("tracer", "cbrt tracer: image|embree",
-        [](ViewerSettings& s, const std::string& v) { s.shadow.embreeTracer = parseChoice("tracer", v, {"image", "embree"}) == 1; },
-        [](const ViewerSettings& s) { return Json(s.shadow.embreeTracer ? "embree" : "image"); });
-    add("coherence", "cbrt coherence sampler: on|off",
-        [](ViewerSettings& s, const std::string& v) { s.shadow.coherence = parseBool("coherence", v); },
-        [](const ViewerSettings& s) { return Json(s.shadow.coherence ? "on" : "off"); });
-    add("seed", "sample pattern seed, 0..2^31-1",
-        [](ViewerSettings& s, const std::string& v) { s.shadow.seed = static_cast<uint32_t>(parseInt("seed", v, 0, 2147483647)); },
-        [](const ViewerSettings& s) { return Json(s.shadow.seed); });
-    add("keep-samples", "keep N even where the plan finds fewer samples resolve the penumbrae",
-        [](ViewerSettings& s, const std::string& v) { s.shadow.keepSamples = parseBool("keep-samples", v); },
-        [](const ViewerSettings& s) { return Json(s.shadow.keepSamples); });
-    add("single-view", "one view per light point even where the scene needs a hemicube's faces",
-        [](ViewerSettings& s, const std::string& v) { s.shadow.singleView = parseBool("single-view", v); },
-        [](const ViewerSettings& s) { return Json(s.shadow.singleView); });
-    add("lam-budget", "GPU memory for all LAMs together (MiB), 1..1048576",
-        [](ViewerSettings& s, const std::string& v) { s.shadow.lamBudgetMiB = parseInt("lam-budget", v, 1, 1 << 20); },
-        [](const ViewerSettings& s) { return Json(s.shadow.lamBudgetMiB); });
+    // Every other shadow setting from the one table (shadow/settings_schema.h): numbers and
+    // booleans as JSON numbers and booleans, names (and "auto") as strings.
+    for (const shadow::SettingSpec& spec : shadow::shadowSettingSpecs()) {
+      if (std::string(spec.name) == "method") continue;  // above: the interactive methods only
+      const shadow::SettingSpec* sp = &spec;
+      t.push_back({{spec.name, std::string(spec.help) + ", " + shadow::valuesText(spec)},
+                   [sp](ViewerSettings& s, const std::string& v) { shadow::setShadowSetting(s.shadow, sp->name, v); },
+                   [sp](const ViewerSettings& s) {
+                     const std::string v = sp->get(s.shadow);
+                     if (*sp->autoWord && v == sp->autoWord) return Json(v);
+                     switch (sp->kind) {
+                       case shadow::SettingSpec::Kind::kInteger: return Json(std::stoll(v));
+                       case shadow::SettingSpec::Kind::kNumber: return Json(std::stod(v));
+                       case shadow::SettingSpec::Kind::kBoolean: return Json(v == "true");
+                       case shadow::SettingSpec::Kind::kChoice: break;
+                     }
+                     return Json(v);
+                   }});
+    }
     add("still-method", "the still's tracer: cbrt|raytrace",
         [](ViewerSettings& s, const std::string& v) {
           s.stillMethod = parseChoice("still-method", v, {"cbrt", "raytrace"}) == 1 ? Method::kRaytrace : Method::kCbrt;

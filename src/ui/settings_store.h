@@ -45,8 +45,8 @@ struct ViewerSettings {
 
 // One key: its name (as the flag without "--"), a help line, and its value as JSON.
 struct SettingKey {
-  const char* name;
-  const char* help;
+  std::string name;
+  std::string help;
 };
 const std::vector<SettingKey>& settingKeys();
 

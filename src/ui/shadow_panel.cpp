@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "shadow/settings_schema.h"
 #include "ui/panels.h"
 
 namespace penumbra::ui {
@@ -24,7 +25,15 @@ void drawShadowPanel(ViewerState& s, const FrameInfo& info, PanelChanges& c, Wid
     sh.method = kMethodValues[m];
     c.settings = true;
   }
-  c.settings |= ImGui::SliderInt("light samples", &sh.lightSamples, 1, 1024, "N = %d", ImGuiSliderFlags_Logarithmic);
+  // Slider ranges from the settings table (shadow/settings_schema.h), as the flags check them.
+  auto range = [](const char* name, int& lo, int& hi) {
+    const shadow::SettingSpec* spec = shadow::findShadowSetting(name);
+    lo = static_cast<int>(spec->lo);
+    hi = static_cast<int>(spec->hi);
+  };
+  int lo = 0, hi = 0;
+  range("light-samples", lo, hi);
+  c.settings |= ImGui::SliderInt("light samples", &sh.lightSamples, lo, hi, "N = %d", ImGuiSliderFlags_Logarithmic);
   recordItemRect(rects, "light samples");
   int sizeLog = static_cast<int>(std::lround(std::log2(static_cast<float>(sh.lamSize))));
   char sizeText[32];
@@ -45,7 +54,8 @@ void drawShadowPanel(ViewerState& s, const FrameInfo& info, PanelChanges& c, Wid
   } else {
     c.settings |= ImGui::SliderFloat("epsilon (m)", &sh.bias, 1e-5f, 1.0f, "%.5f", ImGuiSliderFlags_Logarithmic);
   }
-  c.settings |= ImGui::SliderInt("max layers", &sh.maxLayers, 1, 16);
+  range("max-layers", lo, hi);
+  c.settings |= ImGui::SliderInt("max layers", &sh.maxLayers, lo, hi);
   if (ImGui::TreeNode("more")) {
     int w = sh.weighting == shadow::LamWeighting::kIrradiance ? 1 : 0;
     const char* weightings[] = {"uniform (ATT)", "irradiance"};

@@ -18,6 +18,7 @@
 #include "scene/load.h"
 #include "scene/shapes.h"
 #include "shadow/plan.h"
+#include "shadow/settings_schema.h"
 
 namespace penumbra::test {
 namespace {
@@ -264,6 +265,43 @@ TEST(MultiLight, ThePlansLamMemoryIsTheLams) {
       EXPECT_EQ(ls.bytes + ls.scratchBytes + ls.fallbackBytes, r.plan().lights[l].lamBytes) << name << " light " << l;
     }
   }
+}
+
+// The renderer invalidates its precompute exactly when a row of the settings table that says
+// so changes (every row tried), and never for a CPU-only row or a camera move.
+TEST(MultiLight, EveryPrecomputeSettingInvalidatesAndNoOtherDoes) {
+  const scene::Scene s = twoLights();
+  ensureContext();
+  render::Renderer r(s);
+  shadow::ShadowSettings base = hc::settingsFor(Method::kLam);
+  base.lightSamples = 4;
+  base.lamSize = 64;
+  r.setSettings(base);
+  r.precompute();
+  for (const shadow::SettingSpec& spec : shadow::shadowSettingSpecs()) {
+    r.setSettings(base);
+    r.precompute();
+    ASSERT_TRUE(r.precomputeValid());
+    shadow::ShadowSettings changed = base;
+    const std::string now = spec.get(base);
+    std::string v;
+    switch (spec.kind) {
+      case shadow::SettingSpec::Kind::kInteger: v = now == "16" ? "17" : "16"; break;
+      case shadow::SettingSpec::Kind::kNumber: v = "0.01"; break;
+      case shadow::SettingSpec::Kind::kBoolean: v = now == "true" ? "false" : "true"; break;
+      case shadow::SettingSpec::Kind::kChoice: v = spec.choices[0] == now ? spec.choices[1] : spec.choices[0]; break;
+    }
+    if (std::string(spec.name) == "method") v = "accum";  // another GPU method
+    shadow::setShadowSetting(changed, spec.name, v);
+    r.setSettings(changed);
+    EXPECT_EQ(r.precomputeValid(), !spec.precompute) << spec.name << " = " << v;
+  }
+  r.setSettings(base);
+  r.precompute();
+  scene::Camera moved = s.camera;
+  moved.position += glm::vec3(0.3f, 0.1f, -0.2f);
+  r.renderFrame(moved, 64, 48);
+  EXPECT_TRUE(r.precomputeValid());
 }
 
 }  // namespace penumbra::test

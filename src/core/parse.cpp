@@ -1,0 +1,68 @@
+// Text to values, with the messages every flag and setting shares.
+#include "core/parse.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace penumbra {
+
+std::string rangeText(double lo, double hi) {
+  std::ostringstream o;
+  o.precision(15);
+  o << lo << ".." << hi;
+  return o.str();
+}
+
+std::optional<long long> parseInteger(const std::string& v, long long lo, long long hi, std::string* problem) {
+  errno = 0;
+  char* end = nullptr;
+  long long x = std::strtoll(v.c_str(), &end, 10);
+  if (v.empty() || *end != '\0' || errno == ERANGE) {
+    *problem = "'" + v + "' is not an integer";
+    return std::nullopt;
+  }
+  if (x < lo || x > hi) {
+    *problem = v + " is outside " + rangeText(double(lo), double(hi));
+    return std::nullopt;
+  }
+  return x;
+}
+
+std::optional<double> parseNumber(const std::string& v, double lo, double hi, std::string* problem) {
+  errno = 0;
+  char* end = nullptr;
+  double x = std::strtod(v.c_str(), &end);
+  if (v.empty() || *end != '\0') {
+    *problem = "'" + v + "' is not a number";
+    return std::nullopt;
+  }
+  if (!std::isfinite(x) || errno == ERANGE) {
+    *problem = "'" + v + "' is not a finite number";
+    return std::nullopt;
+  }
+  if (x < lo || x > hi) {
+    *problem = v + " is outside " + rangeText(lo, hi);
+    return std::nullopt;
+  }
+  return x;
+}
+
+std::optional<bool> parseBoolean(const std::string& v, std::string* problem) {
+  if (v == "true" || v == "on" || v == "1" || v == "yes") return true;
+  if (v == "false" || v == "off" || v == "0" || v == "no") return false;
+  *problem = "'" + v + "' is not true|false";
+  return std::nullopt;
+}
+
+std::optional<int> parseChoice(const std::string& v, const std::vector<std::string>& names, std::string* problem) {
+  for (size_t i = 0; i < names.size(); ++i)
+    if (v == names[i]) return static_cast<int>(i);
+  std::string all;
+  for (const std::string& n : names) all += (all.empty() ? "" : "|") + n;
+  *problem = "'" + v + "' is not one of " + all;
+  return std::nullopt;
+}
+
+}  // namespace penumbra

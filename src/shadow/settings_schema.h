@@ -1,0 +1,43 @@
+// The one table of shadow settings: each one's name (the flag without "--", the --set key and
+// the settings file's key), help, kind and range or choices, unit, default and whether a change
+// invalidates the renderer's precompute. The command line, --set, the settings file, the
+// previewer's slider ranges, Renderer::setSettings and `penumbra flags` (the README's table)
+// all read it: adding a setting is one row here plus its use.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "shadow/settings.h"
+
+namespace penumbra::shadow {
+
+struct SettingSpec {
+  enum class Kind { kInteger, kNumber, kBoolean, kChoice };
+  const char* name;
+  const char* help;
+  Kind kind;
+  double lo = 0.0, hi = 0.0;         // kInteger, kNumber: the accepted range
+  std::vector<std::string> choices;  // kChoice: the accepted names
+  const char* unit = "";             // "texels", "metres", "MiB" or ""
+  bool precompute = true;            // a change invalidates the precompute (false: CPU traces only)
+  const char* autoWord = "";         // a word accepted besides the range ("auto": derived), or ""
+  std::string (*get)(const ShadowSettings&) = nullptr;              // its value as text `set` takes
+  void (*set)(ShadowSettings&, const std::string& checked) = nullptr;  // a value checkSetting passed
+};
+
+const std::vector<SettingSpec>& shadowSettingSpecs();
+const SettingSpec* findShadowSetting(const std::string& name);  // null: not a shadow setting
+// Empty when `value` is valid for `spec`, else the problem ("5000 is outside 1..1024").
+std::string checkSetting(const SettingSpec& spec, const std::string& value);
+// Checks and sets; throws InputError "<name>: <problem>" (or "<name>: unknown setting").
+void setShadowSetting(ShadowSettings& s, const std::string& name, const std::string& value);
+// The accepted values in words: "1..1024", "none|hard|...", "true|false", "0..1e9 or auto".
+std::string valuesText(const SettingSpec& spec);
+// Whether a and b differ in a setting the precompute depends on (each such row, and the
+// per-light modes): Renderer::setSettings invalidates exactly then.
+bool precomputeSettingsDiffer(const ShadowSettings& a, const ShadowSettings& b);
+// The table as Markdown, one row per setting (flag, meaning and values, default): the
+// README's "Shadow flags" table, printed by `penumbra flags`.
+std::string settingsMarkdown();
+
+}  // namespace penumbra::shadow

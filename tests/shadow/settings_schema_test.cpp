@@ -1,0 +1,85 @@
+// Tests for shadow/settings_schema: every row checks, sets and reads back its own values, a
+// change invalidates the precompute exactly for the rows that say so, and the README's flag
+// table is the one the table prints.
+#include "shadow/settings_schema.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace penumbra::shadow {
+
+namespace {
+
+// A valid value of `spec` other than its value in `s`.
+std::string otherValue(const SettingSpec& spec, const ShadowSettings& s) {
+  const std::string now = spec.get(s);
+  switch (spec.kind) {
+    case SettingSpec::Kind::kInteger: {
+      const std::string lo = std::to_string(static_cast<long long>(spec.lo));
+      return now == lo ? std::to_string(static_cast<long long>(spec.lo) + 1) : lo;
+    }
+    case SettingSpec::Kind::kNumber: return now == "0.5" ? "0.25" : "0.5";
+    case SettingSpec::Kind::kBoolean: return now == "true" ? "false" : "true";
+    case SettingSpec::Kind::kChoice: return spec.choices[0] == now ? spec.choices[1] : spec.choices[0];
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(SettingsSchema, EveryRowTakesItsOwnValuesAndRefusesOthers) {
+  const ShadowSettings defaults;
+  ASSERT_GE(shadowSettingSpecs().size(), 15u);
+  for (const SettingSpec& spec : shadowSettingSpecs()) {
+    EXPECT_EQ(checkSetting(spec, spec.get(defaults)), "") << spec.name;  // the default is valid
+    ShadowSettings s;
+    const std::string v = otherValue(spec, s);
+    setShadowSetting(s, spec.name, v);
+    EXPECT_EQ(spec.get(s), v) << spec.name;  // read back as set
+    EXPECT_NE(spec.get(s), spec.get(defaults)) << spec.name;
+    // Out of range or not a name: refused with the setting's name, nothing changed.
+    const std::string bad = spec.kind == SettingSpec::Kind::kInteger || spec.kind == SettingSpec::Kind::kNumber
+                                ? std::to_string(static_cast<long long>(spec.hi) + 1)
+                                : "bogus";
+    ShadowSettings t;
+    try {
+      setShadowSetting(t, spec.name, bad);
+      ADD_FAILURE() << spec.name << " took " << bad;
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(std::string(spec.name) + ": ", 0), 0u) << e.what();
+    }
+    EXPECT_EQ(spec.get(t), spec.get(defaults)) << spec.name;
+  }
+  ShadowSettings u;
+  EXPECT_THROW(setShadowSetting(u, "no-such-setting", "1"), InputError);
+}
+
+TEST(SettingsSchema, APrecomputeRowsChangeInvalidatesAndACpuRowsDoesNot) {
+  int precompute = 0, cpu = 0;
+  for (const SettingSpec& spec : shadowSettingSpecs()) {
+    ShadowSettings a, b;
+    setShadowSetting(b, spec.name, otherValue(spec, a));
+    EXPECT_EQ(precomputeSettingsDiffer(a, b), spec.precompute) << spec.name;
+    (spec.precompute ? precompute : cpu)++;
+  }
+  EXPECT_GE(cpu, 5);  // light cells, depth images and their size, tracer, coherence
+  EXPECT_GE(precompute, 10);
+  ShadowSettings a, b;
+  b.lightModes[1] = scene::ShadowMode::kHard;
+  EXPECT_TRUE(precomputeSettingsDiffer(a, b));
+}
+
+TEST(SettingsSchema, TheReadmesFlagTableIsTheTables) {
+  std::ifstream in(std::string(PENUMBRA_SOURCE_DIR) + "/README.md");
+  std::stringstream readme;
+  readme << in.rdbuf();
+  EXPECT_NE(readme.str().find(settingsMarkdown()), std::string::npos)
+      << "README.md's shadow flag table is out of date; `penumbra flags` prints it:\n"
+      << settingsMarkdown();
+}
+
+}  // namespace penumbra::shadow
