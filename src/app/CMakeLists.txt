@@ -5,7 +5,7 @@ add_executable(penumbra main.cpp options.cpp render_command.cpp view_command.cpp
   init_test_command.cpp)
 # The previewer (penumbra view): app/viewer.h and its parts.
 target_sources(penumbra PRIVATE viewer.cpp viewer_controls.cpp viewer_render.cpp viewer_input.cpp
-  view_files.cpp still_job.cpp bench_job.cpp display_cache.cpp)
+  view_files.cpp still_job.cpp bench_job.cpp)
 target_link_libraries(penumbra PRIVATE
   penumbra_render penumbra_platform penumbra_ui penumbra_raytrace penumbra_compare
   CLI11::CLI11 nlohmann_json::nlohmann_json penumbra_warnings)

@@ -8,7 +8,6 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "gpu/gl.h"
 
 namespace penumbra::app {
 
@@ -32,23 +31,6 @@ std::string uniqueStem(const std::string& folder, const std::string& prefix, con
   std::string candidate = stem;
   for (int k = 2; fs::exists(candidate + ext); ++k) candidate = stem + "-" + std::to_string(k);
   return candidate;
-}
-
-namespace {
-float srgbToLinear(float v) { return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f); }
-}  // namespace
-
-Image readDisplayed(int x, int y, int width, int height) {
-  std::vector<unsigned char> px(static_cast<size_t>(width) * height * 4);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(x, y, width, height, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
-  Image out(width, height, {"R", "G", "B"});
-  for (int row = 0; row < height; ++row)
-    for (int col = 0; col < width; ++col) {
-      const unsigned char* p = &px[(static_cast<size_t>(height - 1 - row) * width + col) * 4];  // GL rows bottom-up
-      for (int c = 0; c < 3; ++c) out.at(col, row, c) = srgbToLinear(p[c] / 255.0f);
-    }
-  return out;
 }
 
 Image exposed(Image colour, float exposure) {

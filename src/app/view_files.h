@@ -14,9 +14,6 @@ std::string outputFolder(const std::string& configured);
 // "<folder>/<prefix>-YYYYmmdd-HHMMSS" (local time), with "-2", "-3"... appended when a file of
 // that stem with extension `ext` exists already.
 std::string uniqueStem(const std::string& folder, const std::string& prefix, const std::string& ext);
-// The current read framebuffer's rectangle as display-referred colour (what the window shows),
-// converted to linear so writePng's sRGB encoding gives back the same bytes. Row 0 at the top.
-Image readDisplayed(int x, int y, int width, int height);
 // RGB times `exposure` (A and other channels unchanged).
 Image exposed(Image colour, float exposure);
 // `colour` (R, G, B, A) with `extra`'s first channel appended under `name` (same size).

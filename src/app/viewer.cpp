@@ -15,6 +15,7 @@
 #include "core/image_io.h"
 #include "gpu/debug.h"
 #include "scene/load.h"
+#include "render/window_target.h"
 #include "ui/help_overlay.h"
 
 namespace penumbra::app {
@@ -176,7 +177,7 @@ void Viewer::frame() {
     state_.settings.shadow = goodShadow_;
     state_.light = goodLight_;
     settingsDirty_ = lightDirty_ = renderDirty_ = displayDirty_ = true;
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    render::bindWindow(fw, fh);
   }
   screenshotPending_ = false;
   pollStill();
@@ -188,8 +189,7 @@ void Viewer::frame() {
   if (state_.settings.panels) changes = ui::drawPanels(state_, info_, widgetRects_);
   drawOverlays(fw, fh);
   if (state_.showHelp) ui::drawHelpOverlay(state_.showHelp);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glViewport(0, 0, std::max(fw, 1), std::max(fh, 1));
+  render::bindWindow(fw, fh);
   imgui_->endFrame();
   info_.workMs = work.elapsedMs();
   if (!info_.viewRendered && !rebuilding) {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "app/bench_job.h"
-#include "app/display_cache.h"
+#include "render/display_cache.h"
 #include "app/still_job.h"
 #include "app/viewer_input.h"
 #include "core/timer.h"
@@ -131,7 +131,7 @@ class Viewer {
     bool showStill = false, compare = false, stillAvailable = false, panels = false, stillMatches = false;
     bool operator==(const DisplayKey&) const = default;
   };
-  DisplayCache display_;
+  render::DisplayCache display_;
   DisplayKey displayKey_;
   bool displayDirty_ = true;
 

@@ -8,6 +8,7 @@
 #include "app/view_files.h"
 #include "app/viewer.h"
 #include "render/cpu_pass.h"
+#include "render/window_target.h"
 #include "shadow/shadow_region.h"
 #include "core/error.h"
 #include "core/image_io.h"
@@ -120,9 +121,7 @@ void Viewer::present(int fw, int fh) {
 void Viewer::drawView(int fw, int fh) {
   const render::Renderer& r = *loaded_.renderer;
   const ui::ViewerSettings& s = state_.settings;
-  glViewport(0, 0, fw, fh);
-  glClearColor(0.1f, 0.1f, 0.12f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT);
+  render::clearWindow(fw, fh, {0.1f, 0.1f, 0.12f});
   const render::Renderer* still = stillAvailable_ ? loaded_.stillRenderer.get() : nullptr;
   auto drawInteractive = [&] {
     using M = ui::ViewMode;
@@ -166,10 +165,8 @@ void Viewer::drawView(int fw, int fh) {
   if (still && stillView && state_.compare) {
     // Swipe: the still right of the line.
     const int x0 = std::clamp(static_cast<int>(std::lround(state_.swipe * fw)), 0, fw);
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(x0, 0, fw - x0, fh);
+    render::ScissorRegion right(x0, 0, fw - x0, fh);
     drawStill();
-    glDisable(GL_SCISSOR_TEST);
   }
 }
 
@@ -307,7 +304,7 @@ void Viewer::screenshotNow(int fw, int fh) {
     const std::string folder = outputFolder(state_.settings.screenshotDir);
     const std::string stem = uniqueStem(folder, "penumbra-" + sceneStem(info_.scenePath), ".png");
     // PNG: the 3-D view as shown (any view mode, no panels); EXR: linear colour and ATT.
-    writePng(stem + ".png", readDisplayed(0, 0, fw, fh), PngEncoding::kSrgbColor);
+    writePng(stem + ".png", render::readDisplayed(0, 0, fw, fh), PngEncoding::kSrgbColor);
     const render::Renderer& r = *loaded_.renderer;
     writeExr(stem + ".exr", withChannel(r.readColor(), r.readShadow(), "Y"));
     screenshots_.push_back(stem + ".png");

@@ -1,7 +1,7 @@
 // DisplayCache: one RGBA8 colour attachment and a blit.
-#include "app/display_cache.h"
+#include "render/display_cache.h"
 
-namespace penumbra::app {
+namespace penumbra::render {
 
 bool DisplayCache::bind(int width, int height) {
   const bool realloc = !sized(width, height);
@@ -24,4 +24,4 @@ void DisplayCache::blitToWindow() const {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-}  // namespace penumbra::app
+}  // namespace penumbra::render

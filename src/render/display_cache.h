@@ -4,7 +4,7 @@
 #pragma once
 #include "gpu/resources.h"
 
-namespace penumbra::app {
+namespace penumbra::render {
 
 class DisplayCache {
  public:
@@ -21,4 +21,4 @@ class DisplayCache {
   int width_ = 0, height_ = 0;
 };
 
-}  // namespace penumbra::app
+}  // namespace penumbra::render
