@@ -121,7 +121,7 @@ void Viewer::present(int fw, int fh) {
 void Viewer::drawView(int fw, int fh) {
   const render::Renderer& r = *loaded_.renderer;
   const ui::ViewerSettings& s = state_.settings;
-  render::clearWindow(fw, fh, {0.1f, 0.1f, 0.12f});
+  render::clearViewport(fw, fh, {0.1f, 0.1f, 0.12f});
   const render::Renderer* still = stillAvailable_ ? loaded_.stillRenderer.get() : nullptr;
   auto drawInteractive = [&] {
     using M = ui::ViewMode;

@@ -14,8 +14,8 @@ void bindWindow(int width, int height) {
   glViewport(0, 0, std::max(width, 1), std::max(height, 1));
 }
 
-void clearWindow(int width, int height, const glm::vec3& colour) {
-  bindWindow(width, height);
+void clearViewport(int width, int height, const glm::vec3& colour) {
+  glViewport(0, 0, width, height);
   glClearColor(colour.x, colour.y, colour.z, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
 }

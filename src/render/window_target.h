@@ -1,5 +1,5 @@
-// The window's own framebuffer (0): starting a frame on it, a scissored region, and reading
-// back what it shows. The previewer draws through these so that src/app makes no GL call.
+// The window's own framebuffer (0) and the one bound now: binding, clearing, a scissored
+// region, and reading back what is shown. The previewer draws through these so that src/app makes no GL call.
 #pragma once
 #include "core/image.h"
 #include "core/math.h"
@@ -8,8 +8,9 @@ namespace penumbra::render {
 
 // Binds the window's framebuffer with a width x height viewport (at least 1 x 1).
 void bindWindow(int width, int height);
-// bindWindow, then clears it to `colour` (linear RGB as given to GL, alpha 1).
-void clearWindow(int width, int height, const glm::vec3& colour);
+// Sets a width x height viewport on the framebuffer bound now (the window's, or the display
+// cache's) and clears it to `colour` (RGB as given to GL, alpha 1).
+void clearViewport(int width, int height, const glm::vec3& colour);
 
 // Drawing limited to a rectangle (pixels, origin at the bottom left, as GL's) while alive.
 class ScissorRegion {
