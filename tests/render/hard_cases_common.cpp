@@ -19,6 +19,14 @@ shadow::ShadowSettings settingsFor(shadow::Method m) {
   return s;
 }
 
+shadow::ShadowSettings accurateSettings(shadow::Method m, int lightCells) {
+  shadow::ShadowSettings s = settingsFor(m);
+  s.lightSamples = 256;
+  s.keepSamples = true;
+  s.lightCells = lightCells;
+  return s;
+}
+
 const std::vector<shadow::Method>& allMethods() {
   static const std::vector<shadow::Method> m = {shadow::Method::kLam, shadow::Method::kAccum,
                                                 shadow::Method::kRaytrace, shadow::Method::kCbrt,

@@ -25,6 +25,8 @@ struct Frame {
 
 // Default settings for `m` (the settings.h defaults) with the method set.
 shadow::ShadowSettings settingsFor(shadow::Method m);
+// The accuracy tests' settings: N = 256 kept (no plan reduction) and K x K light cells.
+shadow::ShadowSettings accurateSettings(shadow::Method m, int lightCells);
 // Renders `scene` from scene.camera with any method, through the renderer's own program (the
 // CPU methods by render::runCpuPasses, as `penumbra render` does); att is light `light`'s.
 Frame renderAny(const scene::Scene& scene, const shadow::ShadowSettings& s, int width, int height, int light = 0);

@@ -34,13 +34,7 @@ scene::Scene openRoom() {
   return s;
 }
 
-shadow::ShadowSettings settings(Method m) {
-  shadow::ShadowSettings s = hc::settingsFor(m);
-  s.lightSamples = 256;
-  s.keepSamples = true;
-  s.lightCells = kK;
-  return s;
-}
+shadow::ShadowSettings settings(Method m) { return hc::accurateSettings(m, kK); }
 
 // The exact attenuation at a scene's receivers (its G-buffer, re-intersected): the double
 // tracer's at K x K light points.

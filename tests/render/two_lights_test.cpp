@@ -28,13 +28,7 @@ using shadow::Method;
 
 scene::Scene twoLights() { return scene::loadScene(std::string(PENUMBRA_SOURCE_DIR) + "/scenes/two_lights.json"); }
 
-shadow::ShadowSettings settings(Method m) {
-  shadow::ShadowSettings s = hc::settingsFor(m);
-  s.lightSamples = 256;
-  s.keepSamples = true;
-  s.lightCells = kK;
-  return s;
-}
+shadow::ShadowSettings settings(Method m) { return hc::accurateSettings(m, kK); }
 
 // Light l's exact attenuation at the scene's receivers: the double tracer at K x K points.
 Image exactAttenuation(const scene::Scene& s, const raytrace::Receivers& recv, int l) {
