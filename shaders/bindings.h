@@ -27,6 +27,7 @@
 #define BIND_SSBO_HARD_VIEWS 3  // LightViewGpu[]: the hard shadow maps' views (a light's faces in a row)
 #define BIND_SSBO_LAM_FALLBACK 4  // LightViewGpu[]: the LAM's resident sample views, face by face
 #define BIND_SSBO_FACE_VIEWS 5  // LightViewGpu[]: the centre views of a light's faces (accumulation)
+#define BIND_SSBO_LAM_COUNTERS 6  // uint[1]: pixels whose LAM lookup fell back to the resident views
 
 // Uniform buffers (std140).
 #define BIND_UBO_SAMPLE_VIEWS 1  // vec4[1024]: the sample views' shears (sample_views.glsl)

@@ -34,6 +34,8 @@ layout(std430, binding = BIND_SSBO_LAM_FALLBACK) readonly buffer LamFallback { L
 uniform int uLamFallbackFirst[MAX_LIGHT_FACES];  // per face: first resident view, count
 uniform int uLamFallbackCount[MAX_LIGHT_FACES];
 uniform int uLamWeighted;  // 1: irradiance-weighted votes
+// Pixels that matched no layer and took the resident views (Renderer::lamFallbackPixels).
+layout(std430, binding = BIND_SSBO_LAM_COUNTERS) buffer LamCounters { uint lamFallbackPixels; };
 uniform vec3 uLamLightDir;
 
 // The accumulation estimator over face f's resident views.
@@ -146,6 +148,9 @@ float lamShadow(vec3 p, vec3 n) {
       wsum += w;
     }
   }
-  if (wsum == 0.0) return lamDirect(p, n, f);
+  if (wsum == 0.0) {
+    atomicAdd(lamFallbackPixels, 1u);
+    return lamDirect(p, n, f);
+  }
   return clamp(sum / wsum, 0.0, 1.0);  // clamp: float rounding of the weights
 }

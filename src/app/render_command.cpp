@@ -130,6 +130,8 @@ int runRender(RenderOptions& o) {
       lams.push_back(lam ? lamJson(*lam) : nlohmann::json(nullptr));
     }
     stats.extra["lams"] = lams;
+    // Pixels of the last frame the LAM lookup answered from the resident views (no layer matched).
+    if (renderer.plan().runsLamPrecompute()) stats.extra["lam_fallback_pixels"] = renderer.lamFallbackPixels();
     stats.extra["epsilon_m"] = renderer.epsilonMetres();
   }
   // Per light: its pass and why, and the faces its views are split into (shadow/light_view.h;

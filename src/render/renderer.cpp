@@ -125,6 +125,14 @@ int Renderer::lamViewsDone() const {
   return n;
 }
 
+uint32_t Renderer::lamFallbackPixels() const {
+  if (!lamCounters_) return 0;
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+  uint32_t n = 0;
+  glGetNamedBufferSubData(lamCounters_.id(), 0, sizeof n, &n);
+  return n;
+}
+
 bool Renderer::precomputeComplete() const {
   if (!precomputeValid_) return false;
   for (size_t l = 0; l < passes_.size(); ++l)
@@ -427,6 +435,10 @@ void Renderer::renderFrame(const scene::Camera& camera, int width, int height) {
     if (plan_.lights[l].pass == shadow::ShadowPass::kAccum) runAccumulation(static_cast<int>(l));
 
   // Shading: pass 0 replaces, the others add.
+  if (!lamCounters_) lamCounters_ = gpu::createBuffer(sizeof(uint32_t), nullptr, GL_DYNAMIC_STORAGE_BIT);
+  const uint32_t zeroCount = 0;
+  glNamedBufferSubData(lamCounters_.id(), 0, sizeof zeroCount, &zeroCount);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BIND_SSBO_LAM_COUNTERS, lamCounters_.id());
   glBindFramebuffer(GL_FRAMEBUFFER, shadeFbo_.id());
   glDisable(GL_DEPTH_TEST);
   for (size_t k = 0; k < shadePasses_.size(); ++k) {

@@ -100,6 +100,10 @@ class Renderer {
   const Lam* lam(int light = -1) const;
   // Views voted so far over every LAM the plan has (the progressive rebuild's progress).
   int lamViewsDone() const;
+  // Pixels of the last frame whose LAM lookup matched no layer and was answered by the
+  // resident sample views (shaders/lam_lookup.glsl), over every LAM light. Reads a GPU
+  // counter back (a sync point): for --stats, not per frame in the previewer.
+  uint32_t lamFallbackPixels() const;
   const scene::Scene& scene() const { return scene_; }
   const std::vector<scene::Light>& lights() const { return lights_; }
   const GpuScene& gpuScene() const { return *gpuScene_; }
@@ -172,6 +176,7 @@ class Renderer {
   gpu::Program gbufferProgram_, gbufferTexturedProgram_;
   std::vector<std::pair<std::string, gpu::Program>> shadePrograms_;  // by defines
   gpu::Buffer lightsSsbo_, outlinesSsbo_;
+  gpu::Buffer lamCounters_;  // uint: the fallback pixel count of the last frame
   gpu::VertexArray emptyVao_;
   std::vector<std::string> passLog_;
 };

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "render_fixture.h"
+#include "scene/load.h"
 #include "scene/shapes.h"
 #include "shadow/exact_attenuation.h"
 
@@ -253,6 +254,51 @@ TEST(Lam, IrradianceWeightingMatchesTheCosineWeightedVisibleFraction) {
               errWeighted, n);
   EXPECT_LE(errWeighted, 0.01) << writeDiagnostic("lam_weighted", weighted.shadow);
   EXPECT_LT(errWeighted, 0.5 * errUniform);
+}
+
+}  // namespace penumbra::test
+
+namespace penumbra::test {
+
+// The LAM lookup's fallback runs only where no layer matches, and the renderer counts those
+// pixels. scenes/boxes.json from straight above: a 1 m slab at 1 m under a light at 3 m. With
+// 4 layers every visible point (the slab's top, the floor) is in the LAM: no fallback. With one
+// layer the floor the slab covers from the light's centre (|x|, |z| < 0.75 m by similar
+// triangles) has no entry: exactly the visible floor pixels inside that square fall back.
+TEST(LamFallback, CountsExactlyThePixelsNoLayerHolds) {
+  scene::Scene s = scene::loadScene(std::string(PENUMBRA_SOURCE_DIR) + "/scenes/boxes.json");
+  s.camera.position = {0.0f, 6.0f, 0.0f};
+  s.camera.target = {0.0f, 0.0f, 0.0f};
+  s.camera.up = {0.0f, 0.0f, -1.0f};
+  s.camera.fovY = 2.0f * std::atan(1.5f / 6.0f);
+  constexpr int kSize = 160;
+  ensureContext();
+  for (int layers : {4, 1}) {
+    shadow::ShadowSettings st;
+    st.method = shadow::Method::kLam;
+    st.lightSamples = 16;
+    st.maxLayers = layers;
+    render::Renderer r(s);
+    r.setSettings(st);
+    r.renderFrame(s.camera, kSize, kSize);
+    const uint32_t counted = r.lamFallbackPixels();
+    const Image pos = r.readPositions();
+    int inside = 0, band = 0;
+    for (int y = 0; y < kSize; ++y)
+      for (int x = 0; x < kSize; ++x) {
+        if (pos.at(x, y, 3) == 0.0f || std::abs(pos.at(x, y, 1)) > 1e-3f) continue;  // the floor only
+        const float m = std::max(std::abs(pos.at(x, y, 0)), std::abs(pos.at(x, y, 2)));
+        inside += m < 0.74f;
+        band += m >= 0.74f && m < 0.77f;  // the slab's edges project to 0.746..0.754
+      }
+    ASSERT_GT(inside, 1000);
+    if (layers == 4) {
+      EXPECT_LE(counted, static_cast<uint32_t>(band)) << "layers 4: fallbacks away from the edges";
+    } else {
+      EXPECT_GE(counted, static_cast<uint32_t>(inside)) << "layers 1";
+      EXPECT_LE(counted, static_cast<uint32_t>(inside + band)) << "layers 1";
+    }
+  }
 }
 
 }  // namespace penumbra::test
