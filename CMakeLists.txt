@@ -37,6 +37,7 @@ add_custom_target(penumbra_shaders ALL
 # Modules, in dependency order: each may use only those above it.
 add_subdirectory(src/core)
 add_subdirectory(src/compare)
+add_subdirectory(src/bench)
 add_subdirectory(src/scene)
 add_subdirectory(src/shadow)
 add_subdirectory(src/raytrace)

@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <map>
 
-#include "app/bench_metrics.h"
-#include "app/bench_report.h"
+#include "bench/bench_metrics.h"
+#include "bench/bench_report.h"
 #include "app/commands.h"
 #include "app/cpu_shadow.h"
 #include "app/progress_bar.h"
@@ -30,6 +30,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using shadow::Method;
+using namespace bench;
 using shadow::ShadowSettings;
 
 struct BenchOptions {

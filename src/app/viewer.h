@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "app/bench_job.h"
+#include "ui/bench_job.h"
 #include "render/display_cache.h"
-#include "app/still_job.h"
+#include "ui/still_job.h"
 #include "app/viewer_input.h"
 #include "core/timer.h"
 #include "platform/window.h"
@@ -17,10 +17,20 @@
 #include "render/present.h"
 #include "render/renderer.h"
 #include "scene/scene.h"
+#include "ui/camera_control.h"
 #include "ui/imgui_backend.h"
 #include "ui/panels.h"
 
 namespace penumbra::app {
+
+// The previewer's parts that live in ui (workers, camera control), by their short names here.
+using ui::BenchJob;
+using ui::CameraInput;
+using ui::readReceivers;
+using ui::StillJob;
+using ui::StillRequest;
+using ui::StillResult;
+using ui::updateCamera;
 
 struct ViewerConfig {
   std::string scenePath;

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <filesystem>
 
-#include "app/camera_control.h"
 #include "app/viewer.h"
 #include "ui/light_edit.h"
 

@@ -3,9 +3,7 @@ penumbra_add_test(cli_test SOURCES cli_test.cpp cli_run.cpp
   LIBS penumbra_core nlohmann_json::nlohmann_json LABELS app)
 add_dependencies(cli_test penumbra)
 # `penumbra bench`: the quick run end to end, and its metrics and report writers.
-penumbra_add_test(bench_test SOURCES bench_test.cpp
-  ${PROJECT_SOURCE_DIR}/src/app/bench_metrics.cpp ${PROJECT_SOURCE_DIR}/src/app/bench_report.cpp
-  LIBS penumbra_core LABELS app)
+penumbra_add_test(bench_test SOURCES bench_test.cpp LIBS penumbra_bench penumbra_core LABELS app)
 add_dependencies(bench_test penumbra)
 # Hostile and careless input against the binary: exit codes, one clean line, no file clobbered.
 penumbra_add_test(hostile_input_test SOURCES hostile_input_test.cpp LIBS penumbra_core LABELS app)

@@ -11,11 +11,12 @@
 #include <set>
 #include <sstream>
 
-#include "app/bench_metrics.h"
-#include "app/bench_report.h"
+#include "bench/bench_metrics.h"
+#include "bench/bench_report.h"
 
 namespace fs = std::filesystem;
 using namespace penumbra;
+using namespace penumbra::bench;
 
 namespace {
 
@@ -121,7 +122,7 @@ TEST(Bench, QuickRunWritesConsistentResults) {
 
   std::map<std::pair<std::string, std::string>, int> seen;
   std::map<std::pair<std::string, std::string>, double> mae;
-  std::vector<app::BenchRow> parsed;
+  std::vector<bench::BenchRow> parsed;
   for (const auto& r : rows) {
     ASSERT_EQ(r.size(), csv[0].size());
     auto key = std::pair{r[col["method"]], r[col["params"]]};
@@ -140,9 +141,9 @@ TEST(Bench, QuickRunWritesConsistentResults) {
     const double refMae = std::strtod(r[col.at("ref_mae")].c_str(), nullptr);
     EXPECT_GT(refMae, 0.0);
     EXPECT_LT(refMae, 0.05);
-    EXPECT_EQ(r[col.at("resolved")] == "1", v["mae"] > app::kResolvedFactor * refMae) << key.first << " " << key.second;
+    EXPECT_EQ(r[col.at("resolved")] == "1", v["mae"] > bench::kResolvedFactor * refMae) << key.first << " " << key.second;
     mae[key] = v["mae"];
-    app::BenchRow b;
+    bench::BenchRow b;
     b.frameMs = v["frame_ms"];
     b.err.mae = v["mae"];
     parsed.push_back(b);
@@ -195,10 +196,10 @@ TEST(Bench, MissingSceneIsExitTwoWithOneLine) {
 TEST(BenchMetrics, PercentileIsNearestRank) {
   std::vector<double> v;
   for (int i = 1; i <= 100; ++i) v.push_back(i);
-  EXPECT_EQ(app::nearestRankPercentile(v, 0.99), 99.0);
-  EXPECT_EQ(app::nearestRankPercentile(v, 1.0), 100.0);
-  EXPECT_EQ(app::nearestRankPercentile({5.0}, 0.99), 5.0);
-  EXPECT_EQ(app::nearestRankPercentile({}, 0.99), 0.0);
+  EXPECT_EQ(penumbra::nearestRankPercentile(v, 0.99), 99.0);
+  EXPECT_EQ(penumbra::nearestRankPercentile(v, 1.0), 100.0);
+  EXPECT_EQ(penumbra::nearestRankPercentile({5.0}, 0.99), 5.0);
+  EXPECT_EQ(penumbra::nearestRankPercentile({}, 0.99), 0.0);
 }
 
 TEST(BenchMetrics, ErrorsCountOnlyPixelsCoveredInBoth) {
@@ -210,7 +211,7 @@ TEST(BenchMetrics, ErrorsCountOnlyPixelsCoveredInBoth) {
     irr.at(x, 0, 0) = refV[x] + 0.1f, irr.at(x, 0, 1) = 1.0f;
     m.at(x, 0, 0) = mV[x], m.at(x, 0, 1) = x < 3 ? 1.0f : 0.0f;
   }
-  app::ErrorMetrics e = app::computeErrors(m, ref, irr);
+  bench::ErrorMetrics e = bench::computeErrors(m, ref, irr);
   EXPECT_EQ(e.pixels, 3);
   EXPECT_NEAR(e.mae, (0.1 + 0.2 + 0.0) / 3, 1e-6);
   EXPECT_NEAR(e.rmse, std::sqrt((0.01 + 0.04) / 3), 1e-6);
@@ -218,14 +219,14 @@ TEST(BenchMetrics, ErrorsCountOnlyPixelsCoveredInBoth) {
   EXPECT_EQ(e.penumbraPixels, 1);  // only the 0.5 pixel is inside (0.02, 0.98)
   EXPECT_NEAR(e.penumbraMae, 0.2, 1e-6);
   EXPECT_NEAR(e.irrMae, (0.0 + 0.3 + 0.1) / 3, 1e-6);
-  Image d = app::differenceImage(m, ref, 4.0f);
+  Image d = bench::differenceImage(m, ref, 4.0f);
   EXPECT_NEAR(d.at(1, 0, 0), 0.8f, 1e-6);
   EXPECT_EQ(d.at(3, 0, 0), 0.0f);
 }
 
 TEST(BenchReport, ParetoFrontAndBudgets) {
   auto row = [](const char* params, double ms, double mae) {
-    app::BenchRow r;
+    bench::BenchRow r;
     r.scene = "s";
     r.method = "lam";
     r.series = "lam";
@@ -235,16 +236,16 @@ TEST(BenchReport, ParetoFrontAndBudgets) {
     return r;
   };
   // b is dominated by a (slower and worse); d ties c's time with a worse error.
-  std::vector<app::BenchRow> rows = {row("a", 1.0, 0.1), row("b", 2.0, 0.2), row("c", 5.0, 0.01),
+  std::vector<bench::BenchRow> rows = {row("a", 1.0, 0.1), row("b", 2.0, 0.2), row("c", 5.0, 0.01),
                                      row("d", 5.0, 0.05), row("e", 0.5, 0.3)};
-  std::vector<size_t> front = app::paretoFront(rows);
+  std::vector<size_t> front = bench::paretoFront(rows);
   EXPECT_EQ(front, (std::vector<size_t>{4, 0, 2}));
-  EXPECT_EQ(app::bestWithinBudget(rows, 1.0), 0);
-  EXPECT_EQ(app::bestWithinBudget(rows, 10.0), 2);
-  EXPECT_EQ(app::bestWithinBudget(rows, 0.1), -1);
-  std::string svg = app::formatSvgPlot("s", rows);
+  EXPECT_EQ(bench::bestWithinBudget(rows, 1.0), 0);
+  EXPECT_EQ(bench::bestWithinBudget(rows, 10.0), 2);
+  EXPECT_EQ(bench::bestWithinBudget(rows, 0.1), -1);
+  std::string svg = bench::formatSvgPlot("s", rows);
   EXPECT_EQ(countOf(svg, "<circle"), 3u);
-  std::string csv = app::formatCsv(rows);
+  std::string csv = bench::formatCsv(rows);
   EXPECT_EQ(countOf(csv, "\n"), rows.size() + 1);
 }
 
@@ -252,29 +253,29 @@ TEST(BenchReport, RunsWithinTheReferenceErrorAreNotRanked) {
   // The reference's own error is 0.004: c (0.001) and d (0.006) cannot be told apart from the
   // truth or from each other, so the faster one wins the budget and both are marked.
   auto row = [](const char* params, double ms, double mae) {
-    app::BenchRow r;
+    bench::BenchRow r;
     r.scene = "s";
     r.method = "raytrace";
     r.params = params;
     r.frameMs = ms;
     r.err.mae = mae;
     r.refMae = 0.004;
-    r.resolved = mae > app::kResolvedFactor * r.refMae;
+    r.resolved = mae > bench::kResolvedFactor * r.refMae;
     return r;
   };
-  std::vector<app::BenchRow> rows = {row("a", 1.0, 0.05), row("c", 50.0, 0.001), row("d", 20.0, 0.006)};
+  std::vector<bench::BenchRow> rows = {row("a", 1.0, 0.05), row("c", 50.0, 0.001), row("d", 20.0, 0.006)};
   EXPECT_TRUE(rows[0].resolved);
   EXPECT_FALSE(rows[1].resolved);
   EXPECT_FALSE(rows[2].resolved);
-  EXPECT_EQ(app::bestWithinBudget(rows, 10.0), 0);
-  EXPECT_EQ(app::bestWithinBudget(rows, 100.0), 2);  // not c: 0.001 vs 0.006 is reference noise
-  app::BenchInfo info;
+  EXPECT_EQ(bench::bestWithinBudget(rows, 10.0), 0);
+  EXPECT_EQ(bench::bestWithinBudget(rows, 100.0), 2);  // not c: 0.001 vs 0.006 is reference noise
+  bench::BenchInfo info;
   info.referenceError = {{"s", 0.004}};
-  std::string md = app::formatMarkdown(rows, {}, info);
+  std::string md = bench::formatMarkdown(rows, {}, info);
   EXPECT_EQ(countOf(md, "(within reference error)"), 2u);
   EXPECT_NE(md.find("Its own error, estimated from a second reference"), std::string::npos);
-  std::string csv = app::formatCsv(rows);
+  std::string csv = bench::formatCsv(rows);
   EXPECT_NE(csv.find("ref_mae,resolved"), std::string::npos);
   // An independent pair of references: their mean difference is sqrt(2) times one's error.
-  EXPECT_NEAR(app::referenceErrorEstimate(0.004 * std::sqrt(2.0)), 0.004, 1e-12);
+  EXPECT_NEAR(bench::referenceErrorEstimate(0.004 * std::sqrt(2.0)), 0.004, 1e-12);
 }

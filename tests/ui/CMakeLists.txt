@@ -3,8 +3,6 @@
 penumbra_add_test(ui_test
   SOURCES settings_store_test.cpp camera_control_test.cpp light_edit_test.cpp bench_csv_test.cpp
     still_job_test.cpp window_test.cpp x_session.cpp
-    ${PROJECT_SOURCE_DIR}/src/app/camera_control.cpp ${PROJECT_SOURCE_DIR}/src/app/bench_job.cpp
-    ${PROJECT_SOURCE_DIR}/src/app/still_job.cpp
   LIBS penumbra_ui penumbra_raytrace penumbra_core nlohmann_json::nlohmann_json
   LABELS ui)
 add_dependencies(ui_test penumbra)

@@ -2,7 +2,7 @@
 // moves both, pitch stays off the poles, and nothing moves without input.
 #include <gtest/gtest.h>
 
-#include "app/camera_control.h"
+#include "ui/camera_control.h"
 
 using namespace penumbra;
 
@@ -17,17 +17,17 @@ scene::Camera camera() {
 
 TEST(CameraControl, NoInputNoMove) {
   scene::Camera c = camera();
-  EXPECT_FALSE(app::updateCamera(c, {}, 1.0f));
+  EXPECT_FALSE(ui::updateCamera(c, {}, 1.0f));
   EXPECT_EQ(c.position, camera().position);
 }
 
 TEST(CameraControl, OrbitKeepsTheDistanceAndTarget) {
   scene::Camera c = camera();
   float d0 = glm::length(c.position - c.target);
-  app::CameraInput in;
+  ui::CameraInput in;
   in.orbitDx = 120.0f;
   in.orbitDy = -40.0f;
-  EXPECT_TRUE(app::updateCamera(c, in, 5.0f));
+  EXPECT_TRUE(ui::updateCamera(c, in, 5.0f));
   EXPECT_NEAR(glm::length(c.position - c.target), d0, 1e-4f);
   EXPECT_EQ(c.target, camera().target);
   EXPECT_GT(glm::length(c.position - camera().position), 0.1f);
@@ -36,9 +36,9 @@ TEST(CameraControl, OrbitKeepsTheDistanceAndTarget) {
 TEST(CameraControl, LookKeepsThePosition) {
   scene::Camera c = camera();
   float d0 = glm::length(c.position - c.target);
-  app::CameraInput in;
+  ui::CameraInput in;
   in.lookDx = 100.0f;  // right: the view turns right
-  EXPECT_TRUE(app::updateCamera(c, in, 5.0f));
+  EXPECT_TRUE(ui::updateCamera(c, in, 5.0f));
   EXPECT_EQ(c.position, camera().position);
   EXPECT_NEAR(glm::length(c.position - c.target), d0, 1e-4f);
   glm::vec3 before = glm::normalize(camera().target - camera().position), after = glm::normalize(c.target - c.position);
@@ -48,38 +48,38 @@ TEST(CameraControl, LookKeepsThePosition) {
 
 TEST(CameraControl, PitchIsClampedOffThePoles) {
   scene::Camera c = camera();
-  app::CameraInput in;
+  ui::CameraInput in;
   in.orbitDy = 1e5f;
-  app::updateCamera(c, in, 5.0f);
+  ui::updateCamera(c, in, 5.0f);
   glm::vec3 off = glm::normalize(c.position - c.target);
-  EXPECT_LE(std::asin(off.y), app::kMaxPitch + 1e-4f);
+  EXPECT_LE(std::asin(off.y), ui::kMaxPitch + 1e-4f);
   EXPECT_TRUE(std::isfinite(c.position.x));
   in = {};
   in.lookDy = -1e5f;  // look straight up, as far as allowed
-  app::updateCamera(c, in, 5.0f);
+  ui::updateCamera(c, in, 5.0f);
   glm::vec3 dir = glm::normalize(c.target - c.position);
-  EXPECT_LE(std::asin(dir.y), app::kMaxPitch + 1e-4f);
+  EXPECT_LE(std::asin(dir.y), ui::kMaxPitch + 1e-4f);
 }
 
 TEST(CameraControl, WalkMovesPositionAndTargetTogetherScaledByShiftAndTime) {
   scene::Camera c = camera();
-  app::CameraInput in;
+  ui::CameraInput in;
   in.walk = {0.0f, 0.0f, 1.0f};
   in.dt = 0.5f;
-  app::updateCamera(c, in, 10.0f);
+  ui::updateCamera(c, in, 10.0f);
   glm::vec3 moved = c.position - camera().position;
   EXPECT_NEAR(glm::length(moved), 10.0f * 0.3f * 0.5f, 1e-4f);
   EXPECT_NEAR(glm::length((c.target - camera().target) - moved), 0.0f, 1e-5f);
   scene::Camera f = camera();
   in.fast = true;
-  app::updateCamera(f, in, 10.0f);
+  ui::updateCamera(f, in, 10.0f);
   EXPECT_NEAR(glm::length(f.position - camera().position), 4.0f * glm::length(moved), 1e-3f);
 }
 
 TEST(CameraControl, ScrollDolliesTowardsTheTarget) {
   scene::Camera c = camera();
-  app::CameraInput in;
+  ui::CameraInput in;
   in.scroll = 2.0f;
-  app::updateCamera(c, in, 1.0f);
+  ui::updateCamera(c, in, 1.0f);
   EXPECT_NEAR(glm::length(c.position - c.target), 0.81f * glm::length(camera().position - camera().target), 1e-4f);
 }

@@ -5,7 +5,7 @@
 #include <chrono>
 #include <thread>
 
-#include "app/still_job.h"
+#include "ui/still_job.h"
 #include "raytrace/primary_hits.h"
 #include "scene/load.h"
 
@@ -16,8 +16,8 @@ namespace {
 
 scene::Scene boxes() { return scene::loadScene(std::string(PENUMBRA_SOURCE_DIR) + "/scenes/boxes.json"); }
 
-app::StillRequest request(const scene::Scene& s, shadow::Method m, int cells, int w, int h) {
-  app::StillRequest r;
+ui::StillRequest request(const scene::Scene& s, shadow::Method m, int cells, int w, int h) {
+  ui::StillRequest r;
   r.method = m;
   r.settings.lightCells = cells;
   r.settings.depthImageSize = 256;
@@ -28,25 +28,25 @@ app::StillRequest request(const scene::Scene& s, shadow::Method m, int cells, in
 }
 
 // Polls until the job reports an outcome; kNone after `seconds`.
-app::StillJob::Outcome waitOutcome(app::StillJob& job, app::StillResult& res, std::string& msg, double seconds) {
+ui::StillJob::Outcome waitOutcome(ui::StillJob& job, ui::StillResult& res, std::string& msg, double seconds) {
   auto end = Clock::now() + std::chrono::duration<double>(seconds);
   while (Clock::now() < end) {
-    app::StillJob::Outcome o = job.poll(res, msg);
-    if (o != app::StillJob::Outcome::kNone) return o;
+    ui::StillJob::Outcome o = job.poll(res, msg);
+    if (o != ui::StillJob::Outcome::kNone) return o;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  return app::StillJob::Outcome::kNone;
+  return ui::StillJob::Outcome::kNone;
 }
 
 }  // namespace
 
 TEST(StillJob, TracesOnTheWorkerAndReportsOnce) {
   scene::Scene s = boxes();
-  app::StillJob job(s);
+  ui::StillJob job(s);
   job.start(request(s, shadow::Method::kCbrt, 8, 64, 48));
-  app::StillResult res;
+  ui::StillResult res;
   std::string msg;
-  ASSERT_EQ(waitOutcome(job, res, msg, 30.0), app::StillJob::Outcome::kDone) << msg;
+  ASSERT_EQ(waitOutcome(job, res, msg, 30.0), ui::StillJob::Outcome::kDone) << msg;
   ASSERT_EQ(res.attenuation.width(), 64);
   ASSERT_EQ(res.attenuation.height(), 48);
   float lo = 1.0f, hi = 0.0f;
@@ -61,32 +61,32 @@ TEST(StillJob, TracesOnTheWorkerAndReportsOnce) {
   EXPECT_GT(hi, 0.9f);
   EXPECT_TRUE(res.request.receivers.position.empty()) << "receivers are dropped with the request";
   EXPECT_EQ(res.request.camera.position, s.camera.position);
-  EXPECT_EQ(job.poll(res, msg), app::StillJob::Outcome::kNone) << "reported twice";
+  EXPECT_EQ(job.poll(res, msg), ui::StillJob::Outcome::kNone) << "reported twice";
   EXPECT_FALSE(job.running());
 }
 
 TEST(StillJob, CancelStopsPromptlyAndRestartWorks) {
   scene::Scene s = boxes();
-  app::StillJob job(s);
+  ui::StillJob job(s);
   job.start(request(s, shadow::Method::kRaytrace, 64, 320, 240));  // 4096 rays per pixel: minutes
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   ASSERT_TRUE(job.running());
   auto t0 = Clock::now();
   job.cancel();
-  app::StillResult res;
+  ui::StillResult res;
   std::string msg;
-  EXPECT_EQ(waitOutcome(job, res, msg, 10.0), app::StillJob::Outcome::kCancelled);
+  EXPECT_EQ(waitOutcome(job, res, msg, 10.0), ui::StillJob::Outcome::kCancelled);
   EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(), 3.0);
   EXPECT_NE(msg.find("cancelled"), std::string::npos);
   job.start(request(s, shadow::Method::kRaytrace, 2, 32, 24));
-  EXPECT_EQ(waitOutcome(job, res, msg, 30.0), app::StillJob::Outcome::kDone) << msg;
+  EXPECT_EQ(waitOutcome(job, res, msg, 30.0), ui::StillJob::Outcome::kDone) << msg;
 }
 
 TEST(StillJob, DestroyingARunningJobJoinsIt) {
   scene::Scene s = boxes();
   auto t0 = Clock::now();
   {
-    app::StillJob job(s);
+    ui::StillJob job(s);
     job.start(request(s, shadow::Method::kRaytrace, 64, 320, 240));
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }

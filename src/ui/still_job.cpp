@@ -1,12 +1,12 @@
 // StillJob: raytrace::traceCbrt / traceReference on a std::thread with a cancelling progress.
-#include "app/still_job.h"
+#include "ui/still_job.h"
 
 #include "core/error.h"
 #include "core/timer.h"
 #include "raytrace/primary_hits.h"
 #include "render/cpu_pass.h"
 
-namespace penumbra::app {
+namespace penumbra::ui {
 
 raytrace::Receivers readReceivers(const render::Renderer& renderer) {
   return raytrace::receiversFromImages(renderer.readPositions(), renderer.readNormals());
@@ -106,4 +106,4 @@ void StillJob::work(StillRequest req) {
   running_ = false;
 }
 
-}  // namespace penumbra::app
+}  // namespace penumbra::ui

@@ -6,7 +6,7 @@
 #include "core/image.h"
 #include "core/percentile.h"
 
-namespace penumbra::app {
+namespace penumbra::bench {
 
 // All errors in ATT units ([0, 1]), over the pixels covered (A > 0) in both images.
 struct ErrorMetrics {
@@ -34,4 +34,4 @@ Image differenceImage(const Image& method, const Image& refAtt, float scale);
 // The q-quantile by nearest rank (core/percentile.h).
 using penumbra::nearestRankPercentile;
 
-}  // namespace penumbra::app
+}  // namespace penumbra::bench

@@ -15,7 +15,7 @@
 #include "scene/scene.h"
 #include "shadow/settings.h"
 
-namespace penumbra::app {
+namespace penumbra::ui {
 
 // The renderer's last G-buffer as receivers (row 0 at the top), with geometric normals as
 // computeCpuShadow uses them. GL thread only.
@@ -77,4 +77,4 @@ class StillJob {
   std::string message_;
 };
 
-}  // namespace penumbra::app
+}  // namespace penumbra::ui

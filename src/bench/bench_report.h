@@ -5,9 +5,9 @@
 #include <utility>
 #include <vector>
 
-#include "app/bench_metrics.h"
+#include "bench/bench_metrics.h"
 
-namespace penumbra::app {
+namespace penumbra::bench {
 
 // One method at one setting on one scene. Times in ms.
 struct BenchRow {
@@ -85,4 +85,4 @@ std::string formatSvgPlot(const std::string& scene, const std::vector<BenchRow>&
 // Writes `text` to `path` under a temporary name, then renames it into place.
 void writeTextFile(const std::string& path, const std::string& text);
 
-}  // namespace penumbra::app
+}  // namespace penumbra::bench

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace penumbra::app {
+namespace penumbra::ui {
 
 // A CSV file's header and rows; fields may be double-quoted with "" as an escaped quote.
 struct CsvTable {
@@ -43,4 +43,4 @@ class BenchJob {
   CsvTable results_;
 };
 
-}  // namespace penumbra::app
+}  // namespace penumbra::ui

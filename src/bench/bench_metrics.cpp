@@ -1,12 +1,12 @@
 // Error metrics of `penumbra bench`.
-#include "app/bench_metrics.h"
+#include "bench/bench_metrics.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
 
-namespace penumbra::app {
+namespace penumbra::bench {
 
 namespace {
 
@@ -70,4 +70,4 @@ Image differenceImage(const Image& method, const Image& refAtt, float scale) {
   return out;
 }
 
-}  // namespace penumbra::app
+}  // namespace penumbra::bench

@@ -1,10 +1,10 @@
 // updateCamera: orbit, look, dolly, walk.
-#include "app/camera_control.h"
+#include "ui/camera_control.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace penumbra::app {
+namespace penumbra::ui {
 
 namespace {
 
@@ -57,4 +57,4 @@ bool updateCamera(scene::Camera& cam, const CameraInput& in, float sceneSize) {
   return cam.position != before.position || cam.target != before.target || cam.up != before.up;
 }
 
-}  // namespace penumbra::app
+}  // namespace penumbra::ui

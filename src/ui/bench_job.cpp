@@ -1,5 +1,5 @@
 // BenchJob: fork + exec of penumbra bench, waitpid(WNOHANG), results.csv.
-#include "app/bench_job.h"
+#include "ui/bench_job.h"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -13,7 +13,7 @@
 #include "core/error.h"
 #include "core/paths.h"
 
-namespace penumbra::app {
+namespace penumbra::ui {
 
 namespace fs = std::filesystem;
 
@@ -128,4 +128,4 @@ std::string BenchJob::status() const {
   return cut == std::string::npos ? log : log.substr(cut + 1);
 }
 
-}  // namespace penumbra::app
+}  // namespace penumbra::ui

@@ -3,7 +3,7 @@
 #pragma once
 #include "scene/scene.h"
 
-namespace penumbra::app {
+namespace penumbra::ui {
 
 struct CameraInput {
   float orbitDx = 0.0f, orbitDy = 0.0f;  // mouse motion while orbiting, pixels
@@ -27,4 +27,4 @@ inline constexpr float kMaxPitch = 1.5f;
 // so any scene scale feels the same.
 bool updateCamera(scene::Camera& camera, const CameraInput& in, float sceneSize);
 
-}  // namespace penumbra::app
+}  // namespace penumbra::ui

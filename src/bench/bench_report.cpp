@@ -1,5 +1,5 @@
 // Writers of `penumbra bench`'s tables and plot: CSV, Markdown and a hand-written SVG.
-#include "app/bench_report.h"
+#include "bench/bench_report.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +12,7 @@
 #include "core/error.h"
 #include "core/text.h"
 
-namespace penumbra::app {
+namespace penumbra::bench {
 
 namespace {
 
@@ -303,4 +303,4 @@ std::string formatSvgPlot(const std::string& scene, const std::vector<BenchRow>&
 
 void writeTextFile(const std::string& path, const std::string& text) { writeTextAtomically(path, text); }
 
-}  // namespace penumbra::app
+}  // namespace penumbra::bench
