@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 #include <png.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -112,6 +114,52 @@ TEST(ImageIo, FailedWriteLeavesNoFile) {
   Image img(2, 2, {"Y"});
   EXPECT_THROW(writeExr(p.string(), img), InputError);
   EXPECT_FALSE(fs::exists(p));
+}
+
+// The write succeeds but the rename into place fails: the destination is an existing,
+// non-empty folder (rename(2) refuses to put a file over a directory). The folder and its
+// content stay as they were, and the temporary (core/atomic_file.cpp names it
+// .<stem>.tmp<pid><ext> beside the destination) is gone: the folder holding the destination
+// lists nothing else.
+TEST(ImageIo, FailedRenameLeavesTheDestinationAndNoTemporary) {
+  const fs::path dir = tempDir() / "rename_fails";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  Image img(4, 3, {"Y"});
+  for (float& v : img.data()) v = 0.5f;
+  Image rgb(4, 3, {"R", "G", "B"});
+  for (const std::string name : {"x.exr", "x.png"}) {
+    const fs::path dest = dir / name;
+    fs::create_directories(dest);
+    std::ofstream(dest / "keep.txt") << "old";
+    const std::string tmp = (dir / ("." + dest.stem().string() + ".tmp" + std::to_string(::getpid()) +
+                                    dest.extension().string())).string();
+    try {
+      if (name == "x.exr")
+        writeExr(dest.string(), img);
+      else
+        writePng(dest.string(), rgb, PngEncoding::kSrgbColor);
+      ADD_FAILURE() << name << ": writing over a folder did not fail";
+    } catch (const InputError& e) {
+      // The rename's failure, not the open's: the message names the destination.
+      EXPECT_NE(std::string(e.what()).find(dest.string()), std::string::npos) << e.what();
+    }
+    EXPECT_TRUE(fs::is_directory(dest)) << name;
+    std::vector<std::string> inside;
+    for (const auto& f : fs::directory_iterator(dest)) inside.push_back(f.path().filename().string());
+    EXPECT_EQ(inside, std::vector<std::string>{"keep.txt"}) << name;
+    std::ifstream in(dest / "keep.txt");
+    std::string kept((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(kept, "old") << name;
+    EXPECT_FALSE(fs::exists(tmp)) << tmp;
+    std::vector<std::string> beside;
+    for (const auto& f : fs::directory_iterator(dir)) beside.push_back(f.path().filename().string());
+    std::sort(beside.begin(), beside.end());
+    const std::vector<std::string> folders =
+        name == "x.exr" ? std::vector<std::string>{"x.exr"} : std::vector<std::string>{"x.exr", "x.png"};
+    EXPECT_EQ(beside, folders) << name << ": a temporary was left behind";
+  }
+  fs::remove_all(dir);
 }
 
 TEST(ImageIo, UnreadableFileIsInputError) {

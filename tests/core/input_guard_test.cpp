@@ -107,6 +107,65 @@ TEST(WriteAll, AFailingWriteLeavesNoTargetAndNoTemporary) {
   fs::remove_all(a.parent_path());
 }
 
+// The temporary is written completely, then the rename fails (the destination is an existing,
+// non-empty folder: rename(2) will not put a file over a directory). The destination stays as
+// it was, the temporary is removed, and the error names the destination. Checked for one file
+// and for the second of a set, whose first file is renamed before the failure.
+TEST(WriteAll, AFailingRenameLeavesTheDestinationAndNoTemporary) {
+  const fs::path dir = scratch("x").parent_path();
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path dest = dir / "out.txt";
+  fs::create_directories(dest);
+  std::ofstream(dest / "keep.txt") << "old";
+  std::string tmp;
+  bool written = false;
+  try {
+    writeAtomically(dest.string(), [&](const std::string& t) {
+      tmp = t;
+      std::ofstream(t) << "new";
+      written = fs::file_size(t) == 3;  // the write itself succeeded
+    });
+    ADD_FAILURE() << "renaming over a folder did not fail";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(dest.string()), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(written) << "the failure came before the rename";
+  EXPECT_EQ(fs::path(tmp).parent_path(), dir) << tmp;
+  EXPECT_FALSE(fs::exists(tmp)) << tmp;
+  EXPECT_TRUE(fs::is_directory(dest));
+  EXPECT_TRUE(onlyFileIs(dest, {"keep.txt"}));
+  EXPECT_TRUE(onlyFileIs(dir, {"out.txt"}));
+  {
+    std::ifstream in(dest / "keep.txt");
+    std::string got((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(got, "old");
+  }
+  EXPECT_THROW(writeTextAtomically(dest.string(), "new"), InputError);
+  EXPECT_TRUE(onlyFileIs(dir, {"out.txt"}));
+  EXPECT_TRUE(onlyFileIs(dest, {"keep.txt"}));
+
+  // In a set, the second file's rename fails: no temporary of either is left (whether a.txt,
+  // renamed first, is in place is not what this checks).
+  const fs::path a = dir / "a.txt";
+  std::vector<std::string> tmps;
+  auto text = [&](const char* s) {
+    return [&tmps, s](const std::string& t) {
+      tmps.push_back(t);
+      std::ofstream(t) << s;
+    };
+  };
+  EXPECT_THROW(writeAllAtomically({{a.string(), text("A")}, {dest.string(), text("new")}}), InputError);
+  ASSERT_EQ(tmps.size(), 2u);
+  for (const std::string& t : tmps) EXPECT_FALSE(fs::exists(t)) << t;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string n = e.path().filename().string();
+    EXPECT_TRUE(n == "a.txt" || n == "out.txt") << n << " left behind";
+  }
+  EXPECT_TRUE(onlyFileIs(dest, {"keep.txt"}));
+  fs::remove_all(dir);
+}
+
 // A signal while a file is being written: the temporary is removed and the exit is 128 + signal.
 TEST(WriteAll, ASignalDuringTheWriteRemovesTheTemporary) {
   fs::path dir = scratch("x").parent_path();

@@ -6,7 +6,10 @@
 set -u
 penumbra=$1 dir=$2 scene=$3
 shift 3
-command -v xvfb-run >/dev/null || exit 77
+# Exit 77 is ctest's SKIP_RETURN_CODE here: reported as skipped, with this line in its output.
+for tool in xvfb-run Xvfb xauth; do
+  command -v "$tool" >/dev/null || { echo "window_matches_render.sh: skipped: $tool is not installed" >&2; exit 77; }
+done
 mkdir -p "$dir" || exit 1
 "$penumbra" render "$scene" --width 160 --height 120 "$@" --out "$dir/headless.png" >/dev/null || exit 1
 rm -f "$dir/window.png"

@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <thread>
 
 #include "raytrace/cbrt.h"
@@ -191,9 +194,12 @@ TEST(Reference, DeterministicForASeedAtAnyThreadCount) {
   EXPECT_EQ(d.attenuation.data(), e.attenuation.data());
 }
 
+// The progress contract (raytrace/visibility.h): fractions in [0, 1] that never decrease, on
+// the caller's thread, at most about every 100 ms and not at all for runs shorter than that.
+// So that the callback must be called whatever the machine's speed, the workload (receivers x
+// K^2 = 1600 rays) grows until the trace lasts at least 1 s, ten reporting intervals; then
+// there must be at least one report, and no more than one per 100 ms of the call.
 TEST(Reference, ReportsProgressOnTheCallersThreadAndCancels) {
-  testing::TestScene t = testing::squareOccluderScene(128);
-  EmbreeScene embree(t.scene);
   const std::thread::id caller = std::this_thread::get_id();
   std::vector<float> fractions;
   bool sameThread = true;
@@ -202,15 +208,34 @@ TEST(Reference, ReportsProgressOnTheCallersThreadAndCancels) {
     fractions.push_back(f);
     return true;
   };
-  VisibilityResult r = traceReference(embree, t.light, t.receivers, {40, 1}, record);
-  EXPECT_TRUE(sameThread);
-  EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
-  for (float f : fractions) EXPECT_TRUE(f >= 0.0f && f <= 1.0f);
-  std::printf("progress: %zu reports in %.0f ms\n", fractions.size(), r.stats.tracingMs);
-  if (r.stats.tracingMs > 300.0) {
-    EXPECT_GE(fractions.size(), 1u);
+  constexpr double kMinMs = 1000.0;
+  int res = 128;
+  double wallMs = 0.0, tracingMs = 0.0;
+  for (int attempt = 0; attempt < 6; ++attempt) {
+    fractions.clear();
+    sameThread = true;
+    testing::TestScene big = testing::squareOccluderScene(res);
+    EmbreeScene embree(big.scene);
+    const auto start = std::chrono::steady_clock::now();
+    VisibilityResult r = traceReference(embree, big.light, big.receivers, {40, 1}, record);
+    wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    tracingMs = r.stats.tracingMs;
+    std::printf("progress: %dx%d receivers, K = 40: %zu reports in %.0f ms (call %.0f ms)\n", res, res,
+                fractions.size(), tracingMs, wallMs);
+    if (tracingMs >= kMinMs || res >= 2048) break;
+    // The work grows as res^2: aim at twice the minimum.
+    res = std::min(2048, static_cast<int>(std::ceil(res * std::sqrt(2.0 * kMinMs / std::max(tracingMs, 1.0)))));
   }
+  ASSERT_GE(tracingMs, kMinMs) << "the trace could not be made to last 1 s";
+  EXPECT_TRUE(sameThread);
+  ASSERT_FALSE(fractions.empty()) << "no progress report in a " << tracingMs << " ms trace";
+  EXPECT_LE(static_cast<double>(fractions.size()), wallMs / 100.0 + 1.0) << "reported more often than every 100 ms";
+  EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
+  for (float f : fractions) EXPECT_TRUE(f >= 0.0f && f <= 1.0f) << f;
+  EXPECT_GT(fractions.back(), 0.0f) << "no progress in " << fractions.size() << " reports";
 
+  testing::TestScene t = testing::squareOccluderScene(128);
+  EmbreeScene embree(t.scene);
   int calls = 0;
   ProgressCallback cancel = [&](float) { ++calls; return false; };
   EXPECT_THROW(traceReference(embree, t.light, t.receivers, {64, 1}, cancel), Cancelled);

@@ -188,10 +188,11 @@ CentreShadow centreShadow(const scene::Light& light, const std::vector<glm::vec3
   return CentreShadow::kNear;
 }
 
-// The hard method's shadow is the light centre's: against centreShadow with a margin of 10% of
-// the occluder's side (several light-view texels and receiver pixels on every scene here),
-// every pixel well inside the projected quad is 0 and every pixel well outside it is 1, and
-// there are many of both (a missing, inverted, shifted or wrongly sized shadow fails).
+// The hard method's shadow is the light centre's: against centreShadow with a margin of 5% of
+// the occluder's side (for the light-view texels at the shadow's edge; measured, no pixel
+// disagrees down to 3% on these scenes), every pixel well inside the projected quad is 0 and
+// every pixel well outside it is 1, and there are many of both: a missing or inverted shadow,
+// or one shifted or scaled by more than the margin, fails.
 void expectCentresHardShadow(const Frame& f, const ExactSetup& e, const std::function<bool(int, int)>& use,
                              const std::string& tag, const Image& exact) {
   const scene::Light& light = e.scene.lights[0];
@@ -200,7 +201,7 @@ void expectCentresHardShadow(const Frame& f, const ExactSetup& e, const std::fun
     for (int x = 0; x < f.att.width(); ++x) {
       if (!use(x, y)) continue;
       const float v = f.att.at(x, y, 0);
-      switch (centreShadow(light, e.quad, hc::positionAt(f.positions, x, y), 0.1)) {
+      switch (centreShadow(light, e.quad, hc::positionAt(f.positions, x, y), 0.05)) {
         case CentreShadow::kInside:
           ++inside;
           insideLit += v != 0.0f;
@@ -267,7 +268,8 @@ TEST_P(HardExact, ParallelOccluderMatchesExactAttenuation) {
   ExactStats s = againstExact(f, e, use, &exact);
   hc::report(std::string("exact_") + hc::name(m),
              fmt("mean |ATT - exact| = %.5f over %d px (ignoring the shadow: %.5f), penumbra mean = %.5f over %d "
-                 "px, umbra mismatches %d of %d, lit mismatches %d of %d, deep-penumbra px with intermediate ATT %d of %d",
+                 "px, umbra mismatches %d of %d, lit mismatches %d of %d, deep-penumbra px with intermediate "
+                 "ATT %d of %d",
                  s.mean, s.count, s.unshadowedMean, s.penumbraMean, s.penumbraCount, s.umbraMismatch, s.umbraCount,
                  s.litMismatch, s.litCount, s.deepPenumbraSoft, s.deepPenumbra));
   EXPECT_GT(s.count, 3000);

@@ -2,8 +2,13 @@
 // naming them, the file survives junk, and --set parses key=value.
 #include <gtest/gtest.h>
 
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <sstream>
 
 #include "core/error.h"
 #include "ui/settings_store.h"
@@ -12,8 +17,126 @@ namespace fs = std::filesystem;
 using namespace penumbra;
 using ui::ViewerSettings;
 
+namespace {
+
+// The bounds "lo..hi" at the end of a key's help line (hi may be written 2^31-1), if any.
+bool helpRange(const std::string& help, double& lo, double& hi) {
+  const size_t dots = help.rfind("..");
+  if (dots == std::string::npos) return false;
+  size_t start = dots;
+  while (start > 0 && (std::isdigit(static_cast<unsigned char>(help[start - 1])) || help[start - 1] == '.' ||
+                       help[start - 1] == '-' || help[start - 1] == 'e'))
+    --start;
+  const std::string low = help.substr(start, dots - start);  // strtod alone would take "1." of "1..2"
+  char* end = nullptr;
+  lo = std::strtod(low.c_str(), &end);
+  if (low.empty() || *end != '\0') return false;
+  const char* h = help.c_str() + dots + 2;
+  hi = std::strtod(h, &end);
+  if (end == h) return false;
+  if (*end == '^') {  // a^b-c
+    const char* e = end + 1;
+    hi = std::pow(hi, std::strtod(e, &end));
+    if (*end == '-') hi -= std::strtod(end + 1, &end);
+  }
+  return true;
+}
+
+// Texts for `key` that setSetting might take and that differ from `def`, its default value as
+// JSON, derived from the value's type and the key's help line alone: a boolean flipped; a
+// number moved within the help's lo..hi range; for a name, every word of the help (its
+// a|b|c list among them), then numbers; an array with every element changed. Empty when
+// the type is none of these (the test then fails: teach it the new kind of key).
+std::vector<std::string> otherValues(const nlohmann::json& def, const std::string& help) {
+  std::vector<std::string> out;
+  auto number = [](double v) {
+    std::ostringstream o;
+    o.precision(9);
+    o << v;
+    return o.str();
+  };
+  double lo = 0.0, hi = 0.0;
+  const bool ranged = helpRange(help, lo, hi);
+  if (def.is_boolean()) {
+    out.push_back(def.get<bool>() ? "false" : "true");
+  } else if (def.is_number_integer() || def.is_number_unsigned()) {
+    const double d = def.get<double>();
+    for (double v : {d + 1.0, d - 1.0, lo, hi, d * 2.0})
+      if (v != d && (!ranged || (v >= lo && v <= hi))) out.push_back(number(v));
+  } else if (def.is_number_float()) {
+    const double d = def.get<double>();
+    for (double v : {0.5 * (d + hi), 0.5 * (d + lo), lo, hi, d + 1.0, d * 2.0})
+      if (v != d && (!ranged || (v >= lo && v <= hi))) out.push_back(number(v));
+  } else if (def.is_string()) {
+    std::string word;
+    for (char c : help + " ") {
+      if (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') {
+        word += c;
+      } else if (!word.empty()) {
+        if (word != def.get<std::string>()) out.push_back(word);
+        word.clear();
+      }
+    }
+    for (const char* v : {"0.5", "2", "penumbra-test-value"}) out.emplace_back(v);
+  } else if (def.is_array() && !def.empty()) {
+    std::string joined;
+    for (size_t i = 0; i < def.size(); ++i) {
+      if (!def[i].is_number()) return {};
+      joined += (i ? "," : "") + number(def[i].get<double>() + 0.25 * double(i + 1));
+    }
+    out.push_back(joined);
+  }
+  return out;
+}
+
+}  // namespace
+
+// Every key of ui::settingKeys(), each set to a value other than its default (derived from the
+// default's type and the help line, so a new key is covered without editing this test):
+// setting it changes that key and no other, and every value survives toJson -> applyJson ->
+// getSetting. A key whose setter or getter does not work, or that the JSON drops, fails.
 TEST(SettingsStore, EveryKeyRoundTripsThroughJson) {
+  const ViewerSettings defaults;
   ViewerSettings s;
+  std::map<std::string, nlohmann::json> expected;
+  for (const ui::SettingKey& k : ui::settingKeys()) {
+    const nlohmann::json def = ui::getSetting(defaults, k.name);
+    bool set = false;
+    for (const std::string& v : otherValues(def, k.help)) {
+      ViewerSettings one;
+      try {
+        ui::setSetting(one, k.name, v);
+      } catch (const InputError&) {
+        continue;  // not a value this key takes: the next candidate
+      }
+      const nlohmann::json got = ui::getSetting(one, k.name);
+      if (got == def) continue;  // taken, but it is the default again (e.g. rounding)
+      for (const ui::SettingKey& other : ui::settingKeys()) {
+        if (other.name == k.name) continue;
+        EXPECT_EQ(ui::getSetting(one, other.name), ui::getSetting(defaults, other.name))
+            << "setting " << k.name << "=" << v << " changed " << other.name;
+      }
+      ui::setSetting(s, k.name, v);
+      expected[k.name] = got;
+      set = true;
+      break;
+    }
+    EXPECT_TRUE(set) << k.name << " (default " << def.dump() << ", help '" << k.help
+                     << "'): no value other than the default could be set";
+  }
+  ASSERT_EQ(expected.size(), ui::settingKeys().size());
+  nlohmann::json j = ui::toJson(s);
+  EXPECT_EQ(j.size(), ui::settingKeys().size());
+  ViewerSettings t;
+  EXPECT_TRUE(ui::applyJson(t, j).empty());
+  EXPECT_EQ(ui::toJson(t), j);
+  for (const auto& [key, value] : expected) {
+    EXPECT_EQ(ui::getSetting(s, key), value) << key;
+    EXPECT_EQ(ui::getSetting(t, key), value) << key << " did not survive the JSON";
+    EXPECT_NE(ui::getSetting(t, key), ui::getSetting(defaults, key)) << key << " is back to its default";
+  }
+
+  // The struct fields behind some of the keys, set by name.
   ui::setSetting(s, "light-samples", "32");
   ui::setSetting(s, "bias", "0.02");
   ui::setSetting(s, "method", "accum");
@@ -22,9 +145,9 @@ TEST(SettingsStore, EveryKeyRoundTripsThroughJson) {
   ui::setSetting(s, "screenshot-dir", "/tmp/shots");
   ui::setSetting(s, "adaptive-resolution", "false");
   ui::setSetting(s, "background", "0.25,0.5,2");
-  nlohmann::json j = ui::toJson(s);
+  j = ui::toJson(s);
   EXPECT_EQ(j.size(), ui::settingKeys().size());
-  ViewerSettings t;
+  t = ViewerSettings();
   EXPECT_TRUE(ui::applyJson(t, j).empty());
   EXPECT_EQ(ui::toJson(t), j);
   EXPECT_EQ(t.shadow.lightSamples, 32);

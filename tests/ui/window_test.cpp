@@ -4,7 +4,11 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -48,7 +52,9 @@ void orbitDrag(const Viewer& v) {
 class WindowTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!penumbra::test::windowToolsAvailable()) GTEST_SKIP() << "xvfb-run, xdotool or import missing";
+    // Reported as skipped (ctest: "Skipped"), never passed silently.
+    if (const std::string missing = penumbra::test::missingWindowTools(); !missing.empty())
+      GTEST_SKIP() << "window test skipped: not installed: " << missing;
     x_ = std::make_unique<XSession>();
     ASSERT_TRUE(x_->ok()) << "Xvfb did not start";
   }
@@ -291,8 +297,18 @@ TEST_F(WindowTest, AStillCancelsRendersAndMatchesTheInteractiveImage) {
   ASSERT_TRUE(w.waitFor([](const Json& j) { return j["still"]["error_valid"].get<bool>(); }, 10));
   Json s = w.stats()["still"];
   EXPECT_TRUE(s["at_this_view"].get<bool>());
-  EXPECT_LT(s["error_mean"].get<double>(), 0.05) << "LAM N=16 against cbrt K=8";
-  EXPECT_GT(s["error_max"].get<double>(), 0.0);
+  // LAM N = 16 against cbrt K = 8 (both estimates of the same ATT, from different light
+  // samples): they agree outside the penumbrae and differ by sampling noise inside them, about
+  // a tenth of the boxes' covered pixels. Measured on llvmpipe (800 x 600): mean 0.0028, max
+  // 0.156. The bound 0.01 leaves 3.5x for other drivers, while a shadow missing from either
+  // image costs about 0.04 (the still's umbrae alone are 4% of the pixels) and an all-dark
+  // image about 0.9 (measured below on the still); the floors fail if the two images compared
+  // were the same (identical, or both black): their sample sets differ, so they cannot agree
+  // everywhere, and a single light sample's step in cbrt K = 8 is 1/64.
+  const double errorMean = s["error_mean"].get<double>(), errorMax = s["error_max"].get<double>();
+  EXPECT_LT(errorMean, 0.01) << "LAM N=16 against cbrt K=8";
+  EXPECT_GT(errorMean, 1e-4) << "the interactive image and the still agree everywhere: the same image compared?";
+  EXPECT_GE(errorMax, 1.0 / 64.0);
   w.xdo("key F9");  // save it: EXR with colour, ATT and rays, and a PNG beside it
   ASSERT_TRUE(w.waitFor([](const Json& j) { return j["stills_saved"].size() == 1; }, 15));
   const std::string exr = w.stats()["stills_saved"][0];
@@ -303,6 +319,47 @@ TEST_F(WindowTest, AStillCancelsRendersAndMatchesTheInteractiveImage) {
   EXPECT_GE(still.channelIndex("Y"), 0);
   EXPECT_GE(still.channelIndex("rays"), 0);
   EXPECT_EQ(w.quit(), 0);
+
+  // The same comparison computed here, independently of the viewer: `penumbra render` of the
+  // interactive method (LAM, N = 16, the same view and size) against the saved still's ATT,
+  // which must itself be a shadowed scene: mostly lit floor, dark umbrae and soft penumbrae
+  // (measured: 84%, 4.3% and 10% of the covered pixels), not black, white or binary. The
+  // headless LAM and the window's are the same pixels (measured: the same mean to 5 digits),
+  // so the viewer's mean must match this one; 10% allows for a driver that rounds differently.
+  const std::string lamExr = x_->dir() + "/lam16.exr";
+  const std::string render = "'" PENUMBRA_BINARY_DIR "/penumbra' render '" + scene("boxes.json") +
+                             "' --width 800 --height 600 --method lam --light-samples 16 --output attenuation --out '" +
+                             lamExr + "' >/dev/null 2>&1";
+  ASSERT_EQ(std::system(render.c_str()), 0) << render;
+  Image lam = penumbra::readExr(lamExr);
+  ASSERT_EQ(lam.width(), still.width());
+  ASSERT_EQ(lam.height(), still.height());
+  const int ly = lam.channelIndex("Y"), la = lam.channelIndex("A");
+  const int sy = still.channelIndex("Y"), sa = still.channelIndex("A");
+  ASSERT_TRUE(ly >= 0 && la >= 0 && sy >= 0 && sa >= 0);
+  double sum = 0.0, worst = 0.0;
+  int both = 0, stillLit = 0, stillDark = 0, stillPenumbra = 0;
+  for (int y = 0; y < still.height(); ++y)
+    for (int x = 0; x < still.width(); ++x) {
+      if (lam.at(x, y, la) <= 0.0f || still.at(x, y, sa) <= 0.0f) continue;
+      ++both;
+      const float v = still.at(x, y, sy);
+      const double e = std::abs(double(lam.at(x, y, ly)) - v);
+      sum += e;
+      worst = std::max(worst, e);
+      stillLit += v == 1.0f;
+      stillDark += v < 0.05f;
+      stillPenumbra += v > 0.05f && v < 0.95f;
+    }
+  const double mine = both ? sum / both : 0.0;
+  std::printf("[window] still error: viewer mean %.5f max %.4f; headless lam vs still: mean %.5f max %.4f over %d px; "
+              "still lit %d, dark %d, penumbra %d\n",
+              errorMean, errorMax, mine, worst, both, stillLit, stillDark, stillPenumbra);
+  EXPECT_GT(both, 800 * 600 / 2);
+  EXPECT_GT(stillLit, both / 2) << "the still is not a lit scene";
+  EXPECT_GT(stillDark, both / 100) << "the still has no umbra";
+  EXPECT_GT(stillPenumbra, both / 50) << "the still has no penumbra";
+  EXPECT_NEAR(errorMean, mine, 0.1 * mine + 1e-5) << "the viewer's error is not |LAM - still|";
 }
 
 TEST_F(WindowTest, TheWindowResizesAndTheViewFollows) {

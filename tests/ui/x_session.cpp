@@ -63,10 +63,15 @@ int gCounter = 0;
 
 }  // namespace
 
-bool windowToolsAvailable() {
-  return std::system("command -v xvfb-run >/dev/null && command -v xdotool >/dev/null && "
-                     "command -v import >/dev/null") == 0;
+std::string missingWindowTools() {
+  std::string missing;
+  for (const char* tool : {"xvfb-run", "Xvfb", "xauth", "xdotool", "import"})
+    if (std::system(("command -v " + std::string(tool) + " >/dev/null 2>&1").c_str()) != 0)
+      missing += (missing.empty() ? "" : " ") + std::string(tool);
+  return missing;
 }
+
+bool windowToolsAvailable() { return missingWindowTools().empty(); }
 
 XSession::XSession() {
   dir_ = (fs::temp_directory_path() / ("penumbra_ui_test_" + std::to_string(::getpid()) + "_" +

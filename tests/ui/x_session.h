@@ -15,6 +15,9 @@ namespace penumbra::test {
 
 // True when xvfb-run, xdotool and import are installed.
 bool windowToolsAvailable();
+// The window tests' tools that are not installed (xvfb-run, Xvfb, xauth, xdotool, import),
+// space-separated; empty when all are. A window test skips with GTEST_SKIP() naming them.
+std::string missingWindowTools();
 
 class XSession {
  public:
