@@ -70,7 +70,7 @@ CpuShadowResult computeCpuShadow(const scene::Scene& scene, render::Renderer& re
   if (compareBruteForce && s.method == shadow::Method::kCbrt && s.coherence && traced.lights[lightIndex].traced) {
     // The speed-up over brute force with the same tracer, measured: the same run, coherence off.
     raytrace::CbrtSettings bs = raytrace::cbrtSettings(s);
-    bs.coherence = false;
+    bs.coherence.enabled = false;
     ProgressBar bruteBar("brute force");
     raytrace::VisibilityResult b;
     const double tracedMs = traced.lights[lightIndex].result.stats.tracingMs;

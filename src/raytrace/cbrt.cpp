@@ -12,7 +12,7 @@ VisibilityResult traceCbrt(const EmbreeScene& embree, const scene::Scene& scene,
                            const Receivers& receivers, const CbrtSettings& settings,
                            const ProgressCallback& progress) {
   receivers.validate();
-  if (settings.depthImages < 1 || settings.depthImages > 64) throw InputError("depth images must be in [1, 64]");
+  if (settings.depth.count < 1 || settings.depth.count > 64) throw InputError("depth images must be in [1, 64]");
   LightCells cells(light, settings.cells, settings.seed);
   VisibilityResult out;
   Stopwatch clock;
@@ -21,12 +21,8 @@ VisibilityResult traceCbrt(const EmbreeScene& embree, const scene::Scene& scene,
   float split = 0.0f;  // progress fraction given to the depth images
   if (settings.tracer == TracerKind::kImage) {
     split = 0.2f;
-    DepthImageSettings ds;
-    ds.count = settings.depthImages;
-    ds.resolution = settings.depthResolution;
+    DepthImageSettings ds = settings.depth;
     ds.cells = settings.cells;
-    ds.nearFraction = settings.depthNearFraction;
-    ds.continuityTolerance = settings.continuityTolerance;
     ds.seed = settings.seed;
     ds.offsetScale = settings.offsetScale;
     tracer = std::make_unique<ImageTracer>(
@@ -36,15 +32,8 @@ VisibilityResult traceCbrt(const EmbreeScene& embree, const scene::Scene& scene,
   }
   out.stats.depthImagesMs = clock.elapsedMs();
 
-  CoherenceSettings cs;
-  cs.enabled = settings.coherence;
-  cs.borderRule = settings.borderRule;
-  cs.borderStride = settings.borderStride;
-  cs.twoNeighbourPrediction = settings.twoNeighbourPrediction;
-  cs.boundaryStride = settings.boundaryStride;
-  cs.tileSize = settings.tileSize;
   clock.reset();
-  sampleLight(*tracer, cells, receivers, settings.offsetScale, cs, out, {&progress, split, 1.0f});
+  sampleLight(*tracer, cells, receivers, settings.offsetScale, settings.coherence, out, {&progress, split, 1.0f});
   out.stats.tracingMs = clock.elapsedMs();
   return out;
 }

@@ -13,24 +13,18 @@ enum class TracerKind {
   kEmbree,  // shadow rays through the geometry (the sampler alone)
 };
 
+// The sampler's and the depth images' own settings nest (their defaults are the tested ones);
+// cells, seed and offsetScale are the run's and override the depth images' copies.
 struct CbrtSettings {
   int cells = 16;                // C: C x C light cells
-  int depthImages = 4;           // M (image tracer only)
-  int depthResolution = 1024;    // R (image tracer only)
   TracerKind tracer = TracerKind::kImage;
-  bool coherence = true;         // false: every cell of every pixel (brute force)
-  BorderRule borderRule = BorderRule::kStrided;
   uint32_t seed = 1;             // cell jitter (and extra depth viewpoints)
   float offsetScale = 1.0f;      // multiplies each ray origin's error-bound offset
-  // Finer controls; the defaults are the tested ones. The paper's sampler is borderRule =
-  // kAll with twoNeighbourPrediction = false (about 60-85 rays per pixel instead of 18-37 on
-  // the test scenes at the same error).
-  int borderStride = 6;              // see BorderRule::kStrided
-  bool twoNeighbourPrediction = true;  // false: the paper's previous-pixel prediction
-  int boundaryStride = 1;              // see CoherenceSettings
-  int tileSize = 16;
-  float depthNearFraction = 0.02f;
-  float continuityTolerance = 5e-3f;
+  // The sampler; coherence.enabled = false traces every cell of every pixel (brute force). The
+  // paper's sampler is borderRule = kAll with twoNeighbourPrediction = false (about 60-85 rays
+  // per pixel instead of 18-37 on the test scenes at the same error).
+  CoherenceSettings coherence;
+  DepthImageSettings depth;      // M images of R^2 (image tracer only)
   ImageTracerSettings image;
 };
 

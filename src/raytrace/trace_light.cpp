@@ -8,10 +8,10 @@ namespace penumbra::raytrace {
 CbrtSettings cbrtSettings(const shadow::ShadowSettings& s) {
   CbrtSettings c;
   c.cells = s.lightCells;
-  c.depthImages = s.depthImages;
-  c.depthResolution = s.depthImageSize;
+  c.depth.count = s.depthImages;
+  c.depth.resolution = s.depthImageSize;
   c.tracer = s.embreeTracer ? TracerKind::kEmbree : TracerKind::kImage;
-  c.coherence = s.coherence;
+  c.coherence.enabled = s.coherence;
   c.seed = s.seed;
   return c;
 }

@@ -30,13 +30,13 @@ TEST_P(CbrtScenes, CoherenceMatchesBruteForceOnBothTracers) {
   for (TracerKind tracer : {TracerKind::kImage, TracerKind::kEmbree}) {
     CbrtSettings s;
     s.tracer = tracer;
-    s.coherence = false;
+    s.coherence.enabled = false;
     VisibilityResult brute = traceCbrt(embree, t.scene, t.light, t.receivers, s);
     // The paper's rule (every border cell, previous-pixel prediction) and the default one.
     for (BorderRule rule : {BorderRule::kAll, BorderRule::kStrided}) {
-      s.coherence = true;
-      s.borderRule = rule;
-      s.twoNeighbourPrediction = rule == BorderRule::kStrided;
+      s.coherence.enabled = true;
+      s.coherence.borderRule = rule;
+      s.coherence.twoNeighbourPrediction = rule == BorderRule::kStrided;
       VisibilityResult cbrt = traceCbrt(embree, t.scene, t.light, t.receivers, s);
       testing::expectValid(cbrt, t.receivers, 256);
       testing::ImageError e = testing::compareY(cbrt.attenuation, brute.attenuation);
@@ -57,7 +57,7 @@ TEST_P(CbrtScenes, ImageTracerMatchesEmbree) {
   TestScene t = GetParam().make(64);
   EmbreeScene embree(t.scene);
   CbrtSettings s;
-  s.coherence = false;
+  s.coherence.enabled = false;
   s.tracer = TracerKind::kEmbree;
   VisibilityResult exact = traceCbrt(embree, t.scene, t.light, t.receivers, s);
   s.tracer = TracerKind::kImage;

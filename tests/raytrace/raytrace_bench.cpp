@@ -71,7 +71,7 @@ void bench(const testing::TestScene& t, bool allRules) {
   std::printf("\nscene %s: %d x %d receivers, %zu triangles, 2 x 2 m light, 16 x 16 cells, 4 depth images of 1024^2\n",
               t.name.c_str(), t.receivers.width, t.receivers.height, embree.triangleCount());
   CbrtSettings s;
-  s.coherence = false;
+  s.coherence.enabled = false;
   s.tracer = TracerKind::kEmbree;
   Run bruteEmbree = run(embree, t, s);
   s.tracer = TracerKind::kImage;
@@ -96,8 +96,8 @@ void bench(const testing::TestScene& t, bool allRules) {
       if (!allRules && !(rule.border == BorderRule::kStrided && rule.twoNeighbours)) continue;
       CbrtSettings c;
       c.tracer = tracer;
-      c.borderRule = rule.border;
-      c.twoNeighbourPrediction = rule.twoNeighbours;
+      c.coherence.borderRule = rule.border;
+      c.coherence.twoNeighbourPrediction = rule.twoNeighbours;
       Run r = run(embree, t, c);
       print(rule.name, r, &brute);
       if (rule.border == BorderRule::kStrided && rule.twoNeighbours) cbrt[k] = std::move(r);

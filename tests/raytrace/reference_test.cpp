@@ -51,7 +51,7 @@ TEST(Reference, IsBitIdenticalToCbrtOnEmbreeWithoutCoherence) {
   VisibilityResult ref = traceReference(embree, t.light, t.receivers, rs);
   CbrtSettings cs;
   cs.tracer = TracerKind::kEmbree;
-  cs.coherence = false;
+  cs.coherence.enabled = false;
   cs.seed = 7;
   VisibilityResult cbrt = traceCbrt(embree, t.scene, t.light, t.receivers, cs);
   EXPECT_EQ(ref.attenuation.data(), cbrt.attenuation.data());
@@ -82,7 +82,7 @@ TEST(Reference, UnoccludedPlaneIsExactlyLitAtEveryScale) {
         for (TracerKind k : {TracerKind::kImage, TracerKind::kEmbree}) {
           CbrtSettings cs;
           cs.tracer = k;
-          cs.depthResolution = 256;
+          cs.depth.resolution = 256;
           runs.emplace_back(k == TracerKind::kImage ? "cbrt image" : "cbrt embree",
                             traceCbrt(embree, sc, light, *recv, cs));
         }
@@ -176,7 +176,7 @@ TEST(Reference, DeterministicForASeedAtAnyThreadCount) {
   testing::TestScene t = testing::widePenumbraScene(48);
   EmbreeScene embree(t.scene);
   CbrtSettings cs;
-  cs.depthResolution = 512;
+  cs.depth.resolution = 512;
   VisibilityResult a = traceCbrt(embree, t.scene, t.light, t.receivers, cs);
   VisibilityResult b;
   {
@@ -241,7 +241,7 @@ TEST(Reference, ReportsProgressOnTheCallersThreadAndCancels) {
   EXPECT_THROW(traceReference(embree, t.light, t.receivers, {64, 1}, cancel), Cancelled);
   EXPECT_EQ(calls, 1);
   CbrtSettings cs;
-  cs.coherence = false;
+  cs.coherence.enabled = false;
   EXPECT_THROW(traceCbrt(embree, t.scene, t.light, t.receivers, cs, cancel), Cancelled);
 }
 
