@@ -9,7 +9,6 @@
 #include "app/viewer.h"
 #include "render/cpu_pass.h"
 #include "render/window_target.h"
-#include "shadow/shadow_region.h"
 #include "core/error.h"
 #include "core/image_io.h"
 
@@ -196,10 +195,8 @@ void Viewer::startStill() {
   {  // the still's plan: which lights it traces (the still renderer shades with the same plan)
     shadow::ShadowSettings ss = req.settings;
     ss.method = req.method;
-    std::vector<shadow::LightRegion> regions;
-    for (const scene::Light& l : r.lights()) regions.push_back(shadow::lightRegion(*loaded_.scene, l));
     const shadow::PlanView view = r.planViewOf(state_.camera, fw, fh);
-    req.traced = render::cpuTracedLights(shadow::makePlan(r.lights(), regions, false, ss, &view));
+    req.traced = render::cpuTracedLights(r.planWith(ss, &view));
   }
   loaded_.still->start(std::move(req));
   state_.message = std::string("tracing a still (") + shadow::methodName(state_.settings.stillMethod) + ")";

@@ -171,8 +171,31 @@ void Renderer::buildHardMaps() {
   logPass("hard_maps");
 }
 
+shadow::RenderPlan Renderer::planWith(const shadow::ShadowSettings& s, const shadow::PlanView* view) const {
+  PENUMBRA_CHECK(regions_.size() == lights_.size(), "planWith before precompute");
+  return shadow::makePlan(lights_, regions_, gpuScene_->hasTextures(), s, view);
+}
+
+namespace {
+// Whether two plans ask every light for the same passes (pass, faces, samples, resolution):
+// then a re-plan only updates the plan's words, and builds and uploads nothing.
+bool samePasses(const shadow::RenderPlan& a, const shadow::RenderPlan& b) {
+  if (a.lights.size() != b.lights.size()) return false;
+  for (size_t l = 0; l < a.lights.size(); ++l) {
+    const shadow::LightPlan &x = a.lights[l], &y = b.lights[l];
+    if (x.pass != y.pass || x.faces.size() != y.faces.size() || x.samples != y.samples ||
+        x.resolution != y.resolution)
+      return false;
+  }
+  return true;
+}
+}  // namespace
+
 void Renderer::replan() {
-  plan_ = shadow::makePlan(lights_, regions_, gpuScene_->hasTextures(), settings_, haveView_ ? &view_ : nullptr);
+  shadow::RenderPlan next = planWith(settings_, haveView_ ? &view_ : nullptr);
+  const bool unchanged = precomputeValid_ && samePasses(next, plan_);
+  plan_ = std::move(next);
+  if (unchanged) return;  // a camera move that changes no light's passes: nothing to build
   passes_.resize(lights_.size());
   shadePasses_.assign(1, ShadePass{});
   bool anyPcss = false;

@@ -50,6 +50,9 @@ class Renderer {
   void setView(const scene::Camera& camera, int width, int height);
   // The plan's view of `camera` at width x height (the frame's projection, shadow::PlanView).
   shadow::PlanView planViewOf(const scene::Camera& camera, int width, int height) const;
+  // The plan these lights (and their regions, valid after precompute()) would get with other
+  // settings, seen from `view` (may be null): what a still traced with `s` runs.
+  shadow::RenderPlan planWith(const shadow::ShadowSettings& s, const shadow::PlanView* view) const;
 
   // Brings the precompute up to date: hard shadow maps and the LAMs; `maxLamViews` bounds the
   // LAM views voted in this call (progressive rebuild), spent on the LAM nearest to done

@@ -1,7 +1,6 @@
 // The settings key table, its parsers, and the settings file.
 #include "ui/settings_store.h"
 
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -11,6 +10,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/json_depth.h"
+#include "core/parse.h"
 #include "scene/load.h"
 #include "shadow/settings_schema.h"
 
@@ -23,41 +23,33 @@ using Json = nlohmann::json;
 
 [[noreturn]] void bad(const std::string& key, const std::string& what) { throw InputError(key + ": " + what); }
 
+// core/parse's checks, throwing "<key>: <problem>".
 int parseInt(const std::string& key, const std::string& v, int lo, int hi) {
-  errno = 0;
-  char* end = nullptr;
-  long x = std::strtol(v.c_str(), &end, 10);
-  if (v.empty() || *end != '\0' || errno == ERANGE) bad(key, "'" + v + "' is not an integer");
-  if (x < lo || x > hi) bad(key, v + " is outside " + std::to_string(lo) + ".." + std::to_string(hi));
-  return static_cast<int>(x);
+  std::string problem;
+  std::optional<long long> x = penumbra::parseInteger(v, lo, hi, &problem);
+  if (!x) bad(key, problem);
+  return static_cast<int>(*x);
 }
 
 float parseFloat(const std::string& key, const std::string& v, float lo, float hi) {
-  errno = 0;
-  char* end = nullptr;
-  float x = std::strtof(v.c_str(), &end);
-  if (v.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(x)) bad(key, "'" + v + "' is not a number");
-  if (x < lo || x > hi) {
-    std::ostringstream o;
-    o << v << " is outside " << lo << ".." << hi;
-    bad(key, o.str());
-  }
-  return x;
+  std::string problem;
+  std::optional<double> x = penumbra::parseNumber(v, lo, hi, &problem);
+  if (!x) bad(key, problem);
+  return static_cast<float>(*x);
 }
 
 bool parseBool(const std::string& key, const std::string& v) {
-  if (v == "true" || v == "on" || v == "1" || v == "yes") return true;
-  if (v == "false" || v == "off" || v == "0" || v == "no") return false;
-  bad(key, "'" + v + "' is not true|false");
+  std::string problem;
+  std::optional<bool> x = penumbra::parseBoolean(v, &problem);
+  if (!x) bad(key, problem);
+  return *x;
 }
 
-// Index of `v` in `names`, or an error listing them.
 int parseChoice(const std::string& key, const std::string& v, const std::vector<std::string>& names) {
-  for (size_t i = 0; i < names.size(); ++i)
-    if (v == names[i]) return static_cast<int>(i);
-  std::string all;
-  for (const std::string& n : names) all += (all.empty() ? "" : "|") + n;
-  bad(key, "'" + v + "' is not one of " + all);
+  std::string problem;
+  std::optional<int> x = penumbra::parseChoice(v, names, &problem);
+  if (!x) bad(key, problem);
+  return *x;
 }
 
 const std::vector<std::string> kInteractiveMethods = {"none", "hard", "pcss", "lam", "accum"};
