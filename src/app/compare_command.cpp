@@ -16,13 +16,19 @@ constexpr int kExitDifferent = 3;
 
 void addToleranceOptions(CLI::App& c, CompareFlags& f, const std::string& what) {
   c.add_option("--max-diff", f.options.maxDiff,
-               "a pixel fails when it differs by more than D, in the image's units (PNG: [0, 1], "
-               "one 8-bit level = 1/255)" + what)
+               "a pixel fails when it differs by more than D: abs in the image's units (PNG: [0, 1], "
+               "one 8-bit level = 1/255), flip a FLIP value in [0, 1]" + what)
       ->check(CLI::Range(0.0, 1e30))->capture_default_str();
   c.add_option("--max-fraction", f.options.maxFraction, "the comparison fails when more than F of the pixels fail" + what)
       ->check(CLI::Range(0.0, 1.0))->capture_default_str();
-  c.add_option("--metric", f.metric, "per-pixel difference: abs (FLIP is not implemented)" + what)
-      ->check(CLI::IsMember({"abs"}))->capture_default_str();
+  c.add_option("--metric", f.metric,
+               "per-pixel difference: abs (largest over the channels) or flip (NVIDIA's LDR-FLIP of the "
+               "R,G,B colour, PNG only)" + what)
+      ->check(CLI::IsMember({"abs", "flip"}))->capture_default_str();
+  c.add_option("--ppd", f.options.ppd,
+               "flip: the observer's pixels per degree (default: 0.7 m from a 0.7 m wide 3840-pixel "
+               "monitor)" + what)
+      ->check(CLI::Range(compare::kFlipMinPpd, compare::kFlipMaxPpd))->capture_default_str();
   c.add_option("--channel", f.options.channels,
                "channels to compare, repeated or comma-separated (default: R,G,B, else Y, else all)" + what)
       ->delimiter(',');
@@ -44,6 +50,7 @@ void checkOutputPath(const std::string& path, const char* flag, const char* exte
 
 void checkFlags(CompareFlags& f) {
   f.options.maskCoverage = f.mask == "coverage";
+  f.options.metric = f.metric == "flip" ? compare::Metric::kFlip : compare::Metric::kAbs;
   checkOutputPath(f.diffPath, "--diff", ".png");
   checkOutputPath(f.reportPath, "--report", ".html");
 }
@@ -86,6 +93,10 @@ void checkExpectOptions(RenderOptions& o) {
   checkFlags(o.expect);
   if (std::filesystem::path(o.expectPath).extension() != std::filesystem::path(o.out).extension())
     throw InputError(o.expectPath + ": --expect must have the same extension as --out " + o.out);
+  if (o.expect.options.metric == compare::Metric::kFlip && !o.updateExpected &&
+      std::filesystem::path(o.expectPath).extension() == ".exr")
+    throw InputError(o.expectPath + ": --metric flip compares display-referred sRGB images (PNG), not an EXR's "
+                     "linear values (HDR-FLIP is not implemented)");
   if (!o.updateExpected && !std::filesystem::is_regular_file(o.expectPath))
     throw InputError(o.expectPath + ": no such file (--update-expected writes it)");
   std::filesystem::path dir = std::filesystem::path(o.expectPath).parent_path();

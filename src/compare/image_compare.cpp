@@ -30,6 +30,18 @@ std::vector<std::string> sortedChannels(const Image& img) {
 
 std::vector<std::string> channelsToCompare(const Image& img, const CompareOptions& options,
                                            const std::string& name) {
+  if (options.metric == Metric::kFlip) {
+    const bool rgb = img.channelIndex("R") >= 0 && img.channelIndex("G") >= 0 && img.channelIndex("B") >= 0;
+    if (!rgb)
+      throw InputError(name + ": --metric flip needs colour channels R, G, B (it has " + joined(img.channels()) +
+                       ")");
+    std::vector<std::string> asked = options.channels;
+    std::sort(asked.begin(), asked.end());
+    if (!asked.empty() && asked != std::vector<std::string>{"B", "G", "R"})
+      throw InputError("--metric flip compares the colour R,G,B: --channel " + joined(options.channels) +
+                       " is not that");
+    return {"R", "G", "B"};
+  }
   if (!options.channels.empty()) {
     for (const std::string& c : options.channels)
       if (img.channelIndex(c) < 0)
@@ -68,6 +80,7 @@ CompareResult compareImages(const Image& expected, const Image& actual, const Co
                      " has " + joined(expected.channels()));
   if (!(options.maxDiff >= 0.0) || !(options.maxFraction >= 0.0 && options.maxFraction <= 1.0))
     throw InputError("--max-diff must be >= 0 and --max-fraction in [0, 1]");
+  const bool flip = options.metric == Metric::kFlip;
   CompareResult r;
   r.channels = channelsToCompare(expected, options, expectedName);
   std::vector<int> ce, ca;
@@ -81,6 +94,8 @@ CompareResult compareImages(const Image& expected, const Image& actual, const Co
                      joined(expected.channels()) + ")");
 
   const int w = expected.width(), h = expected.height();
+  // FLIP is computed on the whole images (its filters see the masked pixels too).
+  const FlipMaps flipMap = flip ? flipMaps(expected, actual, options.ppd) : FlipMaps{};
   r.difference = Image(w, h, {"D", "M"});
   std::vector<double> diffs;
   diffs.reserve(static_cast<size_t>(w) * h);
@@ -93,8 +108,11 @@ CompareResult compareImages(const Image& expected, const Image& actual, const Co
         if (ae <= 0.0f && aa <= 0.0f) continue;  // background in both: not compared
         d = valueDifference(ae, aa);
       }
-      for (size_t k = 0; k < ce.size(); ++k)
-        d = std::max(d, valueDifference(expected.at(x, y, ce[k]), actual.at(x, y, ca[k])));
+      if (flip)
+        d = std::max(d, static_cast<double>(flipMap.flip[static_cast<size_t>(y) * w + x]));
+      else
+        for (size_t k = 0; k < ce.size(); ++k)
+          d = std::max(d, valueDifference(expected.at(x, y, ce[k]), actual.at(x, y, ca[k])));
       r.difference.at(x, y, 0) = static_cast<float>(d);
       r.difference.at(x, y, 1) = 1.0f;
       diffs.push_back(d);
@@ -112,14 +130,22 @@ CompareResult compareImages(const Image& expected, const Image& actual, const Co
   return r;
 }
 
+std::string metricName(const CompareOptions& options) {
+  if (options.metric == Metric::kAbs) return "abs";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "flip at %.4g ppd", options.ppd);
+  return buf;
+}
+
 std::string summaryLine(const CompareResult& r, const CompareOptions& options) {
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 "%s: %lld of %lld pixels differ by more than %g (fraction %.6g, allowed %g); "
-                "max %.6g, mean %.6g, p99 %.6g; channels %s%s",
+                "max %.6g, mean %.6g, p99 %.6g; channels %s%s; metric %s",
                 r.pass ? "PASS" : "FAIL", static_cast<long long>(r.above), static_cast<long long>(r.pixels),
                 options.maxDiff, r.fraction, options.maxFraction, r.max, r.mean, r.p99,
-                joined(r.channels).c_str(), options.maskCoverage ? ", masked by coverage" : "");
+                joined(r.channels).c_str(), options.maskCoverage ? ", masked by coverage" : "",
+                metricName(options).c_str());
   return buf;
 }
 
@@ -142,6 +168,9 @@ FileComparison compareFiles(const std::string& expectedPath, const std::string& 
   if (c.expected.linear != c.actual.linear)
     throw InputError(actualPath + ": cannot compare with " + expectedPath +
                      ": one is EXR (linear) and the other PNG (display values)");
+  if (options.metric == Metric::kFlip && c.expected.linear)
+    throw InputError(expectedPath + ": --metric flip compares display-referred sRGB images (PNG), not an EXR's "
+                     "linear values (HDR-FLIP is not implemented)");
   c.result = compareImages(c.expected.image, c.actual.image, options, expectedPath, actualPath);
   return c;
 }

@@ -142,6 +142,7 @@ std::string reportHtml(const FileComparison& c, const CompareOptions& options) {
   html += "<tr><th>expected</th><td>" + e + "</td></tr>\n<tr><th>actual</th><td>" + a + "</td></tr>\n";
   html += "<tr><th>size</th><td>" + std::to_string(c.expected.image.width()) + " x " +
           std::to_string(c.expected.image.height()) + "</td></tr>\n";
+  html += "<tr><th>metric</th><td>" + xmlEscape(metricName(options)) + "</td></tr>\n";
   html += "<tr><th>pixels compared</th><td>" + std::to_string(r.pixels) + "</td></tr>\n";
   html += "<tr><th>above --max-diff " + number(options.maxDiff) + "</th><td>" + std::to_string(r.above) +
           " (fraction " + number(r.fraction) + ", allowed " + number(options.maxFraction) + ")</td></tr>\n";

@@ -15,9 +15,9 @@ namespace penumbra::compare {
 Image displayImage(const Image& image, bool linear, const std::vector<std::string>& channels);
 
 // The heat map: the expected image's display faded to dark grey; every pixel that differs
-// coloured by its difference scaled to the largest one (dark red -> orange -> pale yellow),
-// opaque where it is above `maxDiff`, blended in proportion to its size where it is within.
-// R, G, B display.
+// coloured by its difference (result.difference, abs or FLIP) scaled to the largest one (dark
+// red -> orange -> pale yellow), opaque where it is above `maxDiff`, blended in proportion to
+// its size where it is within. R, G, B display.
 Image heatMap(const Image& expectedDisplay, const CompareResult& result, double maxDiff);
 
 // Standard base64 (RFC 4648, with '=' padding).

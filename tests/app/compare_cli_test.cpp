@@ -77,7 +77,7 @@ TEST(CompareCli, SizeChannelAndFormatMismatchesExitTwoWithOneLine) {
   EXPECT_NE(missing.err.find("nope.png"), std::string::npos) << missing.err;
   EXPECT_EQ(runPenumbra("compare " + q(e) + " " + q(a) + " --channel Z").code, 2);
   EXPECT_EQ(runPenumbra("compare " + q(e) + " " + q(a) + " --mask coverage").code, 2);  // no A
-  EXPECT_EQ(runPenumbra("compare " + q(e) + " " + q(a) + " --metric flip").code, 2);
+  EXPECT_EQ(runPenumbra("compare " + q(e) + " " + q(a) + " --metric blurry").code, 2);  // flip: flip_cli_test
   EXPECT_EQ(runPenumbra("compare " + q(e) + " " + q(a) + " --max-fraction 2").code, 2);
 }
 
