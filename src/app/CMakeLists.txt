@@ -4,7 +4,7 @@ add_executable(penumbra main.cpp options.cpp render_command.cpp view_command.cpp
   bench_command.cpp output_paths.cpp compare_command.cpp
   init_test_command.cpp)
 # The previewer (penumbra view): app/viewer.h and its parts.
-target_sources(penumbra PRIVATE viewer.cpp viewer_controls.cpp viewer_render.cpp viewer_input.cpp
+target_sources(penumbra PRIVATE viewer.cpp viewer_controls.cpp viewer_render.cpp
   view_files.cpp)
 target_link_libraries(penumbra PRIVATE
   penumbra_render penumbra_platform penumbra_ui penumbra_raytrace penumbra_compare penumbra_bench

@@ -50,15 +50,24 @@ void addShadowOptions(CLI::App& cmd, RenderOptions& o) {
         ->check(CLI::Validator([sp](std::string& v) { return shadow::checkSetting(*sp, v); }, shadow::valuesText(spec)))
         ->default_str(spec.get(defaults));
   }
-  cmd.add_option("--light-mode", o.lightModeArgs,
-                 "I=auto|soft|hard|off: light I's shadow mode, over the scene file's \"shadow_mode\" (repeatable)");
+  for (const shadow::LightSettingSpec& spec : shadow::lightSettingSpecs()) {
+    const std::string name = spec.value.name;
+    cmd.add_option_function<std::vector<std::string>>(
+        "--light-" + name,
+        [&o, name](const std::vector<std::string>& args) {
+          for (const std::string& a : args) o.lightArgs.emplace_back(name, a);
+        },
+        std::string("I=") + shadow::valuesText(spec.value) + ": " + spec.value.help + " (repeatable)");
+  }
 }
 
 void checkLightIndices(const RenderOptions& o, size_t lightCount) {
-  for (const auto& [i, mode] : o.shadow.lightModes)
-    if (i >= static_cast<int>(lightCount))
-      throw InputError("--light-mode: light " + std::to_string(i) + " does not exist (the scene has " +
+  for (const auto& [name, arg] : o.lightArgs) {
+    const std::string index = arg.substr(0, arg.find('='));  // checked by finishShadowOptions
+    if (std::stoll(index) >= static_cast<long long>(lightCount))
+      throw InputError("--light-" + name + ": light " + index + " does not exist (the scene has " +
                        std::to_string(lightCount) + " lights)");
+  }
   if (o.light >= static_cast<int>(lightCount))
     throw InputError("--light: light " + std::to_string(o.light) + " does not exist (the scene has " +
                      std::to_string(lightCount) + " lights)");
@@ -72,17 +81,9 @@ void finishShadowOptions(RenderOptions& o) {
       throw InputError("--" + std::string(e.what()));
     }
   }
-  for (const std::string& a : o.lightModeArgs) {
-    const size_t eq = a.find('=');
-    const std::string index = a.substr(0, eq);
-    char* end = nullptr;
-    long i = eq == std::string::npos || index.empty() ? -1 : std::strtol(index.c_str(), &end, 10);
-    std::optional<scene::ShadowMode> mode =
-        eq == std::string::npos ? std::nullopt : scene::parseShadowMode(a.substr(eq + 1));
-    if (i < 0 || i > 1000000 || (end && *end != '\0') || !mode)
-      throw InputError("--light-mode " + a + ": expected I=auto|soft|hard|off with I a light index");
-    o.shadow.lightModes[static_cast<int>(i)] = *mode;
-  }
+  for (const auto& [name, arg] : o.lightArgs)
+    for (const shadow::LightSettingSpec& spec : shadow::lightSettingSpecs())
+      if (name == spec.value.name) shadow::applyLightSettingArgument(o.shadow, spec, arg);
 }
 
 }  // namespace penumbra::app

@@ -39,7 +39,8 @@ struct RenderOptions {
   CompareFlags expect;
   std::vector<float> background;  // --background R,G,B: colour output made opaque over it
   int light = 0;                  // --light: the light --output attenuation / irradiance-ratio shows
-  std::vector<std::string> lightModeArgs;  // --light-mode I=MODE, as given
+  // The per-light rows given (--light-mode I=MODE, ...): (row name, "I=V") in order.
+  std::vector<std::pair<std::string, std::string>> lightArgs;
 
   OutputKind output() const;
 };
@@ -52,12 +53,13 @@ CLI::Validator numberIn(double lo, double hi);
 
 // Adds one flag per row of the shadow settings table (shadow/settings_schema.h: --method,
 // --light-samples, ...; booleans as flags without a value), each checked by the table and
-// recorded in o.shadowArgs, and --light-mode.
+// recorded in o.shadowArgs, and one --light-<name> I=V per per-light row (--light-mode),
+// recorded in o.lightArgs.
 void addShadowOptions(CLI::App& cmd, RenderOptions& o);
-// Light indices the flags name (--light-mode, --light) against the scene's light count:
+// Light indices the flags name (--light-<name>, --light) against the scene's light count:
 // InputError naming the flag when one does not exist.
 void checkLightIndices(const RenderOptions& o, size_t lightCount);
-// Applies o.shadowArgs to o.shadow, and the --light-mode arguments; throws InputError naming
+// Applies o.shadowArgs to o.shadow, then o.lightArgs; throws InputError naming
 // the flag.
 void finishShadowOptions(RenderOptions& o);
 

@@ -9,6 +9,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image_io.h"
+#include "core/percentile.h"
 #include "core/timer.h"
 #include "gpu/debug.h"
 #include "gpu/timing.h"
@@ -146,7 +147,7 @@ int runRender(RenderOptions& o) {
   }
   stats.extra["light_faces"] = faces;
   stats.extra["light_passes"] = lightPasses;
-  stats.frameMedianMs = median(stats.frameMs);
+  stats.frameMedianMs = penumbra::median(stats.frameMs);
   stats.passes = renderer.passLog();
 
   Image out = kind == OutputKind::kColor ? renderer.readColor()
@@ -157,21 +158,12 @@ int runRender(RenderOptions& o) {
   if (kind == OutputKind::kColor && raysImage.width() > 0 && ext == ".exr") {
     // Offline stills also carry the attenuation (Y: light --light's; with several lights
     // also Y0, Y1, ... one per light, 1 for a light not traced) and the shadow rays per pixel.
-    std::vector<std::string> names = {"R", "G", "B", "A", "Y"};
-    const size_t n = lightFactors.size() > 1 ? lightFactors.size() : 0;
-    for (size_t l = 0; l < n; ++l) names.push_back("Y" + std::to_string(l));
-    names.push_back("rays");
-    Image full(out.width(), out.height(), names);
-    for (int y = 0; y < out.height(); ++y)
-      for (int x = 0; x < out.width(); ++x) {
-        for (int c = 0; c < 4; ++c) full.at(x, y, c) = out.at(x, y, c);
-        full.at(x, y, 4) = shadowImage.at(x, y, 0);
-        for (size_t l = 0; l < n; ++l)
-          full.at(x, y, 5 + static_cast<int>(l)) =
-              lightFactors[l].width() > 0 ? lightFactors[l].at(x, y, 0) : out.at(x, y, 3);
-        full.at(x, y, 5 + static_cast<int>(n)) = raysImage.at(x, y, 0);
-      }
-    out = std::move(full);
+    const Image coverage = out.channel(3);  // a light not traced: unshadowed where covered
+    Image full = withChannel(out, shadowImage, "Y");
+    if (lightFactors.size() > 1)
+      for (size_t l = 0; l < lightFactors.size(); ++l)
+        full = withChannel(full, lightFactors[l].width() > 0 ? lightFactors[l] : coverage, "Y" + std::to_string(l));
+    out = withChannel(full, raysImage, "rays");
   }
   if (!out.allFinite()) throw InternalError("the rendered image holds a non-finite value");
   std::vector<FileWrite> files = {{o.out, [&](const std::string& tmp) { writeImage(tmp, out, kind); }}};

@@ -1,19 +1,11 @@
 // RunStats to JSON.
 #include "app/stats_json.h"
 
-#include <algorithm>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
 
 namespace penumbra::app {
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 nlohmann::json toJson(const RunStats& s) {
   nlohmann::json j;

@@ -25,6 +25,5 @@ struct RunStats {
 nlohmann::json toJson(const RunStats& s);
 // Writes the JSON atomically (temporary name, then rename).
 void writeStats(const std::string& path, const RunStats& s);
-double median(std::vector<double> v);
 
 }  // namespace penumbra::app

@@ -55,7 +55,9 @@ void applyExplicitFlags(const ViewOptions& o, ui::ViewerSettings& s) {
     }
     shadow::setShadowSetting(s.shadow, name, value);  // checked when parsed
   }
-  for (const auto& [i, mode] : o.render.shadow.lightModes) s.shadow.lightModes[i] = mode;
+  for (const auto& [name, arg] : o.render.lightArgs)  // checked by finishShadowOptions
+    for (const shadow::LightSettingSpec& spec : shadow::lightSettingSpecs())
+      if (name == spec.value.name) shadow::applyLightSettingArgument(s.shadow, spec, arg);
   if (given("--width")) s.width = o.render.width;
   if (given("--height")) s.height = o.render.height;
 }
@@ -66,7 +68,7 @@ int renderHeadless(const ViewOptions& o, const ui::ViewerSettings& s) {
   r.scene = o.scene;
   r.shadow = s.shadow;  // the flags are in it already
   r.shadowArgs.clear();
-  r.lightModeArgs.clear();
+  r.lightArgs.clear();
   r.width = s.width;
   r.height = s.height;
   std::error_code ec;

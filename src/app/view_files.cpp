@@ -41,19 +41,6 @@ Image exposed(Image colour, float exposure) {
   return colour;
 }
 
-Image withChannel(const Image& colour, const Image& extra, const std::string& name) {
-  std::vector<std::string> names = colour.channels();
-  names.push_back(name);
-  Image out(colour.width(), colour.height(), names);
-  const int n = colour.channelCount();
-  for (int y = 0; y < colour.height(); ++y)
-    for (int x = 0; x < colour.width(); ++x) {
-      for (int c = 0; c < n; ++c) out.at(x, y, c) = colour.at(x, y, c);
-      out.at(x, y, n) = extra.at(x, y, 0);
-    }
-  return out;
-}
-
 void writeJsonFile(const std::string& path, const nlohmann::json& j) {
   writeTextAtomically(path, j.dump(2) + "\n");
 }

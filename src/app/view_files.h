@@ -16,8 +16,6 @@ std::string outputFolder(const std::string& configured);
 std::string uniqueStem(const std::string& folder, const std::string& prefix, const std::string& ext);
 // RGB times `exposure` (A and other channels unchanged).
 Image exposed(Image colour, float exposure);
-// `colour` (R, G, B, A) with `extra`'s first channel appended under `name` (same size).
-Image withChannel(const Image& colour, const Image& extra, const std::string& name);
 // Writes `j` (indented) to `path` atomically.
 void writeJsonFile(const std::string& path, const nlohmann::json& j);
 

@@ -24,22 +24,8 @@ namespace {
 
 constexpr double kSettleMs = 250.0;     // after the last move, the view is re-rendered at full resolution
 constexpr double kIdleFrameMs = 1000.0 / 60.0;  // idle frames are paced to 60 fps, leaving CPU to jobs
-constexpr size_t kHistory = 240;
 
 nlohmann::json vec(const glm::vec3& v) { return {v.x, v.y, v.z}; }
-
-nlohmann::json summary(const std::vector<float>& ms) {
-  nlohmann::json j = {{"count", ms.size()}};
-  if (ms.empty()) return j;
-  std::vector<float> s = ms;
-  std::sort(s.begin(), s.end());
-  double sum = 0.0;
-  for (float v : s) sum += v;
-  j["median"] = s[s.size() / 2];
-  j["mean"] = sum / s.size();
-  j["fps_median"] = s[s.size() / 2] > 0 ? 1000.0 / s[s.size() / 2] : 0.0;
-  return j;
-}
 
 }  // namespace
 
@@ -48,7 +34,7 @@ Viewer::Viewer(ViewerConfig config) : config_(std::move(config)) {
   // Load before opening the window: a bad file on the command line fails like any command.
   auto first = std::make_unique<scene::Scene>(scene::loadScene(config_.scenePath));
   window_ = std::make_unique<platform::Window>(state_.settings.width, state_.settings.height, "penumbra");
-  installInputCallbacks(window_->handle(), &input_);  // before ImGui, which chains to them
+  ui::installInputCallbacks(window_->handle(), &input_);  // before ImGui, which chains to them
   imgui_ = std::make_unique<ui::ImGuiBackend>(window_->handle());
   if (std::getenv("PENUMBRA_GL_DEBUG")) gpu::enableDebugOutput(true);
   presenter_ = std::make_unique<render::Presenter>();
@@ -117,7 +103,7 @@ bool Viewer::openScene(const std::string& path, bool keepView, std::unique_ptr<s
 int Viewer::run() {
   while (!window_->shouldClose()) {
     frame();
-    if (config_.quitAfterFrames > 0 && frames_ >= config_.quitAfterFrames) window_->requestClose();
+    if (config_.quitAfterFrames > 0 && frameLog_.frames() >= config_.quitAfterFrames) window_->requestClose();
     if (!config_.statsFile.empty() && sinceStats_.elapsedMs() > 500.0) {
       writeStats();
       sinceStats_.reset();
@@ -153,12 +139,15 @@ void Viewer::frame() {
   render::Renderer& r = *loaded_.renderer;
   bool rebuilding = false;
   try {
-    if ((settingsDirty_ || lightDirty_) && sinceRestart_.elapsedMs() >= kRestartMs) {
+    if ((settingsDirty_ || lightDirty_) && rebuild_.mayRestart(uptime_.elapsedMs())) {
+      const int startsBefore = r.precomputeStarts();
       if (settingsDirty_) r.setSettings(state_.settings.shadow);
-      if (lightDirty_) r.setLight(0, lightForRenderer());
+      if (lightDirty_) r.setLight(0, lightForRenderer());  // restarts light 0's precompute only
       settingsDirty_ = lightDirty_ = false;
       renderDirty_ = true;
-      if (!r.precomputeValid()) sinceRestart_.reset();  // a change the precompute depends on
+      if (r.precomputeStarts() != startsBefore) ++precomputeStarts_;
+      // A change the precompute depends on: coalesce the next one.
+      if (!r.precomputeValid() || r.precomputeStarts() != startsBefore) rebuild_.restarted(uptime_.elapsedMs());
     }
     stepPrecompute();
     rebuilding = r.plan().runsLamPrecompute() && !r.precomputeComplete();
@@ -205,31 +194,16 @@ void Viewer::frame() {
   // Bookkeeping: this frame's interval, by what it did.
   const float ms = static_cast<float>(clock_.elapsedMs());
   clock_.reset();
-  ++frames_;
   info_.frameMs = ms;
-  history_.push_back(ms);
-  if (history_.size() > kHistory) history_.pop_front();
-  info_.frameHistory.assign(history_.begin(), history_.end());
-  allMs_.push_back(ms);
-  const char kind = rebuilding ? 'r' : info_.viewRendered ? 'm' : 'i';
-  (kind == 'r' ? rebuildMs_ : kind == 'm' ? movingMs_ : idleMs_).push_back(ms);
-  recent_.push_back({ms, static_cast<float>(info_.precomputeFrameMs), static_cast<float>(info_.renderMs),
-                     static_cast<float>(swapMs_), kind, info_.viewRendered ? info_.renderWidth : 0});
-  if (recent_.size() > kRecentFrames) recent_.pop_front();
+  const ui::FrameKind kind = rebuilding            ? ui::FrameKind::kRebuild
+                             : info_.viewRendered ? ui::FrameKind::kMoving
+                                                  : ui::FrameKind::kIdle;
+  frameLog_.add({ms, static_cast<float>(info_.precomputeFrameMs), static_cast<float>(info_.renderMs),
+                 static_cast<float>(swapMs_), kind, info_.viewRendered ? info_.renderWidth : 0});
+  info_.frameHistory = frameLog_.history();
   // The rebuild's own time is paid from its budget: the resolution adapts to the rest.
   if (info_.viewRendered && (interacting_ || rebuilding) && !restartedThisFrame_)
-    adaptResolution(ms - static_cast<float>(info_.precomputeFrameMs));
-}
-
-void Viewer::adaptResolution(float frameMs) {
-  // Pixels scale with the square of the resolution factor; frame time roughly with pixels.
-  const float target = 1000.0f / state_.settings.targetFps;
-  float s = adaptiveRaw_;
-  if (frameMs > 1.1f * target) s *= std::max(0.5f, std::sqrt(target / frameMs));
-  else if (frameMs < 0.8f * target) s *= 1.05f;
-  adaptiveRaw_ = std::clamp(s, kMinAdaptiveScale, 1.0f);
-  // 1/16 steps: the render targets are not reallocated every frame.
-  adaptiveScale_ = std::max(std::round(adaptiveRaw_ * 16.0f) / 16.0f, kMinAdaptiveScale);
+    adaptive_.update(ms - static_cast<float>(info_.precomputeFrameMs), state_.settings.targetFps);
 }
 
 void Viewer::drawOverlays(int fw, int fh) {
@@ -257,7 +231,7 @@ void Viewer::drawOverlays(int fw, int fh) {
 void Viewer::writeStats() const {
   const render::Renderer& r = *loaded_.renderer;
   nlohmann::json j;
-  j["frames"] = frames_;
+  j["frames"] = frameLog_.frames();
   j["precompute_starts"] = precomputeStarts_;
   j["scene"] = info_.scenePath;
   j["load_error"] = info_.loadError;
@@ -280,21 +254,8 @@ void Viewer::writeStats() const {
   } else {
     j["lam"] = nullptr;
   }
-  std::vector<float> ms, pre, ren, swp;
-  std::vector<int> widths;
-  std::string kinds;
-  for (const FrameRecord& f : recent_) {
-    ms.push_back(f.ms);
-    pre.push_back(f.precomputeMs);
-    ren.push_back(f.renderMs);
-    swp.push_back(f.swapMs);
-    widths.push_back(f.renderWidth);
-    kinds += f.kind;
-  }
-  j["recent"] = {{"last_frame", frames_}, {"ms", ms}, {"precompute_ms", pre}, {"render_ms", ren},
-                 {"swap_ms", swp}, {"render_width", widths}, {"kind", kinds}};
-  j["frame_ms"] = {{"all", summary(allMs_)}, {"rebuild", summary(rebuildMs_)}, {"moving", summary(movingMs_)},
-                   {"idle", summary(idleMs_)}};
+  j["recent"] = frameLog_.recentJson();
+  j["frame_ms"] = frameLog_.summaryJson();
   j["still"] = {{"available", stillAvailable_}, {"running", loaded_.still && loaded_.still->running()},
                 {"at_this_view", info_.still.atThisView}, {"error_valid", stillErrorValid_},
                 {"error_mean", info_.still.errorMean}, {"error_max", info_.still.errorMax}};

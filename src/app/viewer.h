@@ -2,7 +2,6 @@
 // panels over it, walkthrough and orbit cameras, live shadow settings with a progressive LAM
 // rebuild, debug views, offline stills on a worker thread and the quick bench as a child.
 #pragma once
-#include <deque>
 #include <memory>
 #include <string>
 #include <vector>
@@ -10,7 +9,6 @@
 #include "ui/bench_job.h"
 #include "render/display_cache.h"
 #include "ui/still_job.h"
-#include "app/viewer_input.h"
 #include "core/timer.h"
 #include "platform/window.h"
 #include "render/debug_view.h"
@@ -18,8 +16,11 @@
 #include "render/renderer.h"
 #include "scene/scene.h"
 #include "ui/camera_control.h"
+#include "ui/frame_log.h"
 #include "ui/imgui_backend.h"
+#include "ui/input_events.h"
 #include "ui/panels.h"
+#include "ui/rebuild_scheduler.h"
 
 namespace penumbra::app {
 
@@ -65,7 +66,6 @@ class Viewer {
   // and shows the error. keepView: keep the camera and the edited light (reload).
   bool openScene(const std::string& path, bool keepView, std::unique_ptr<scene::Scene> preloaded = nullptr);
   void frame();
-  void adaptResolution(float frameMs);
   void drawOverlays(int fbWidth, int fbHeight);
   void writeStats() const;
   // Light 0 as edited, a point light aimed at the scene as the renderer aims it.
@@ -93,7 +93,7 @@ class Viewer {
   bool stillMatchesView() const;
 
   ViewerConfig config_;
-  InputEvents input_;
+  ui::InputEvents input_;
   std::unique_ptr<platform::Window> window_;
   std::unique_ptr<ui::ImGuiBackend> imgui_;
   std::unique_ptr<render::Presenter> presenter_;
@@ -116,20 +116,13 @@ class Viewer {
   bool interacting_ = false;    // moved within the last kSettleMs
   bool ownsDrag_[2] = {false, false};  // the current drag started in the view, not on a panel
 
-  // Progressive rebuild. A restart (new plan, LAM allocation, peel) costs one long frame, so
-  // while a slider or the light is dragged restarts are coalesced to one per kRestartMs. Views
-  // are then voted from a time credit of rebuildBudgetMs per frame: a frame votes as many views
-  // as the credit pays for at the measured cost per view, or none (and is an idle frame).
-  static constexpr double kRestartMs = 300.0;
-  Stopwatch sinceRestart_;
+  // Progressive rebuild (ui/rebuild_scheduler.h): restarts coalesced, views voted from a time
+  // credit; and the view's resolution while moving or rebuilding.
+  Stopwatch uptime_;  // the scheduler's clock
+  ui::RebuildScheduler rebuild_;
   bool restartedThisFrame_ = false;
-  double viewCreditMs_ = 0.0;
-  double msPerView_ = 0.0;  // wall time of one view's render and vote; 0: not measured yet
   int precomputeStarts_ = 0;
-  // Adaptive resolution while moving or rebuilding: fraction of the window, adjusted towards
-  // the target fps (adaptiveRaw_ moves continuously, adaptiveScale_ is it in 1/16 steps).
-  static constexpr float kMinAdaptiveScale = 0.25f;
-  float adaptiveRaw_ = 1.0f, adaptiveScale_ = 1.0f;
+  ui::AdaptiveResolution adaptive_;
 
   // What the display cache holds; it is redrawn when this or the rendered image changes.
   struct DisplayKey {
@@ -154,21 +147,7 @@ class Viewer {
   // Timing and the stats file.
   Stopwatch clock_;
   Stopwatch sinceStats_;
-  int frames_ = 0;
-  std::deque<float> history_;  // recent frame intervals, ms
-  // Frame intervals (ms) by what the frame did: rebuilding the LAM, moving with a complete
-  // precompute, idle (nothing changed); and every frame.
-  std::vector<float> rebuildMs_, movingMs_, idleMs_, allMs_;
-  // The last kRecentFrames frames, for benchmarks that measure one phase of a run
-  // (tests/ui/fps_bench.sh): interval and its parts (ms), kind ('r' rebuilding, 'm' drew the
-  // view, 'i' idle) and the 3-D view's width in pixels.
-  struct FrameRecord {
-    float ms, precomputeMs, renderMs, swapMs;
-    char kind;
-    int renderWidth;
-  };
-  static constexpr size_t kRecentFrames = 2000;
-  std::deque<FrameRecord> recent_;
+  ui::FrameLog frameLog_;
   double swapMs_ = 0.0;
   std::vector<std::string> screenshots_, stillsSaved_;  // paths written (PNG; EXR)
   std::string benchStatus_;

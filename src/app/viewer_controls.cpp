@@ -51,7 +51,7 @@ void Viewer::handleInput(float dt) {
     state_.messageIsError = true;
   }
   const bool keyboardFree = !io.WantCaptureKeyboard;
-  for (const InputEvents::Key& k : input_.pressed)
+  for (const ui::InputEvents::Key& k : input_.pressed)
     if (keyboardFree || isGlobalKey(k.key)) handleKey(k.key, k.mods);
 
   // A drag belongs to the view when its press was not on a panel. Motion while L was held

@@ -7,6 +7,7 @@
 
 #include "app/view_files.h"
 #include "app/viewer.h"
+#include "bench/bench_metrics.h"
 #include "render/cpu_pass.h"
 #include "render/window_target.h"
 #include "core/error.h"
@@ -41,37 +42,22 @@ void Viewer::stepPrecompute() {
   info_.precomputeFrameMs = 0.0;
   restartedThisFrame_ = false;
   if (r.precomputeValid() && r.precomputeComplete()) {
-    viewCreditMs_ = 0.0;
+    rebuild_.complete();
     return;
   }
   // Nobody waiting on the frame rate (no input for kSettleMs): a larger share per frame, so the
   // build finishes sooner.
   const double budget = state_.settings.rebuildBudgetMs * (interacting_ ? 1.0 : kQuietRebuildFactor);
-  int views = 1;  // a restart votes one view, so the LAM it shows is never empty
-  if (!r.precomputeValid()) {
-    ++precomputeStarts_;
-    restartedThisFrame_ = true;
-    viewCreditMs_ = 0.0;
-  } else {
-    viewCreditMs_ = std::min(viewCreditMs_ + budget, 4.0 * std::max(budget, msPerView_));
-    if (msPerView_ > 0.0) {
-      if (viewCreditMs_ < msPerView_) return;  // not paid for yet: this frame votes nothing
-      views = std::clamp(static_cast<int>(viewCreditMs_ / msPerView_), 1, 256);
-    }
-  }
+  restartedThisFrame_ = !r.precomputeValid();
+  if (restartedThisFrame_) ++precomputeStarts_;
+  const int views = rebuild_.viewsFor(budget, restartedThisFrame_);
+  if (views == 0) return;  // not paid for yet: this frame votes nothing
   const int doneBefore = r.lamViewsDone();
   Stopwatch clock;
   r.precompute(views);
   info_.precomputeFrameMs = clock.elapsedMs();
   renderDirty_ = true;
-  if (restartedThisFrame_) return;  // the restart's cost is not a view's
-  viewCreditMs_ -= info_.precomputeFrameMs;
-  const int done = r.lamViewsDone() - doneBefore;
-  if (done > 0) {
-    // Wall time, as that is what the frame waits for; smoothed over frames.
-    double perView = info_.precomputeFrameMs / done;
-    msPerView_ = msPerView_ > 0.0 ? 0.5 * (msPerView_ + perView) : perView;
-  }
+  rebuild_.voted(r.lamViewsDone() - doneBefore, info_.precomputeFrameMs, restartedThisFrame_);
 }
 
 void Viewer::renderView(int fw, int fh) {
@@ -80,7 +66,7 @@ void Viewer::renderView(int fw, int fh) {
   float scale = s.renderScale;
   if (s.view == ui::ViewMode::kError) scale = 1.0f;  // compared pixel for pixel with the still
   else if (s.adaptiveResolution && (interacting_ || !r.precomputeComplete()))
-    scale = std::min(scale, adaptiveScale_);  // moving, or the LAM still being rebuilt
+    scale = std::min(scale, adaptive_.scale());  // moving, or the LAM still being rebuilt
   const int rw = std::max(16, static_cast<int>(std::lround(fw * scale)));
   const int rh = std::max(16, static_cast<int>(std::lround(fh * scale)));
   if (rw != r.frameWidth() || rh != r.frameHeight()) renderDirty_ = true;
@@ -251,23 +237,11 @@ void Viewer::updateStillError() {
       r.frameHeight() != sr->frameHeight())
     return;
   // Once per change: both ATT images read back, compared where both cover the pixel.
-  Image a = r.readShadow(), b = sr->readShadow();
-  std::vector<float> err;
-  err.reserve(static_cast<size_t>(a.width()) * a.height());
-  for (int y = 0; y < a.height(); ++y)
-    for (int x = 0; x < a.width(); ++x)
-      if (a.at(x, y, 1) > 0.0f && b.at(x, y, 1) > 0.0f) err.push_back(std::abs(a.at(x, y, 0) - b.at(x, y, 0)));
+  const bench::ErrorMetrics e = bench::computeErrors(r.readShadow(), sr->readShadow());
   ui::StillInfo& si = info_.still;
-  si.errorMean = si.errorMax = si.errorP99 = 0.0;
-  if (!err.empty()) {
-    double sum = 0.0;
-    for (float e : err) sum += e;
-    si.errorMean = sum / err.size();
-    si.errorMax = *std::max_element(err.begin(), err.end());
-    auto k = err.begin() + static_cast<std::ptrdiff_t>(std::min(err.size() - 1, static_cast<size_t>(0.99 * err.size())));
-    std::nth_element(err.begin(), k, err.end());
-    si.errorP99 = *k;
-  }
+  si.errorMean = e.mae;
+  si.errorMax = e.max;
+  si.errorP99 = e.p99;
   stillErrorValid_ = true;
   stillErrorStale_ = false;
 }

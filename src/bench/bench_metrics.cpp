@@ -20,12 +20,11 @@ void checkSameSize(const Image& a, const Image& b) {
   PENUMBRA_CHECK(a.width() == b.width() && a.height() == b.height(), "bench images differ in size");
 }
 
-}  // namespace
-
-ErrorMetrics computeErrors(const Image& method, const Image& refAtt, const Image& refIrr) {
+// refIrr may be null: no irradiance error.
+ErrorMetrics errors(const Image& method, const Image& refAtt, const Image* refIrr) {
   checkSameSize(method, refAtt);
-  checkSameSize(method, refIrr);
-  const int am = coverageChannel(method), ar = coverageChannel(refAtt), ai = coverageChannel(refIrr);
+  if (refIrr) checkSameSize(method, *refIrr);
+  const int am = coverageChannel(method), ar = coverageChannel(refAtt), ai = refIrr ? coverageChannel(*refIrr) : 0;
   ErrorMetrics m;
   std::vector<double> abs;
   abs.reserve(static_cast<size_t>(method.width()) * method.height());
@@ -39,12 +38,13 @@ ErrorMetrics computeErrors(const Image& method, const Image& refAtt, const Image
       abs.push_back(e);
       sum += e;
       sumSq += e * e;
+      m.max = std::max(m.max, e);
       if (ref > kPenumbraLow && ref < kPenumbraHigh) {
         sumPen += e;
         ++m.penumbraPixels;
       }
-      if (refIrr.at(x, y, ai) > 0.0f) {
-        sumIrr += std::abs(v - refIrr.at(x, y, 0));
+      if (refIrr && refIrr->at(x, y, ai) > 0.0f) {
+        sumIrr += std::abs(v - refIrr->at(x, y, 0));
         ++irrPixels;
       }
     }
@@ -58,6 +58,14 @@ ErrorMetrics computeErrors(const Image& method, const Image& refAtt, const Image
   m.irrMae = irrPixels > 0 ? sumIrr / static_cast<double>(irrPixels) : 0.0;
   return m;
 }
+
+}  // namespace
+
+ErrorMetrics computeErrors(const Image& method, const Image& refAtt, const Image& refIrr) {
+  return errors(method, refAtt, &refIrr);
+}
+
+ErrorMetrics computeErrors(const Image& method, const Image& refAtt) { return errors(method, refAtt, nullptr); }
 
 Image differenceImage(const Image& method, const Image& refAtt, float scale) {
   checkSameSize(method, refAtt);

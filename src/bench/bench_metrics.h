@@ -1,4 +1,5 @@
-// `penumbra bench`'s error metrics: a shadow-factor image against the ray-traced reference.
+// The error metrics of a shadow-factor image against a reference: `penumbra bench`'s against the
+// ray-traced reference, the previewer's interactive image against its still.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -13,6 +14,7 @@ struct ErrorMetrics {
   double mae = 0.0;          // mean |method - reference ATT|
   double rmse = 0.0;         // root mean square of the same
   double p99 = 0.0;          // 99th percentile of |err| (nearest rank)
+  double max = 0.0;          // largest |err|
   double penumbraMae = 0.0;  // mae where the reference ATT is in (0.02, 0.98); 0 if none is
   double irrMae = 0.0;       // mean |method - reference irradiance ratio|
   int64_t pixels = 0;        // covered in both
@@ -26,6 +28,8 @@ inline constexpr double kPenumbraHigh = 0.98;
 // `method`, `refAtt`, `refIrr`: channel 0 the factor, channel "A" the coverage, same size.
 // Throws InternalError when the sizes or channels do not match.
 ErrorMetrics computeErrors(const Image& method, const Image& refAtt, const Image& refIrr);
+// The same without an irradiance reference (irrMae stays 0).
+ErrorMetrics computeErrors(const Image& method, const Image& refAtt);
 
 // |method - refAtt| * scale, clamped to [0, 1] by the PNG writer, 0 where either is uncovered;
 // one channel "Y", row 0 at the top.

@@ -30,6 +30,12 @@ std::string fmtMs(double ms) {
 
 std::string fmtErr(double e) { return printf1("%.4f", e); }
 
+// "8.12-9.40": an interquartile range in ms, or "n/a" when it was not measured.
+std::string fmtRange(double q1, double q3) {
+  if (!std::isfinite(q1) || !std::isfinite(q3)) return "n/a";
+  return fmtMs(q1) + "-" + fmtMs(q3);
+}
+
 // "12.3x", or "n/a" when the denominator was not measured.
 std::string fmtRatio(double num, double den, const char* suffix = "x") {
   if (!(den > 0.0) || !std::isfinite(num / den)) return "n/a";
@@ -65,14 +71,24 @@ std::string runName(const BenchRow& r) { return r.method + " " + r.params; }
 std::string csvNumber(double v) { return printf1("%.6g", v); }
 double asPrinted(double v) { return std::strtod(csvNumber(v).c_str(), nullptr); }
 
+MsRange frameRange(const BenchRow& r) {
+  const double m = asPrinted(r.frameMs);
+  if (!std::isfinite(r.frameMsQ1) || !std::isfinite(r.frameMsQ3)) return {m, m};
+  return {std::min(asPrinted(r.frameMsQ1), m), std::max(asPrinted(r.frameMsQ3), m)};
+}
+
+bool clearlyFaster(const BenchRow& a, const BenchRow& b) { return frameRange(a).hi < frameRange(b).lo; }
+bool tieWithinNoise(const BenchRow& a, const BenchRow& b) { return !clearlyFaster(a, b) && !clearlyFaster(b, a); }
+
 std::vector<size_t> paretoFront(const std::vector<BenchRow>& rows) {
   std::vector<size_t> front;
   for (size_t i = 0; i < rows.size(); ++i) {
-    const double ti = asPrinted(rows[i].frameMs), ei = asPrinted(rows[i].err.mae);
+    const double ei = asPrinted(rows[i].err.mae);
     bool dominated = false;
     for (size_t j = 0; j < rows.size() && !dominated; ++j) {
-      const double tj = asPrinted(rows[j].frameMs), ej = asPrinted(rows[j].err.mae);
-      dominated = j != i && tj <= ti && ej <= ei && (tj < ti || ej < ei);
+      const double ej = asPrinted(rows[j].err.mae);
+      dominated = j != i && ej <= ei && !clearlyFaster(rows[i], rows[j]) &&
+                  (clearlyFaster(rows[j], rows[i]) || ej < ei);
     }
     if (!dominated) front.push_back(i);
   }
@@ -83,26 +99,47 @@ std::vector<size_t> paretoFront(const std::vector<BenchRow>& rows) {
   return front;
 }
 
+namespace {
+
+// Unresolved rows score as the reference's error itself: no better than each other.
+double budgetScore(const BenchRow& r) { return r.resolved ? r.err.mae : kResolvedFactor * r.refMae; }
+
+}  // namespace
+
 int bestWithinBudget(const std::vector<BenchRow>& rows, double budgetMs) {
   int best = -1;
-  // Unresolved rows score as the reference's error itself: no better than each other.
-  auto score = [&](size_t i) { return rows[i].resolved ? rows[i].err.mae : kResolvedFactor * rows[i].refMae; };
   for (size_t i = 0; i < rows.size(); ++i) {
     if (rows[i].frameMs > budgetMs) continue;
-    if (best < 0 || score(i) < score(best) || (score(i) == score(best) && rows[i].frameMs < rows[best].frameMs))
+    const double si = budgetScore(rows[i]);
+    if (best < 0 || si < budgetScore(rows[best]) ||
+        (si == budgetScore(rows[best]) && rows[i].frameMs < rows[best].frameMs))
       best = static_cast<int>(i);
   }
   return best;
 }
 
+std::vector<size_t> tiesWithinBudget(const std::vector<BenchRow>& rows, double budgetMs, int best) {
+  std::vector<size_t> ties;
+  if (best < 0) return ties;
+  const BenchRow& b = rows[static_cast<size_t>(best)];
+  for (size_t i = 0; i < rows.size(); ++i)
+    if (static_cast<int>(i) != best && rows[i].frameMs <= budgetMs && budgetScore(rows[i]) == budgetScore(b) &&
+        tieWithinNoise(rows[i], b))
+      ties.push_back(i);
+  return ties;
+}
+
 std::string formatCsv(const std::vector<BenchRow>& rows) {
   std::ostringstream o;
-  o << "scene,method,params,samples,width,height,frames,precompute_ms,frame_ms,total_ms,mae,rmse,p99,"
+  o << "scene,method,params,samples,width,height,frames,repetitions,precompute_ms,precompute_ms_q1,"
+       "precompute_ms_q3,frame_ms,frame_ms_q1,frame_ms_q3,total_ms,mae,rmse,p99,"
        "penumbra_mae,irr_mae,pixels,penumbra_pixels,layers_mean,ref_mae,resolved,device,clock,diff\n";
   for (const BenchRow& r : rows) {
     o << csvField(r.scene) << ',' << csvField(r.method) << ',' << csvField(r.params) << ',' << r.samples << ','
-      << r.width << ',' << r.height << ',' << r.frames << ',' << csvNumber(r.precomputeMs) << ','
-      << csvNumber(r.frameMs) << ',' << csvNumber(r.totalMs) << ',' << csvNumber(r.err.mae) << ','
+      << r.width << ',' << r.height << ',' << r.frames << ',' << r.repetitions << ',' << csvNumber(r.precomputeMs)
+      << ',' << csvNumber(r.precomputeMsQ1) << ',' << csvNumber(r.precomputeMsQ3) << ',' << csvNumber(r.frameMs)
+      << ',' << csvNumber(r.frameMsQ1) << ',' << csvNumber(r.frameMsQ3) << ',' << csvNumber(r.totalMs) << ','
+      << csvNumber(r.err.mae) << ','
       << csvNumber(r.err.rmse) << ',' << csvNumber(r.err.p99) << ',' << csvNumber(r.err.penumbraMae) << ','
       << csvNumber(r.err.irrMae) << ',' << r.err.pixels << ',' << r.err.penumbraPixels << ','
       << csvNumber(r.layersMean) << ',' << csvNumber(r.refMae) << ',' << (r.resolved ? 1 : 0) << ','
@@ -117,7 +154,11 @@ std::string formatRatios(const std::vector<SpeedRatios>& ratios, const BenchInfo
   for (const SpeedRatios& s : ratios) {
     o << "## Speed ratios: " << s.scene << "\n\n"
       << "Measured side by side at " << s.width << "x" << s.height << ", LAM " << s.lamSize << " x " << s.lamSize
-      << ", median of " << s.frames << " frames after a warm-up; device: " << info.device
+      << ", median of " << s.frames << " frames after a warm-up"
+      << (s.repetitions > 1 ? ", then the median over " + std::to_string(s.repetitions) +
+                                  " repetitions interleaved with the runs'"
+                            : std::string(", in the runs' first repetition only"))
+      << "; device: " << info.device
       << "; clock: " << info.clock << ".\n\n"
       << "| measure | value | detail |\n| --- | --- | --- |\n";
     o << "| LAM frame / shadowless frame | " << fmtRatio(s.lamFrameMs64, s.noneFrameMs) << " | "
@@ -148,8 +189,12 @@ std::string formatMarkdown(const std::vector<BenchRow>& rows, const std::vector<
   std::ostringstream o;
   o << "# penumbra bench\n\n"
     << "Device: " << info.device << "; clock: " << info.clock << ". Images " << info.width << "x"
-    << info.height << "; GPU frames: median of " << info.frames << " after a warm-up; CPU methods: the tracing "
-    << "time. Errors in ATT units over covered pixels against the reference, " << info.reference
+    << info.height << "; every run timed in " << info.repetitions << " repetitions, interleaved (repetition 1 of "
+    << "every run, then 2, ...): times are the medians over them, with their quartiles (q1-q3, the spread); a "
+    << "GPU repetition's frame is the median of " << info.frames << " frames after a warm-up, a CPU method's the "
+    << "tracing time. A run is called faster than another only when its frame q1-q3 lies wholly below the "
+    << "other's; overlapping ranges are a tie within noise. Errors in ATT units over covered pixels against the "
+    << "reference, " << info.reference
     << "; irr mae against its irradiance ratio. Penumbra: reference ATT in (" << kPenumbraLow << ", "
     << kPenumbraHigh << ").\n\n";
   for (const std::string& scene : scenesOf(rows)) {
@@ -165,14 +210,18 @@ std::string formatMarkdown(const std::vector<BenchRow>& rows, const std::vector<
           << "and not ranked against each other.";
     o << "\n\n";
     o
-      << "| method | params | frame ms | precompute ms | total ms | mae | rmse | p99 | penumbra mae | irr mae |\n"
-      << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+      << "| method | params | frame ms | frame q1-q3 | precompute ms | precompute q1-q3 | total ms | mae | rmse | "
+         "p99 | penumbra mae | irr mae |\n"
+      << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
     for (const BenchRow& r : sr)
-      o << "| " << r.method << " | " << r.params << " | " << fmtMs(r.frameMs) << " | " << fmtMs(r.precomputeMs)
-        << " | " << fmtMs(r.totalMs) << " | " << fmtErr(r.err.mae) << (r.resolved ? "" : " (within reference error)")
+      o << "| " << r.method << " | " << r.params << " | " << fmtMs(r.frameMs) << " | "
+        << fmtRange(r.frameMsQ1, r.frameMsQ3) << " | " << fmtMs(r.precomputeMs) << " | "
+        << fmtRange(r.precomputeMsQ1, r.precomputeMsQ3) << " | " << fmtMs(r.totalMs) << " | " << fmtErr(r.err.mae)
+        << (r.resolved ? "" : " (within reference error)")
         << " | " << fmtErr(r.err.rmse) << " | "
         << fmtErr(r.err.p99) << " | " << fmtErr(r.err.penumbraMae) << " | " << fmtErr(r.err.irrMae) << " |\n";
-    o << "\nBest method per frame budget (lowest mae whose frame fits):\n\n";
+    o << "\nBest method per frame budget (lowest mae whose median frame fits; runs of equal mae, or both "
+         "within the reference error, whose frame q1-q3 overlap are a tie within noise):\n\n";
     int previous = -1;
     double previousBudget = 0.0;
     for (double budget : kFrameBudgetsMs) {
@@ -185,6 +234,14 @@ std::string formatMarkdown(const std::vector<BenchRow>& rows, const std::vector<
       const BenchRow& r = sr[b];
       o << runName(r) << " (mae " << fmtErr(r.err.mae) << (r.resolved ? "" : ", within reference error") << ", "
         << fmtMs(r.frameMs) << " ms)";
+      const std::vector<size_t> ties = tiesWithinBudget(sr, budget, b);
+      if (!ties.empty()) {
+        o << "; a tie within noise with";
+        for (size_t k = 0; k < ties.size(); ++k) o << (k ? ", " : " ") << runName(sr[ties[k]]);
+        o << " (frame q1-q3 overlap)";
+      }
+      if (std::isfinite(r.frameMsQ3) && r.frameMsQ3 > budget)
+        o << "; fits within noise only: its q3 is " << fmtMs(r.frameMsQ3) << " ms";
       if (previous >= 0 && previous != b && !r.resolved && !sr[previous].resolved)
         o << "; as accurate as the reference can tell, like the " << fmtMs(previousBudget) << " ms pick";
       else if (previous >= 0 && previous != b)
@@ -205,17 +262,24 @@ std::string formatMarkdown(const std::vector<BenchRow>& rows, const std::vector<
 std::string formatSvgPlot(const std::string& scene, const std::vector<BenchRow>& rows) {
   const double W = 760, H = 500, left = 80, right = 200, top = 40, bottom = 60;
   const double pw = W - left - right, ph = H - top - bottom;
-  // Decades covering the positive values; non-positive ones sit on the lower edge.
-  auto decades = [&](auto get) {
+  // Decades covering the positive values (the frame times' quartiles included); non-positive
+  // ones sit on the lower edge.
+  auto decades = [&](const std::vector<double>& values) {
     double lo = INFINITY, hi = -INFINITY;
-    for (const BenchRow& r : rows)
-      if (double v = get(r); v > 0.0 && std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+    for (double v : values)
+      if (v > 0.0 && std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
     if (!std::isfinite(lo)) return std::pair{0, 1};
     int a = static_cast<int>(std::floor(std::log10(lo))), b = static_cast<int>(std::ceil(std::log10(hi)));
     return std::pair{a, std::max(b, a + 1)};
   };
-  auto [x0, x1] = decades([](const BenchRow& r) { return asPrinted(r.frameMs); });
-  auto [y0, y1] = decades([](const BenchRow& r) { return asPrinted(r.err.mae); });
+  std::vector<double> times, errors;
+  for (const BenchRow& r : rows) {
+    const MsRange range = frameRange(r);
+    times.insert(times.end(), {range.lo, asPrinted(r.frameMs), range.hi});
+    errors.push_back(asPrinted(r.err.mae));
+  }
+  auto [x0, x1] = decades(times);
+  auto [y0, y1] = decades(errors);
   auto px = [&](double v) {
     double l = v > 0.0 ? std::clamp(std::log10(v), double(x0), double(x1)) : x0;
     return left + (l - x0) / (x1 - x0) * pw;
@@ -268,11 +332,24 @@ std::string formatSvgPlot(const std::string& scene, const std::vector<BenchRow>&
     size_t i = std::find(series.begin(), series.end(), s) - series.begin();
     return palette[i % (sizeof palette / sizeof *palette)];
   };
+  // Error bars: the frame time's q1 to q3 over the repetitions, with end caps.
+  size_t bars = 0;
+  for (const BenchRow& r : rows) {
+    if (!std::isfinite(r.frameMsQ1) || !std::isfinite(r.frameMsQ3)) continue;
+    const MsRange range = frameRange(r);
+    const double y = py(asPrinted(r.err.mae)), xa = px(range.lo), xb = px(range.hi);
+    o << "<path class=\"error-bar\" fill=\"none\" stroke=\"" << colour(r.series) << "\" stroke-width=\"1.2\" d=\"M"
+      << num(xa) << " " << num(y) << " H" << num(xb) << " M" << num(xa) << " " << num(y - 5) << " V" << num(y + 5)
+      << " M" << num(xb) << " " << num(y - 5) << " V" << num(y + 5) << "\"><title>" << xmlEscape(runName(r))
+      << ": frame q1-q3 " << fmtRange(r.frameMsQ1, r.frameMsQ3) << " ms</title></path>\n";
+    ++bars;
+  }
   // Points: squares (circles mark the Pareto front only).
   for (const BenchRow& r : rows)
     o << "<rect x=\"" << num(px(asPrinted(r.frameMs)) - 4) << "\" y=\"" << num(py(asPrinted(r.err.mae)) - 4)
       << "\" width=\"8\" height=\"8\" fill=\"" << colour(r.series) << "\"><title>" << xmlEscape(runName(r))
-      << ": " << fmtMs(r.frameMs) << " ms, mae " << fmtErr(r.err.mae) << "</title></rect>\n";
+      << ": " << fmtMs(r.frameMs) << " ms (q1-q3 " << fmtRange(r.frameMsQ1, r.frameMsQ3) << "), mae "
+      << fmtErr(r.err.mae) << "</title></rect>\n";
   // The Pareto front: the best error reachable within each frame time, a step line.
   std::vector<size_t> front = paretoFront(rows);
   if (!front.empty()) {
@@ -297,6 +374,10 @@ std::string formatSvgPlot(const std::string& scene, const std::vector<BenchRow>&
   }
   o << "<path d=\"M" << left + pw + 16 << " " << ly + 5 << " h10\" stroke=\"black\" stroke-dasharray=\"4 3\"/>"
     << "<text x=\"" << left + pw + 32 << "\" y=\"" << ly + 9 << "\">Pareto front (ringed)</text>\n";
+  if (bars > 0)
+    o << "<path d=\"M" << left + pw + 16 << " " << ly + 23 << " h10 M" << left + pw + 16 << " " << ly + 19 << " v8 M"
+      << left + pw + 26 << " " << ly + 19 << " v8\" stroke=\"black\"/><text x=\"" << left + pw + 32 << "\" y=\""
+      << ly + 27 << "\">frame time q1-q3</text>\n";
   o << "</svg>\n";
   return o.str();
 }

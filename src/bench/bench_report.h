@@ -1,6 +1,7 @@
 // `penumbra bench`'s outputs: results.csv, results.md, ratios.md and plot_<scene>.svg.
 #pragma once
 #include <cmath>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -9,6 +10,9 @@
 
 namespace penumbra::bench {
 
+// A quartile not measured.
+inline constexpr double kNoQuartile = std::numeric_limits<double>::quiet_NaN();
+
 // One method at one setting on one scene. Times in ms.
 struct BenchRow {
   std::string scene;   // the scene file's stem
@@ -16,10 +20,16 @@ struct BenchRow {
   std::string params;  // its accuracy knobs, e.g. "N=64 size=512"; unique per method
   std::string series;  // the plot's series: the method, "lam (irradiance)" for weighted votes
   int samples = 0;     // light samples voted (lam, accum) or K x K cells (raytrace, cbrt); 1 otherwise
-  int width = 0, height = 0, frames = 0;
+  int width = 0, height = 0, frames = 0;  // frames: timed per GPU repetition (1: a CPU trace)
+  int repetitions = 1;        // timed repetitions, interleaved with the other runs'
+  // Medians over the repetitions, each repetition's frame the median of its `frames`.
   double precomputeMs = 0.0;  // GPU: renderer.precompute(); CPU: BVH and depth images
   double frameMs = 0.0;       // GPU: median frame; CPU: tracing
-  double totalMs = 0.0;       // precompute + one frame (or the trace)
+  double totalMs = 0.0;       // precompute + one frame (or the trace), per repetition
+  // The spread over the repetitions: first and third quartiles (core/percentile.h). NaN when
+  // not measured (a hand-made row): the median alone is then its range.
+  double precomputeMsQ1 = kNoQuartile, precomputeMsQ3 = kNoQuartile;
+  double frameMsQ1 = kNoQuartile, frameMsQ3 = kNoQuartile;
   double layersMean = 0.0;    // LAM layers per covered texel (lam), else 0
   ErrorMetrics err;
   // The reference's own error on this scene (BenchInfo::referenceError), and whether this
@@ -35,6 +45,7 @@ struct BenchRow {
 struct SpeedRatios {
   std::string scene;
   int width = 0, height = 0, lamSize = 0, frames = 0;
+  int repetitions = 1;  // each time below is the median over these, interleaved with the runs
   double noneFrameMs = 0.0;
   double lamFrameMs64 = 0.0, lamFrameMs256 = 0.0;
   double accumFrameMs64 = 0.0, accumFrameMs256 = 0.0;
@@ -48,6 +59,7 @@ struct SpeedRatios {
 struct BenchInfo {
   std::string device, clock;
   int width = 0, height = 0, frames = 0;
+  int repetitions = 1;
   std::string reference;  // e.g. "raytrace K=32 (1024 Embree rays per pixel)"
   std::vector<std::pair<std::string, double>> referenceMs;  // per scene: the reference's ATT trace, ms
   // Per scene: the reference's estimated mean error, from two references with independent
@@ -65,21 +77,39 @@ inline double referenceErrorEstimate(double maeBetweenReferences) { return maeBe
 std::string csvNumber(double v);
 double asPrinted(double v);
 
-// Indices of the rows no other row dominates (frame_ms and mae as printed, both no worse and
-// one better), ordered by frame_ms then mae.
+// Frame times within the noise: a row's frame_ms range is its interquartile range
+// [frame_ms_q1, frame_ms_q3] as printed (the median alone when the quartiles are NaN). One row
+// is faster than another only when its range lies wholly below the other's; rows whose ranges
+// overlap are a tie within noise and never ranked by time.
+struct MsRange {
+  double lo = 0.0, hi = 0.0;
+};
+MsRange frameRange(const BenchRow& r);
+bool clearlyFaster(const BenchRow& a, const BenchRow& b);  // a's range wholly below b's
+bool tieWithinNoise(const BenchRow& a, const BenchRow& b);  // the ranges overlap
+
+// Indices of the rows no other row dominates, ordered by frame_ms then mae. Row j dominates
+// row i when j's mae (as printed) is no worse, j is not clearly slower, and j is either
+// clearly faster or has a lower mae: a row is never dropped for a frame time within the noise
+// of another's. With point ranges (no quartiles) this is the plain Pareto front.
 std::vector<size_t> paretoFront(const std::vector<BenchRow>& rows);
 
 // The budgets the "best method per frame budget" list answers, ms.
 inline const std::vector<double> kFrameBudgetsMs = {1.0, 10.0, 100.0, 1000.0};
-// The lowest-mae row whose frame_ms fits `budgetMs`, or -1. Unresolved rows (within the
-// reference's error) tie with each other: among them the fastest wins.
+// The lowest-mae row whose median frame_ms fits `budgetMs`, or -1. Unresolved rows (within the
+// reference's error) tie with each other: among them the fastest median is returned, and
+// tiesWithinBudget names the others it cannot be told apart from.
 int bestWithinBudget(const std::vector<BenchRow>& rows, double budgetMs);
+// The rows that fit `budgetMs`, score as `best` does (the same mae, or both unresolved) and
+// whose frame ranges overlap best's: the budget's pick is a tie within noise with them.
+std::vector<size_t> tiesWithinBudget(const std::vector<BenchRow>& rows, double budgetMs, int best);
 
 std::string formatCsv(const std::vector<BenchRow>& rows);
 std::string formatRatios(const std::vector<SpeedRatios>& ratios, const BenchInfo& info);
 std::string formatMarkdown(const std::vector<BenchRow>& rows, const std::vector<SpeedRatios>& ratios,
                            const BenchInfo& info);
-// Log-log mae against frame_ms for the rows of one scene, with the Pareto front.
+// Log-log mae against frame_ms for the rows of one scene, with the Pareto front; each point has
+// a horizontal error bar from frame_ms_q1 to frame_ms_q3 (an SVG path of class "error-bar").
 std::string formatSvgPlot(const std::string& scene, const std::vector<BenchRow>& rows);
 
 // Writes `text` to `path` under a temporary name, then renames it into place.

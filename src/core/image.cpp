@@ -39,6 +39,21 @@ void Image::flipVertically() {
                      data_.begin() + (height_ - 1 - y) * row);
 }
 
+Image withChannel(const Image& image, const Image& source, const std::string& name) {
+  PENUMBRA_CHECK(source.width() == image.width() && source.height() == image.height() && source.channelCount() > 0,
+                 "withChannel: the source image differs in size");
+  std::vector<std::string> names = image.channels();
+  names.push_back(name);
+  Image out(image.width(), image.height(), names);
+  const int n = image.channelCount();
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) {
+      for (int c = 0; c < n; ++c) out.at(x, y, c) = image.at(x, y, c);
+      out.at(x, y, n) = source.at(x, y, 0);
+    }
+  return out;
+}
+
 void compositeOver(Image& colour, float r, float g, float b) {
   const int cr = colour.channelIndex("R"), cg = colour.channelIndex("G"), cb = colour.channelIndex("B");
   const int ca = colour.channelIndex("A");

@@ -40,6 +40,10 @@ class Image {
   std::vector<float> data_;
 };
 
+// `image` with one more channel, `name`, holding channel 0 of `source` (same size): how EXR
+// stills gather colour, attenuation and ray counts into one file.
+Image withChannel(const Image& image, const Image& source, const std::string& name);
+
 // Composites a colour image (R, G, B premultiplied by the coverage A) over an opaque linear
 // background: RGB += background * (1 - A), A = 1.
 void compositeOver(Image& colour, float r, float g, float b);

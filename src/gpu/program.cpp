@@ -10,17 +10,16 @@
 
 #include "core/error.h"
 #include "core/paths.h"
+#include "core/text_file.h"
 
 namespace penumbra::gpu {
 
 namespace {
 
 std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InternalError("cannot read shader " + path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  std::optional<std::string> text = readTextFile(path);
+  if (!text) throw InternalError("cannot read shader " + path);
+  return *text;
 }
 
 // Expands includes; emits `#line N F` so driver logs point at the right file (F is an index

@@ -44,7 +44,10 @@ Image readTexture(GLuint tex, int w, int h, int comps, std::vector<std::string> 
 }  // namespace
 
 Renderer::Renderer(const scene::Scene& scene)
-    : scene_(scene), lights_(scene.lights), gpuScene_(std::make_unique<GpuScene>(scene)) {
+    : scene_(scene),
+      lights_(scene.lights),
+      gpuScene_(std::make_unique<GpuScene>(scene)),
+      lightVersion_(scene.lights.size(), 0) {
   glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
   gbufferProgram_ = gpu::Program::graphics("mesh.vert", "gbuffer.frag");
   if (gpuScene_->hasTextures())
@@ -82,7 +85,14 @@ void Renderer::setSettings(const shadow::ShadowSettings& s) {
 void Renderer::setLight(int i, const scene::Light& light) {
   PENUMBRA_CHECK(i >= 0 && i < static_cast<int>(lights_.size()), "light index");
   lights_[i] = light;
-  invalidate();
+  if (!precomputeValid_) return;  // the next precompute() plans every light anyway
+  // Only light i's precompute depends on light i: its region, its passes (rebuilt by the
+  // re-plan, a LAM with one view so no frame shows it empty), and the hard maps if it has one.
+  regions_[i] = shadow::lightRegion(scene_, lights_[i]);
+  passes_[i] = LightPasses{};
+  ++lightVersion_[i];
+  ++precomputeStarts_;
+  replan(/*rebuild=*/true);
 }
 
 shadow::PlanView Renderer::planViewOf(const scene::Camera& camera, int width, int height) const {
@@ -145,7 +155,8 @@ void Renderer::buildHardMaps() {
   for (size_t l = 0; l < lights_.size(); ++l) {
     shadow::ShadowPass pass = plan_.lights[l].pass;
     if (pass == shadow::ShadowPass::kHardMap || pass == shadow::ShadowPass::kPcss)
-      key += std::to_string(l) + ":" + std::to_string(plan_.lights[l].faces.size()) + " ";
+      key += std::to_string(l) + ":" + std::to_string(plan_.lights[l].faces.size()) + ":" +
+             std::to_string(lightVersion_[l]) + " ";
   }
   key += std::to_string(settings_.lamSize);
   if (key == hardKey_) return;
@@ -191,9 +202,9 @@ bool samePasses(const shadow::RenderPlan& a, const shadow::RenderPlan& b) {
 }
 }  // namespace
 
-void Renderer::replan() {
+void Renderer::replan(bool rebuild) {
   shadow::RenderPlan next = planWith(settings_, haveView_ ? &view_ : nullptr);
-  const bool unchanged = precomputeValid_ && samePasses(next, plan_);
+  const bool unchanged = !rebuild && precomputeValid_ && samePasses(next, plan_);
   plan_ = std::move(next);
   if (unchanged) return;  // a camera move that changes no light's passes: nothing to build
   passes_.resize(lights_.size());
@@ -271,6 +282,7 @@ bool Renderer::precompute(int maxLamViews) {
     for (const scene::Light& l : lights_) regions_.push_back(shadow::lightRegion(scene_, l));
     replan();
     precomputeValid_ = true;
+    ++precomputeStarts_;
   }
   // Progressive: the incomplete LAM nearest to done first, until the views are spent.
   int budget = maxLamViews;

@@ -40,7 +40,9 @@ class Renderer {
   // move never does.
   void setSettings(const shadow::ShadowSettings& settings);
   const shadow::ShadowSettings& settings() const { return settings_; }
-  // Replaces light i (moved, resized, recoloured): invalidates the precompute.
+  // Replaces light i (moved, resized, recoloured). Invalidates light i's precompute only:
+  // its region and passes are rebuilt at once (a LAM with one view, precompute() votes the
+  // rest, nearest-to-done first); every other light's LAM, accumulation and hard map is kept.
   void setLight(int i, const scene::Light& light);
   // The view the plan's view-dependent choices follow (a light out of view gets no pass, a
   // sub-pixel penumbra a shadow map). renderFrame sets it; set it before precompute() so that
@@ -93,8 +95,11 @@ class Renderer {
   GLuint normalTexture() const { return normal_.id(); }
   int frameWidth() const { return width_; }
   int frameHeight() const { return height_; }
-  // False from an invalidation (setSettings, setLight) until precompute() starts anew.
+  // False from an invalidation of every light (setSettings) until precompute() starts anew.
   bool precomputeValid() const { return precomputeValid_; }
+  // Times a precompute started anew: every light's (the first precompute(), and each after an
+  // invalidation) or one light's (setLight).
+  int precomputeStarts() const { return precomputeStarts_; }
 
   // Names of the passes run since the last clearPassLog(), in order, each once.
   const std::vector<std::string>& passLog() const { return passLog_; }
@@ -118,7 +123,9 @@ class Renderer {
  private:
   void logPass(const std::string& name);
   void invalidate();
-  void replan();
+  // Plans every light from settings_, view_ and regions_; builds what changed (everything when
+  // `rebuild`, else nothing when no light's passes changed).
+  void replan(bool rebuild = false);
   void ensureTargets(int width, int height);
   void buildHardMaps();
   void runAccumulation(int light);
@@ -154,6 +161,8 @@ class Renderer {
   shadow::ShadowSettings settings_;
   std::unique_ptr<GpuScene> gpuScene_;
   std::vector<shadow::LightRegion> regions_;  // per light: what its views cover
+  std::vector<int> lightVersion_;             // per light: setLight calls (the hard maps' key)
+  int precomputeStarts_ = 0;
 
   // Precompute state.
   bool precomputeValid_ = false;
@@ -167,7 +176,7 @@ class Renderer {
   std::vector<shadow::LightView> hardViews_;
   std::vector<int> hardSlot_;   // per light: its first hard map, -1 for none
   std::vector<int> hardFaces_;  // per light: its hard maps, one per face
-  std::string hardKey_;         // which lights and faces hardMaps_ holds
+  std::string hardKey_;         // which lights, faces and light versions hardMaps_ holds
   gpu::Buffer hardViewsSsbo_;
   gpu::Program accumProgram_;
 

@@ -1,6 +1,7 @@
 // The shadow settings table, its checks and the Markdown it prints.
 #include "shadow/settings_schema.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -151,10 +152,86 @@ std::string valuesText(const SettingSpec& spec) {
   return "";
 }
 
+const std::vector<LightSettingSpec>& lightSettingSpecs() {
+  static const std::vector<LightSettingSpec> table = [] {
+    std::vector<LightSettingSpec> t;
+    LightSettingSpec mode;
+    mode.value = SettingSpec{"mode", "light I's shadow mode; scene: the scene file's `shadow_mode` (Scenes)",
+                             Kind::kChoice, 0, 0, {"scene", "auto", "soft", "hard", "off"}, "", true, "",
+                             nullptr, nullptr};
+    mode.get = [](const ShadowSettings& s, int light) {
+      auto it = s.lightModes.find(light);
+      return std::string(it == s.lightModes.end() ? "scene" : scene::shadowModeName(it->second));
+    };
+    mode.set = [](ShadowSettings& s, int light, const std::string& v) {
+      if (v == "scene") s.lightModes.erase(light);
+      else s.lightModes[light] = *scene::parseShadowMode(v);
+    };
+    mode.lights = [](const ShadowSettings& s) {
+      std::vector<int> l;
+      for (const auto& [i, m] : s.lightModes) l.push_back(i);
+      return l;
+    };
+    t.push_back(mode);
+    return t;
+  }();
+  return table;
+}
+
+std::optional<LightSettingKey> parseLightSettingKey(const std::string& key) {
+  const std::string head = "light.";
+  if (key.compare(0, head.size(), head) != 0) return std::nullopt;
+  const size_t dot = key.find('.', head.size());
+  if (dot == std::string::npos) return std::nullopt;
+  const std::string digits = key.substr(head.size(), dot - head.size());
+  if (digits.empty() || digits.size() > 7 || digits.find_first_not_of("0123456789") != std::string::npos)
+    return std::nullopt;
+  const int light = std::stoi(digits);
+  if (light > kMaxLightIndex) return std::nullopt;
+  const std::string name = key.substr(dot + 1);
+  for (const LightSettingSpec& spec : lightSettingSpecs())
+    if (name == spec.value.name) return LightSettingKey{light, &spec};
+  return std::nullopt;
+}
+
+void setLightSetting(ShadowSettings& s, int light, const LightSettingSpec& spec, const std::string& value) {
+  const std::string key = "light." + std::to_string(light) + "." + spec.value.name;
+  if (light < 0 || light > kMaxLightIndex) throw InputError(key + ": no such light index");
+  const std::string problem = checkSetting(spec.value, value);
+  if (!problem.empty()) throw InputError(key + ": " + problem);
+  spec.set(s, light, value);
+}
+
+void applyLightSettingArgument(ShadowSettings& s, const LightSettingSpec& spec, const std::string& arg) {
+  const std::string flag = std::string("--light-") + spec.value.name + " " + arg;
+  const size_t eq = arg.find('=');
+  std::string problem;
+  const std::optional<long long> light =
+      eq == std::string::npos ? std::nullopt : parseInteger(arg.substr(0, eq), 0, kMaxLightIndex, &problem);
+  if (!light) throw InputError(flag + ": expected I=" + valuesText(spec.value) + " with I a light index");
+  problem = checkSetting(spec.value, arg.substr(eq + 1));
+  if (!problem.empty()) throw InputError(flag + ": " + problem);
+  spec.set(s, static_cast<int>(*light), arg.substr(eq + 1));
+}
+
+std::vector<int> lightsWithSettings(const ShadowSettings& s) {
+  std::vector<int> all;
+  for (const LightSettingSpec& spec : lightSettingSpecs())
+    for (int l : spec.lights(s)) all.push_back(l);
+  std::sort(all.begin(), all.end());
+  all.erase(std::unique(all.begin(), all.end()), all.end());
+  return all;
+}
+
 bool precomputeSettingsDiffer(const ShadowSettings& a, const ShadowSettings& b) {
   for (const SettingSpec& s : shadowSettingSpecs())
     if (s.precompute && s.get(a) != s.get(b)) return true;
-  return a.lightModes != b.lightModes;
+  std::vector<int> lights = lightsWithSettings(a), more = lightsWithSettings(b);
+  lights.insert(lights.end(), more.begin(), more.end());
+  for (const LightSettingSpec& s : lightSettingSpecs())
+    for (int l : lights)
+      if (s.value.precompute && s.get(a, l) != s.get(b, l)) return true;
+  return false;
 }
 
 std::string settingsMarkdown() {
@@ -167,6 +244,12 @@ std::string settingsMarkdown() {
     for (size_t i = values.find('|'); i != std::string::npos; i = values.find('|', i + 2)) values.insert(i, "\\");
     o << values;
     o << " | " << s.get(defaults) << " |\n";
+  }
+  for (const LightSettingSpec& s : lightSettingSpecs()) {
+    std::string values = valuesText(s.value);
+    for (size_t i = values.find('|'); i != std::string::npos; i = values.find('|', i + 2)) values.insert(i, "\\");
+    o << "| `--light-" << s.value.name << " I=V` (repeatable; `--set light.I." << s.value.name << "=V`) | "
+      << s.value.help << " | " << values << " | " << s.get(defaults, 0) << " |\n";
   }
   return o.str();
 }

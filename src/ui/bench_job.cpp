@@ -12,6 +12,7 @@
 
 #include "core/error.h"
 #include "core/paths.h"
+#include "core/text_file.h"
 
 namespace penumbra::ui {
 
@@ -48,12 +49,7 @@ CsvTable parseCsv(const std::string& text) {
 }
 
 namespace {
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream o;
-  o << in.rdbuf();
-  return o.str();
-}
+std::string slurp(const fs::path& p) { return readTextFile(p.string()).value_or(""); }  // "" until written
 }  // namespace
 
 BenchJob::~BenchJob() {

@@ -1,5 +1,5 @@
 // Every key and mouse binding of the previewer, in one table: the help overlay (F1) lists it
-// and the viewer's input code (app/viewer_input.cpp) implements each entry.
+// and the viewer's input code (app/viewer_controls.cpp) implements each entry.
 #pragma once
 #include <vector>
 

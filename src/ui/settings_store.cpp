@@ -186,36 +186,20 @@ const std::vector<SettingKey>& settingKeys() {
   return keys;
 }
 
-namespace {
-// "light.I.mode": light I's shadow mode (scene::ShadowMode), for this session only (a scene's
-// light indices mean nothing in another scene, so the settings file does not keep them).
-// Returns -1 when `key` is not of that form.
-int lightModeIndex(const std::string& key) {
-  const std::string head = "light.", tail = ".mode";
-  if (key.size() <= head.size() + tail.size() || key.compare(0, head.size(), head) != 0 ||
-      key.compare(key.size() - tail.size(), tail.size(), tail) != 0)
-    return -1;
-  const std::string digits = key.substr(head.size(), key.size() - head.size() - tail.size());
-  if (digits.empty() || digits.size() > 6 || digits.find_first_not_of("0123456789") != std::string::npos) return -1;
-  return std::stoi(digits);
-}
-}  // namespace
-
+// "light.I.<name>": the settings table's per-light rows (shadow::lightSettingSpecs), for this
+// session only (a scene's light indices mean nothing in another scene, so the settings file
+// does not keep them).
 void setSetting(ViewerSettings& s, const std::string& key, const std::string& value) {
-  if (int i = lightModeIndex(key); i >= 0) {
-    std::optional<scene::ShadowMode> m = scene::parseShadowMode(value);
-    if (!m) bad(key, "'" + value + "' is not one of auto|soft|hard|off");
-    s.shadow.lightModes[i] = *m;
+  if (std::optional<shadow::LightSettingKey> k = shadow::parseLightSettingKey(key)) {
+    shadow::setLightSetting(s.shadow, k->light, *k->spec, value);
     return;
   }
   find(key).set(s, value);
 }
 
 nlohmann::json getSetting(const ViewerSettings& s, const std::string& key) {
-  if (int i = lightModeIndex(key); i >= 0) {
-    auto it = s.shadow.lightModes.find(i);
-    return Json(it == s.shadow.lightModes.end() ? "auto" : scene::shadowModeName(it->second));
-  }
+  if (std::optional<shadow::LightSettingKey> k = shadow::parseLightSettingKey(key))
+    return Json(k->spec->get(s.shadow, k->light));
   return find(key).get(s);
 }
 

@@ -1,6 +1,7 @@
 // drawShadowPanel: the interactive method and the precompute's parameters, with its progress.
 #include <imgui.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -74,23 +75,26 @@ void drawShadowPanel(ViewerState& s, const FrameInfo& info, PanelChanges& c, Wid
                        ImGuiSliderFlags_Logarithmic);
     ImGui::TreePop();
   }
-  // Per light: the plan's pass and why (live), and its shadow mode (light.I.mode).
+  // Per light: the plan's pass and why (live), and a combo per per-light row of the settings
+  // table (light.I.mode, ...).
   if (!info.lightPlans.empty() && ImGui::TreeNode("per light")) {
-    const char* modes[] = {"auto", "soft", "hard", "off"};
     for (size_t l = 0; l < info.lightPlans.size(); ++l) {
-      ImGui::PushID(static_cast<int>(l));
-      auto it = sh.lightModes.find(static_cast<int>(l));
-      int mode = it == sh.lightModes.end() ? 0 : static_cast<int>(it->second);
-      char label[32];
-      std::snprintf(label, sizeof label, "light %zu", l);
-      ImGui::SetNextItemWidth(80.0f);
-      if (ImGui::Combo(label, &mode, modes, 4)) {
-        if (mode == 0) sh.lightModes.erase(static_cast<int>(l));
-        else sh.lightModes[static_cast<int>(l)] = static_cast<scene::ShadowMode>(mode);
-        c.settings = true;
+      const int light = static_cast<int>(l);
+      ImGui::PushID(light);
+      ImGui::Text("light %d: %s", light, info.lightPlans[l].pass.c_str());
+      for (const shadow::LightSettingSpec& spec : shadow::lightSettingSpecs()) {
+        const std::vector<std::string>& choices = spec.value.choices;
+        const std::string now = spec.get(sh, light);
+        int at = static_cast<int>(std::find(choices.begin(), choices.end(), now) - choices.begin());
+        ImGui::SetNextItemWidth(90.0f);
+        if (ImGui::Combo(spec.value.name, &at, [](void* data, int i, const char** out) {
+              *out = (*static_cast<const std::vector<std::string>*>(data))[i].c_str();
+              return true;
+            }, const_cast<std::vector<std::string>*>(&choices), static_cast<int>(choices.size()))) {
+          spec.set(sh, light, choices[at]);
+          c.settings = true;
+        }
       }
-      ImGui::SameLine();
-      ImGui::Text("%s", info.lightPlans[l].pass.c_str());
       ImGui::TextWrapped("%s", info.lightPlans[l].why.c_str());
       ImGui::PopID();
     }

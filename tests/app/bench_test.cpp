@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -99,7 +100,9 @@ const std::vector<std::pair<std::string, std::string>> kQuickRuns = {
     {"accum", "N=16 size=512"},    {"cbrt", "K=8"},               {"raytrace", "K=4"}};
 
 const std::vector<std::string> kNumberColumns = {"precompute_ms", "frame_ms", "total_ms", "mae",
-                                                 "rmse", "p99", "penumbra_mae", "irr_mae"};
+                                                 "rmse", "p99", "penumbra_mae", "irr_mae",
+                                                 "frame_ms_q1", "frame_ms_q3", "precompute_ms_q1",
+                                                 "precompute_ms_q3"};
 
 }  // namespace
 
@@ -115,7 +118,8 @@ TEST(Bench, QuickRunWritesConsistentResults) {
   std::map<std::string, size_t> col;
   for (size_t i = 0; i < csv[0].size(); ++i) col[csv[0][i]] = i;
   for (const char* c : {"scene", "method", "params", "precompute_ms", "frame_ms", "total_ms", "mae", "rmse", "p99",
-                        "penumbra_mae", "irr_mae", "device"})
+                        "penumbra_mae", "irr_mae", "device", "repetitions", "frame_ms_q1", "frame_ms_q3",
+                        "precompute_ms_q1", "precompute_ms_q3"})
     ASSERT_TRUE(col.count(c)) << "missing column " << c;
   std::vector<std::vector<std::string>> rows(csv.begin() + 1, csv.end());
   ASSERT_EQ(rows.size(), kQuickRuns.size());
@@ -136,6 +140,12 @@ TEST(Bench, QuickRunWritesConsistentResults) {
     EXPECT_LE(v["p99"], 1.0);
     EXPECT_GE(v["rmse"], v["mae"] * (1.0 - 1e-5)) << key.first << " " << key.second;
     EXPECT_FALSE(r[col["device"]].empty());
+    // Every run timed in 5 interleaved repetitions: the medians sit inside their quartiles.
+    EXPECT_EQ(r[col.at("repetitions")], "5") << key.first << " " << key.second;
+    EXPECT_LE(v["frame_ms_q1"], v["frame_ms"]) << key.first << " " << key.second;
+    EXPECT_LE(v["frame_ms"], v["frame_ms_q3"]) << key.first << " " << key.second;
+    EXPECT_LE(v["precompute_ms_q1"], v["precompute_ms"]) << key.first << " " << key.second;
+    EXPECT_LE(v["precompute_ms"], v["precompute_ms_q3"]) << key.first << " " << key.second;
     // The reference's own error was measured (two independent references differ in the
     // penumbra) and each run is marked resolved exactly when its mae is clearly above it.
     const double refMae = std::strtod(r[col.at("ref_mae")].c_str(), nullptr);
@@ -145,6 +155,8 @@ TEST(Bench, QuickRunWritesConsistentResults) {
     mae[key] = v["mae"];
     bench::BenchRow b;
     b.frameMs = v["frame_ms"];
+    b.frameMsQ1 = v["frame_ms_q1"];
+    b.frameMsQ3 = v["frame_ms_q3"];
     b.err.mae = v["mae"];
     parsed.push_back(b);
   }
@@ -165,18 +177,25 @@ TEST(Bench, QuickRunWritesConsistentResults) {
   std::string svg = slurp(out / "plot_tiny.svg");
   EXPECT_NE(svg.find("<svg"), std::string::npos);
   EXPECT_NE(svg.find("</svg>"), std::string::npos);
-  // The Pareto front recomputed here from the CSV, by its definition.
+  // The Pareto front recomputed here from the CSV, by its definition: j dominates i when its
+  // mae is no worse, its frame q1-q3 is not wholly above i's, and it is either wholly below
+  // (clearly faster) or has a lower mae. Frame times within each other's noise never decide.
   size_t front = 0;
   for (size_t i = 0; i < parsed.size(); ++i) {
     bool dominated = false;
     for (size_t j = 0; j < parsed.size(); ++j) {
-      double ti = parsed[i].frameMs, tj = parsed[j].frameMs, ei = parsed[i].err.mae, ej = parsed[j].err.mae;
-      dominated |= j != i && tj <= ti && ej <= ei && (tj < ti || ej < ei);
+      const bench::BenchRow &a = parsed[i], &b = parsed[j];
+      const double ei = a.err.mae, ej = b.err.mae;
+      const bool jFaster = std::max(b.frameMsQ3, b.frameMs) < std::min(a.frameMsQ1, a.frameMs);
+      const bool jSlower = std::max(a.frameMsQ3, a.frameMs) < std::min(b.frameMsQ1, b.frameMs);
+      dominated |= j != i && ej <= ei && !jSlower && (jFaster || ej < ei);
     }
     front += !dominated;
   }
   EXPECT_GE(front, 1u);
   EXPECT_EQ(countOf(svg, "<circle"), front);
+  // Every run's frame time spread is drawn as an error bar.
+  EXPECT_EQ(countOf(svg, "class=\"error-bar\""), rows.size());
 
   for (const auto& r : rows) {
     fs::path png = out / r[col["diff"]];
@@ -216,9 +235,15 @@ TEST(BenchMetrics, ErrorsCountOnlyPixelsCoveredInBoth) {
   EXPECT_NEAR(e.mae, (0.1 + 0.2 + 0.0) / 3, 1e-6);
   EXPECT_NEAR(e.rmse, std::sqrt((0.01 + 0.04) / 3), 1e-6);
   EXPECT_NEAR(e.p99, 0.2, 1e-6);
+  EXPECT_NEAR(e.max, 0.2, 1e-6);
   EXPECT_EQ(e.penumbraPixels, 1);  // only the 0.5 pixel is inside (0.02, 0.98)
   EXPECT_NEAR(e.penumbraMae, 0.2, 1e-6);
   EXPECT_NEAR(e.irrMae, (0.0 + 0.3 + 0.1) / 3, 1e-6);
+  const bench::ErrorMetrics noIrr = bench::computeErrors(m, ref);  // the previewer's still error
+  EXPECT_EQ(noIrr.pixels, 3);
+  EXPECT_EQ(noIrr.mae, e.mae);
+  EXPECT_EQ(noIrr.max, e.max);
+  EXPECT_EQ(noIrr.irrMae, 0.0);
   Image d = bench::differenceImage(m, ref, 4.0f);
   EXPECT_NEAR(d.at(1, 0, 0), 0.8f, 1e-6);
   EXPECT_EQ(d.at(3, 0, 0), 0.0f);

@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/text_file.h"
+
 namespace fs = std::filesystem;
 
 namespace penumbra::test {
@@ -19,12 +21,7 @@ fs::path tempDir() {
   return d;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string slurp(const fs::path& p) { return readTextFile(p.string()).value_or(""); }
 
 CliRun runPenumbra(const std::string& args, const std::string& env) {
   fs::path dir = tempDir();

@@ -262,7 +262,8 @@ TEST(MultiLight, ThePlansLamMemoryIsTheLams) {
 }
 
 // The renderer invalidates its precompute exactly when a row of the settings table that says
-// so changes (every row tried), and never for a CPU-only row or a camera move.
+// so changes (every row tried, the per-light rows on light 1), and never for a CPU-only row or
+// a camera move.
 TEST(MultiLight, EveryPrecomputeSettingInvalidatesAndNoOtherDoes) {
   const scene::Scene s = twoLights();
   ensureContext();
@@ -290,12 +291,99 @@ TEST(MultiLight, EveryPrecomputeSettingInvalidatesAndNoOtherDoes) {
     r.setSettings(changed);
     EXPECT_EQ(r.precomputeValid(), !spec.precompute) << spec.name << " = " << v;
   }
+  for (const shadow::LightSettingSpec& spec : shadow::lightSettingSpecs())
+    for (const std::string& v : spec.value.choices) {
+      if (v == spec.get(base, 1)) continue;
+      r.setSettings(base);
+      r.precompute();
+      shadow::ShadowSettings changed = base;
+      shadow::setLightSetting(changed, 1, spec, v);
+      r.setSettings(changed);
+      EXPECT_EQ(r.precomputeValid(), !spec.value.precompute) << "light.1." << spec.value.name << " = " << v;
+    }
   r.setSettings(base);
   r.precompute();
   scene::Camera moved = s.camera;
   moved.position += glm::vec3(0.3f, 0.1f, -0.2f);
   r.renderFrame(moved, 64, 48);
   EXPECT_TRUE(r.precomputeValid());
+}
+
+
+namespace {
+// Light l's shadow factor (Y, A) as `r` renders it from the scene's camera.
+Image shadowOf(render::Renderer& r, const scene::Camera& camera, int l) {
+  r.setShadowOutputLight(l);
+  r.renderFrame(camera, 160, 120);
+  return r.readShadow();
+}
+}  // namespace
+
+// Moving one light restarts that light's precompute only: the other light's LAM (or hard map)
+// is the same object, not re-voted or re-rendered, and both lights' shadows then match a
+// renderer built with the moved light from scratch.
+TEST(MultiLight, MovingOneLightRebuildsOnlyItsOwnPrecompute) {
+  scene::Scene s = twoLights();
+  ASSERT_EQ(s.lights.size(), 2u);
+  shadow::ShadowSettings st = hc::settingsFor(Method::kLam);
+  st.lightSamples = 16;
+  st.keepSamples = true;
+  st.lamSize = 128;
+  for (int moved : {0, 1}) {
+    for (bool otherHard : {false, true}) {
+      SCOPED_TRACE("moved light " + std::to_string(moved) + (otherHard ? ", the other hard" : ""));
+      const int other = 1 - moved;
+      shadow::ShadowSettings cfg = st;
+      if (otherHard) cfg.lightModes[other] = scene::ShadowMode::kHard;
+      ensureContext();
+      render::Renderer r(s);
+      r.setSettings(cfg);
+      r.setView(s.camera, 160, 120);
+      ASSERT_TRUE(r.precompute());
+      ASSERT_EQ(r.plan().lights[moved].pass, shadow::ShadowPass::kLam) << r.plan().lights[moved].why;
+      const shadow::ShadowPass otherPass = otherHard ? shadow::ShadowPass::kHardMap : shadow::ShadowPass::kLam;
+      ASSERT_EQ(r.plan().lights[other].pass, otherPass) << r.plan().lights[other].why;
+      const render::Lam* otherLam = r.lam(other);
+      const int otherViews = otherLam ? otherLam->stats().viewsDone : 0;
+      const int starts = r.precomputeStarts();
+
+      scene::Light l = s.lights[moved];
+      l.position += glm::vec3(0.25f, 0.05f, -0.2f);
+      r.clearPassLog();
+      r.setLight(moved, l);
+      EXPECT_TRUE(r.precomputeValid()) << "moving one light invalidated every light";
+      EXPECT_EQ(r.precomputeStarts(), starts + 1);
+      ASSERT_NE(r.lam(moved), nullptr);
+      EXPECT_EQ(r.lam(moved)->stats().viewsDone, 1);  // restarted, never shown empty
+      EXPECT_EQ(r.lam(other), otherLam);
+      if (otherLam) {
+        EXPECT_EQ(otherLam->stats().viewsDone, otherViews) << "the other LAM was re-voted";
+      }
+      EXPECT_TRUE(r.precompute());
+      if (otherLam) {
+        EXPECT_EQ(otherLam->stats().viewsDone, otherViews) << "the other LAM was re-voted";
+      }
+      for (const std::string& p : r.passLog()) EXPECT_NE(p, "hard_maps") << "the other light's hard map was re-rendered";
+
+      scene::Scene fresh = s;
+      fresh.lights[moved] = l;
+      render::Renderer ref(fresh);
+      ref.setSettings(cfg);
+      ref.setView(s.camera, 160, 120);
+      ASSERT_TRUE(ref.precompute());
+      for (int k : {moved, other}) {
+        const Image a = shadowOf(r, s.camera, k), b = shadowOf(ref, s.camera, k);
+        double sum = 0.0, worst = 0.0;
+        for (int y = 0; y < 120; ++y)
+          for (int x = 0; x < 160; ++x) {
+            const double d = std::abs(double(a.at(x, y, 0)) - double(b.at(x, y, 0)));
+            sum += d;
+            worst = std::max(worst, d);
+          }
+        EXPECT_LT(sum / (160 * 120), 1e-4) << "light " << k << " (max " << worst << ")";
+      }
+    }
+  }
 }
 
 }  // namespace penumbra::test

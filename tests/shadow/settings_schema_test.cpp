@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "core/error.h"
@@ -71,6 +72,39 @@ TEST(SettingsSchema, APrecomputeRowsChangeInvalidatesAndACpuRowsDoesNot) {
   ShadowSettings a, b;
   b.lightModes[1] = scene::ShadowMode::kHard;
   EXPECT_TRUE(precomputeSettingsDiffer(a, b));
+}
+
+// The per-light rows: every value of every row set, read back and (for a precompute row)
+// invalidating, on light 3 only; their keys and command-line arguments checked.
+TEST(SettingsSchema, PerLightRowsRoundTripAndInvalidatePerLight) {
+  ASSERT_FALSE(lightSettingSpecs().empty());
+  for (const LightSettingSpec& spec : lightSettingSpecs()) {
+    ASSERT_EQ(spec.value.kind, SettingSpec::Kind::kChoice) << spec.value.name;  // the kind these rows use
+    const ShadowSettings defaults;
+    const std::string def = spec.get(defaults, 3);
+    for (const std::string& v : spec.value.choices) {
+      ShadowSettings s;
+      const std::string key = "light.3." + std::string(spec.value.name);
+      std::optional<LightSettingKey> k = parseLightSettingKey(key);
+      ASSERT_TRUE(k) << key;
+      EXPECT_EQ(k->light, 3);
+      EXPECT_EQ(k->spec, &spec);
+      setLightSetting(s, 3, spec, v);
+      EXPECT_EQ(spec.get(s, 3), v);
+      EXPECT_EQ(spec.get(s, 2), def) << "light 2 changed with light 3";
+      EXPECT_EQ(precomputeSettingsDiffer(defaults, s), spec.value.precompute && v != def) << key << "=" << v;
+      EXPECT_EQ(lightsWithSettings(s), v == def ? std::vector<int>{} : std::vector<int>{3}) << key << "=" << v;
+      ShadowSettings c;
+      applyLightSettingArgument(c, spec, "3=" + v);
+      EXPECT_EQ(spec.get(c, 3), v);
+    }
+    ShadowSettings s;
+    EXPECT_THROW(setLightSetting(s, 3, spec, "no-such-value"), InputError);
+    for (const char* arg : {"3", "=hard", "x=hard", "-1=hard", "3=no-such-value", "99999999=hard"})
+      EXPECT_THROW(applyLightSettingArgument(s, spec, arg), InputError) << arg;
+  }
+  for (const char* key : {"light.x.mode", "light..mode", "light.3", "light.3.nothing", "lights.3.mode", "light.99999999.mode"})
+    EXPECT_FALSE(parseLightSettingKey(key)) << key;
 }
 
 TEST(SettingsSchema, TheReadmesFlagTableIsTheTables) {

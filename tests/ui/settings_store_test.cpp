@@ -249,7 +249,7 @@ namespace penumbra {
 // of the settings file; lam-budget is an ordinary key.
 TEST(SettingsStore, LightModesAreSessionSettingsAndTheBudgetAKey) {
   ui::ViewerSettings s;
-  EXPECT_EQ(ui::getSetting(s, "light.3.mode"), "auto");
+  EXPECT_EQ(ui::getSetting(s, "light.3.mode"), "scene");
   ui::applySetArgument(s, "light.3.mode=hard");
   ui::applySetArgument(s, "light.0.mode=off");
   EXPECT_EQ(s.shadow.lightModes.at(3), scene::ShadowMode::kHard);
@@ -258,6 +258,9 @@ TEST(SettingsStore, LightModesAreSessionSettingsAndTheBudgetAKey) {
   EXPECT_THROW(ui::applySetArgument(s, "light.3.mode=blurry"), InputError);
   EXPECT_THROW(ui::applySetArgument(s, "light.x.mode=hard"), InputError);
   EXPECT_THROW(ui::applySetArgument(s, "light..mode=hard"), InputError);
+  EXPECT_THROW(ui::applySetArgument(s, "light.3.bogus=hard"), InputError);
+  ui::applySetArgument(s, "light.3.mode=scene");  // back to the scene file's
+  EXPECT_EQ(s.shadow.lightModes.count(3), 0u);
   ui::applySetArgument(s, "lam-budget=64");
   EXPECT_EQ(s.shadow.lamBudgetMiB, 64);
   EXPECT_THROW(ui::applySetArgument(s, "lam-budget=0"), InputError);

@@ -229,7 +229,7 @@ TEST_F(WindowTest, ABadSceneShowsItsErrorAndTheViewerKeepsRunning) {
   std::ofstream(bad) << "{ \"models\": [ nope";
   Viewer v(*x_, scene("boxes.json"), kSmall);
   ASSERT_TRUE(v.hasWindow());
-  ASSERT_TRUE(v.waitFrames(2, 20));
+  ASSERT_TRUE(v.waitFor(lamComplete, 40));  // short frames from here: no key is held through a long one
   Json rect = v.stats()["widgets"]["scene path"];
   ASSERT_TRUE(rect.is_array());
   const int cx = static_cast<int>(rect[0].get<float>() + rect[2].get<float>() / 2);
@@ -237,15 +237,16 @@ TEST_F(WindowTest, ABadSceneShowsItsErrorAndTheViewerKeepsRunning) {
   v.xdo("mousemove --window %W " + std::to_string(cx) + " " + std::to_string(cy));
   v.xdo("click 1");
   sleepS(0.3);
-  // ImGui 1.86 samples key state once a frame (no event queue before 1.87): hold keys across frames.
+  // ImGui 1.86 samples key state once a frame (no event queue before 1.87): hold keys across
+  // frames, counted by the stats file (a loaded machine's frame may outlast any fixed sleep).
   v.xdo("keydown ctrl");
   v.xdo("keydown a");
-  sleepS(0.3);
+  ASSERT_TRUE(v.waitFrames(2, 10));
   v.xdo("keyup a");
   v.xdo("keyup ctrl");
   v.xdo("type --delay 20 '" + bad + "'");
   v.xdo("keydown Return");
-  sleepS(0.3);
+  ASSERT_TRUE(v.waitFrames(2, 10));
   v.xdo("keyup Return");
   ASSERT_TRUE(v.waitFor([](const Json& j) { return !j["load_error"].get<std::string>().empty(); }, 15));
   Json s = v.stats();
@@ -382,7 +383,9 @@ TEST_F(WindowTest, TheQuickBenchRunsInTheBackgroundAndFillsTheTable) {
   v.xdo("key b");
   ASSERT_TRUE(v.waitFor([](const Json& j) { return j["bench"]["running"].get<bool>(); }, 10));
   const int frames = v.stats()["frames"];
-  ASSERT_TRUE(v.waitFor([](const Json& j) { return !j["bench"]["running"].get<bool>(); }, 50));
+  // The quick bench times every run five times, interleaved (README, Benchmarks): 35-45 s on
+  // an idle 2-core VM, so the wait allows for a loaded one.
+  ASSERT_TRUE(v.waitFor([](const Json& j) { return !j["bench"]["running"].get<bool>(); }, 150));
   Json b = v.stats()["bench"];
   EXPECT_GT(b["rows"].get<int>(), 3) << b["status"];
   EXPECT_NE(b["status"].get<std::string>().find("bench done"), std::string::npos) << b["status"];

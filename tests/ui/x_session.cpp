@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "core/image_io.h"
+#include "core/text_file.h"
 
 namespace penumbra::test {
 
@@ -24,12 +25,7 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream o;
-  o << in.rdbuf();
-  return o.str();
-}
+std::string slurp(const fs::path& p) { return readTextFile(p.string()).value_or(""); }
 
 void sleepMs(int ms) { std::this_thread::sleep_for(std::chrono::milliseconds(ms)); }
 

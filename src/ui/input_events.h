@@ -11,7 +11,7 @@
 
 struct GLFWwindow;
 
-namespace penumbra::app {
+namespace penumbra::ui {
 
 struct InputEvents {
   struct Key {
@@ -34,6 +34,13 @@ struct InputEvents {
 
   // Clears what is per frame; call before glfwPollEvents.
   void beginFrame();
+  // One event each, as GLFW reports it (GLFW_PRESS / GLFW_REPEAT / GLFW_RELEASE, GLFW_MOUSE_BUTTON_*,
+  // window pixels, wheel steps): what the callbacks below call, and the tests.
+  void onKey(int key, int action, int mods);
+  void onButton(int button, int action);
+  void onCursor(double x, double y);
+  void onScroll(double dy);
+  void onDrop(const std::string& path);
   bool held(int key) const { return down.count(key) > 0 || wentDown.count(key) > 0; }
 };
 
@@ -41,4 +48,4 @@ struct InputEvents {
 // (which must outlive the window's callbacks). Call before creating the ImGui backend.
 void installInputCallbacks(GLFWwindow* window, InputEvents* events);
 
-}  // namespace penumbra::app
+}  // namespace penumbra::ui

@@ -1,0 +1,128 @@
+// The bench engine on real OpenGL (headless EGL; llvmpipe or a GPU) and Embree, on a tiny
+// scene at a tiny size: repetitions interleaved across runs, their medians and quartiles, the
+// errors and difference images, and an interruption.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "bench/bench_runner.h"
+#include "core/error.h"
+#include "platform/context.h"
+#include "scene/load.h"
+
+namespace fs = std::filesystem;
+using namespace penumbra;
+using namespace penumbra::bench;
+
+namespace {
+
+fs::path tempDir() {
+  fs::path d = fs::temp_directory_path() / ("penumbra_bench_runner_test_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+// A ground plane, a thin box occluder 1 m up, a 1 m square light 3 m up (tests/app/bench_test.cpp's).
+scene::Scene tinyScene() {
+  fs::path p = tempDir() / "tiny.json";
+  std::ofstream(p) << R"({
+  "models": [
+    {"shape": "plane", "size": [4, 4], "color": [0.8, 0.8, 0.8]},
+    {"shape": "box", "size": [1, 0.05, 1], "translation": [0, 1, 0], "color": [0.7, 0.3, 0.2]}
+  ],
+  "lights": [
+    {"type": "rect", "position": [0, 3, 0], "direction": [0, -1, 0], "up": [0, 0, -1],
+     "size": [1, 1], "intensity": 30}
+  ],
+  "camera": {"position": [2.5, 2.5, 3.5], "target": [0, 0.4, 0], "fov_y_deg": 45}
+})";
+  return scene::loadScene(p.string());
+}
+
+platform::Context& context() {
+  static std::unique_ptr<platform::Context> c = platform::createHeadlessContext();
+  c->makeCurrent();
+  return *c;
+}
+
+std::vector<BenchRun> smallRuns() {
+  return {{benchSettings(shadow::Method::kHard, 1, 256), "size=256"},
+          {benchSettings(shadow::Method::kLam, 4, 128), "N=4 size=128"},
+          {benchSettings(shadow::Method::kRaytrace, 1, 512, 2), "K=2"}};
+}
+
+BenchConfig smallConfig() {
+  BenchConfig c;
+  c.width = 64;
+  c.height = 36;
+  c.frames = 2;
+  c.repetitions = 5;
+  c.referenceCells = 4;
+  c.ratios = false;
+  return c;
+}
+
+}  // namespace
+
+TEST(BenchRunner, RepetitionsAreInterleavedAndSpreadIsOrdered) {
+  context();
+  const scene::Scene scene = tinyScene();
+  const std::vector<BenchRun> runs = smallRuns();
+  const BenchConfig config = smallConfig();
+  const fs::path diff = tempDir() / "diff";
+  fs::create_directories(diff);
+  std::vector<std::string> written;
+  int calls = 0;
+  StepCounter steps([&](float f) { return ++calls, f >= 0.0f && f <= 1.0f; }, sceneSteps(runs.size(), config));
+  SceneBench b = benchScene(scene, "tiny", runs, config, diff.string(), &steps, &written);
+
+  EXPECT_EQ(steps.count(), sceneSteps(runs.size(), config));
+  EXPECT_EQ(sceneSteps(runs.size(), config), 3 + 5 * 3);
+  // Repetition 1 of every run, then repetition 2, ...
+  std::vector<size_t> order;
+  for (int rep = 0; rep < config.repetitions; ++rep)
+    for (size_t i = 0; i < runs.size(); ++i) order.push_back(i);
+  EXPECT_EQ(b.order, order);
+
+  ASSERT_EQ(b.rows.size(), runs.size());
+  for (const BenchRow& r : b.rows) {
+    SCOPED_TRACE(r.method + " " + r.params);
+    EXPECT_EQ(r.repetitions, 5);
+    EXPECT_EQ(r.frames, r.method == "raytrace" ? 1 : 2);
+    EXPECT_GT(r.frameMs, 0.0);
+    EXPECT_LE(r.frameMsQ1, r.frameMs);
+    EXPECT_LE(r.frameMs, r.frameMsQ3);
+    EXPECT_LE(r.precomputeMsQ1, r.precomputeMs);
+    EXPECT_LE(r.precomputeMs, r.precomputeMsQ3);
+    EXPECT_GE(r.precomputeMsQ1, 0.0);
+    EXPECT_GT(r.totalMs, 0.0);
+    EXPECT_TRUE(std::isfinite(r.err.mae));
+    EXPECT_GT(r.err.pixels, 0);
+    EXPECT_LT(r.err.mae, 0.5);
+    EXPECT_FALSE(r.device.empty());
+    EXPECT_TRUE(fs::exists(diff / fs::path(r.diff).filename())) << r.diff;
+  }
+  EXPECT_EQ(written.size(), runs.size());
+  EXPECT_EQ(b.rows[1].samples, 4);  // lam N=4, kept (keepSamples)
+  EXPECT_EQ(b.rows[2].samples, 4);  // raytrace 2 x 2 cells
+  EXPECT_GT(b.referenceMs, 0.0);
+  EXPECT_GT(b.referenceError, 0.0);  // two K=4 references with independent jitter differ
+  // A soft method beats a hard shadow against a soft reference.
+  EXPECT_LT(b.rows[1].err.mae, b.rows[0].err.mae);
+  fs::remove_all(tempDir());
+}
+
+TEST(BenchRunner, StopsWhenProgressSaysSo) {
+  context();
+  const scene::Scene scene = tinyScene();
+  const std::vector<BenchRun> runs = smallRuns();
+  const BenchConfig config = smallConfig();
+  int calls = 0;
+  StepCounter steps([&](float) { return ++calls < 3; }, sceneSteps(runs.size(), config));
+  EXPECT_THROW(benchScene(scene, "tiny", runs, config, {}, &steps), Interrupted);
+  EXPECT_LT(steps.count(), 5);
+  fs::remove_all(tempDir());
+}

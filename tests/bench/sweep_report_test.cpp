@@ -1,0 +1,212 @@
+// The bench library without the command line and without GL: which runs the sweep makes, the
+// timing columns from repetitions, the noise-aware ranking, and the CSV and SVG it writes.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <string>
+
+#include "bench/bench_report.h"
+#include "bench/bench_runner.h"
+#include "bench/sweep.h"
+
+using namespace penumbra;
+using namespace penumbra::bench;
+
+namespace {
+
+size_t countOf(const std::string& text, const std::string& what) {
+  size_t n = 0;
+  for (size_t p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
+  return n;
+}
+
+std::vector<std::string> names(const std::vector<BenchRun>& runs) {
+  std::vector<std::string> out;
+  for (const BenchRun& r : runs) out.push_back(std::string(shadow::methodName(r.settings.method)) + " " + r.params);
+  return out;
+}
+
+// A row with frame time median `ms` and quartiles [q1, q3].
+BenchRow timed(const char* params, double ms, double q1, double q3, double mae) {
+  BenchRow r;
+  r.scene = "s";
+  r.method = "lam";
+  r.series = "lam";
+  r.params = params;
+  r.frameMs = ms;
+  r.frameMsQ1 = q1;
+  r.frameMsQ3 = q3;
+  r.err.mae = mae;
+  return r;
+}
+
+}  // namespace
+
+TEST(Sweep, QuickRuns) {
+  const std::vector<BenchRun> runs = benchRuns(true);
+  EXPECT_EQ(names(runs), (std::vector<std::string>{"hard size=512", "pcss size=512", "lam N=16 size=256",
+                                                   "lam N=64 size=256", "lam N=16 size=512", "lam N=64 size=512",
+                                                   "accum N=16 size=512", "cbrt K=8", "raytrace K=4"}));
+  for (const BenchRun& r : runs) EXPECT_TRUE(r.settings.keepSamples) << r.params;
+  EXPECT_EQ(runs[3].settings.lightSamples, 64);
+  EXPECT_EQ(runs[3].settings.lamSize, 256);
+  EXPECT_EQ(runs[7].settings.lightCells, 8);
+}
+
+TEST(Sweep, FullRuns) {
+  const std::vector<BenchRun> runs = benchRuns(false);
+  const std::vector<std::string> n = names(runs);
+  EXPECT_EQ(n.size(), 2u + 12u + 1u + 4u + 3u + 3u);
+  EXPECT_EQ(std::set<std::string>(n.begin(), n.end()).size(), n.size()) << "(method, params) repeats";
+  for (const char* want : {"lam N=4 size=1024", "lam N=256 size=256", "lam N=256 size=512 weighting=irradiance",
+                           "accum N=256 size=512", "cbrt K=32", "raytrace K=16"})
+    EXPECT_NE(std::find(n.begin(), n.end(), want), n.end()) << want;
+  const auto weighted = std::find_if(runs.begin(), runs.end(), [](const BenchRun& r) {
+    return r.settings.weighting == shadow::LamWeighting::kIrradiance;
+  });
+  ASSERT_NE(weighted, runs.end());
+  EXPECT_EQ(seriesOf(*weighted), "lam (irradiance)");
+  EXPECT_EQ(seriesOf(runs[0]), "hard");
+}
+
+TEST(Sweep, ConfigsRepeatAtLeastFiveTimes) {
+  const BenchConfig quick = benchConfig(true, 160, 90, 5), full = benchConfig(false, 640, 360, 5);
+  EXPECT_GE(quick.repetitions, 5);  // issue #14: medians over at least 5 repetitions
+  EXPECT_GE(full.repetitions, 5);
+  EXPECT_EQ(quick.ratioRepetitions, 1);  // the speed ratios: once in --quick, every repetition in full
+  EXPECT_EQ(full.ratioRepetitions, full.repetitions);
+  BenchConfig noRatios = quick;
+  noRatios.ratios = false;
+  EXPECT_EQ(sceneSteps(9, quick), 3 + 5 * 9 + 6);
+  EXPECT_EQ(sceneSteps(9, full), 3 + 5 * 9 + 5 * 6);
+  EXPECT_EQ(sceneSteps(9, noRatios), 3 + 5 * 9);
+  EXPECT_EQ(quick.referenceCells, 16);
+  EXPECT_EQ(full.referenceCells, 32);
+  EXPECT_EQ(quick.ratioWidth, 320);
+  EXPECT_EQ(full.ratioWidth, 1280);
+  EXPECT_EQ(referenceSettings(16).method, shadow::Method::kRaytrace);
+  EXPECT_EQ(referenceSettings(16).lightCells, 16);
+}
+
+TEST(Sweep, NamesAndSlugs) {
+  EXPECT_EQ(slug("N=64 size=512"), "N64_size512");
+  EXPECT_EQ(slug("N=256 size=512 weighting=irradiance"), "N256_size512_weightingirradiance");
+  EXPECT_EQ(sceneNames({"a/boxes.json", "b/boxes.gltf", "c/+++.json"}),
+            (std::vector<std::string>{"boxes", "boxes-2", "scene"}));
+}
+
+TEST(BenchTimes, MediansAndQuartilesOverRepetitions) {
+  // Five repetitions; frames 9 7 8 30 6 -> sorted 6 7 8 9 30: q1 7, median 8, q3 9.
+  // Precompute 1 2 3 4 5: q1 2, median 3, q3 4. Totals 10 9 11 34 11 -> median 11.
+  std::vector<RepetitionTimes> reps(5);
+  const double frame[] = {9, 7, 8, 30, 6}, pre[] = {1, 2, 3, 4, 5};
+  for (int i = 0; i < 5; ++i) reps[i].frameMs = frame[i], reps[i].precomputeMs = pre[i];
+  BenchRow r;
+  setTimes(r, reps);
+  EXPECT_EQ(r.repetitions, 5);
+  EXPECT_EQ(r.frameMsQ1, 7.0);
+  EXPECT_EQ(r.frameMs, 8.0);
+  EXPECT_EQ(r.frameMsQ3, 9.0);
+  EXPECT_EQ(r.precomputeMsQ1, 2.0);
+  EXPECT_EQ(r.precomputeMs, 3.0);
+  EXPECT_EQ(r.precomputeMsQ3, 4.0);
+  EXPECT_EQ(r.totalMs, 11.0);
+}
+
+TEST(BenchRanking, OverlappingRangesAreATie) {
+  const BenchRow a = timed("a", 10, 9, 12, 0.1), b = timed("b", 11, 10.5, 14, 0.1), c = timed("c", 20, 18, 22, 0.1);
+  EXPECT_TRUE(tieWithinNoise(a, b));
+  EXPECT_FALSE(clearlyFaster(a, b));
+  EXPECT_FALSE(clearlyFaster(b, a));
+  EXPECT_TRUE(clearlyFaster(a, c));  // 12 < 18: disjoint
+  EXPECT_FALSE(tieWithinNoise(a, c));
+  // Touching ranges (q3 == q1) overlap.
+  EXPECT_TRUE(tieWithinNoise(timed("d", 5, 4, 6, 0.1), timed("e", 7, 6, 8, 0.1)));
+  // Without quartiles the median is the range: the old comparison.
+  BenchRow p = timed("p", 5, kNoQuartile, kNoQuartile, 0.1), q = timed("q", 6, kNoQuartile, kNoQuartile, 0.1);
+  EXPECT_TRUE(clearlyFaster(p, q));
+}
+
+TEST(BenchRanking, ParetoFrontIgnoresTimeDifferencesWithinNoise) {
+  // Same error, overlapping times: a's faster median is noise, so neither dominates the other
+  // and both stay on the front (the plain Pareto front would drop b).
+  std::vector<BenchRow> tie = {timed("a", 10, 9, 12, 0.05), timed("b", 11, 10, 13, 0.05)};
+  EXPECT_EQ(paretoFront(tie).size(), 2u);
+  // Same error, disjoint times: the faster one dominates.
+  std::vector<BenchRow> apart = {timed("a", 10, 9, 11, 0.05), timed("b", 20, 18, 22, 0.05)};
+  EXPECT_EQ(paretoFront(apart), (std::vector<size_t>{0}));
+  // A lower error at a time within the other's noise dominates: b is as fast within noise
+  // and more accurate.
+  std::vector<BenchRow> better = {timed("a", 10, 9, 12, 0.05), timed("b", 11, 10, 13, 0.01)};
+  EXPECT_EQ(paretoFront(better), (std::vector<size_t>{1}));
+}
+
+TEST(BenchRanking, BudgetPicksThatTieWithinNoiseSaySo) {
+  // Both within the reference's error (unresolved): they score alike, the faster median is
+  // picked, and with overlapping ranges it is named a tie, never "better".
+  auto unresolved = [](const char* params, double ms, double q1, double q3) {
+    BenchRow r = timed(params, ms, q1, q3, 0.001);
+    r.method = "raytrace";
+    r.series = "raytrace";
+    r.refMae = 0.004;
+    r.resolved = false;
+    return r;
+  };
+  std::vector<BenchRow> overlap = {unresolved("K=8", 40, 35, 60), unresolved("K=16", 50, 45, 70)};
+  EXPECT_EQ(bestWithinBudget(overlap, 100.0), 0);
+  EXPECT_EQ(tiesWithinBudget(overlap, 100.0, 0), (std::vector<size_t>{1}));
+  std::string md = formatMarkdown(overlap, {}, BenchInfo{});
+  EXPECT_NE(md.find("raytrace K=8 (mae 0.0010, within reference error, 40.0 ms); a tie within noise with raytrace K=16"),
+            std::string::npos)
+      << md;
+  // Disjoint ranges: the pick stands alone.
+  std::vector<BenchRow> apart = {unresolved("K=8", 40, 35, 44), unresolved("K=16", 80, 70, 90)};
+  EXPECT_EQ(bestWithinBudget(apart, 100.0), 0);
+  EXPECT_TRUE(tiesWithinBudget(apart, 100.0, 0).empty());
+  EXPECT_EQ(countOf(formatMarkdown(apart, {}, BenchInfo{}), "tie within noise with"), 0u);
+  // A resolved, more accurate run is better on error, whatever its time's noise.
+  std::vector<BenchRow> errors = {timed("N=16", 40, 35, 60, 0.02), timed("N=64", 50, 45, 70, 0.01)};
+  EXPECT_EQ(bestWithinBudget(errors, 100.0), 1);
+  EXPECT_TRUE(tiesWithinBudget(errors, 100.0, 1).empty());
+  // A pick whose median fits but whose q3 does not is flagged.
+  std::vector<BenchRow> edge = {timed("N=16", 9, 8, 12, 0.02)};
+  EXPECT_NE(formatMarkdown(edge, {}, BenchInfo{}).find("fits within noise only: its q3 is 12.0 ms"), std::string::npos);
+}
+
+TEST(BenchReport, CsvHasTheSpreadColumnsBesideTheMedians) {
+  BenchRow r = timed("N=64 size=512", 8.0, 7.0, 9.5, 0.01);
+  r.repetitions = 5;
+  r.precomputeMs = 100.0;
+  r.precomputeMsQ1 = 90.0;
+  r.precomputeMsQ3 = 120.0;
+  const std::string csv = formatCsv({r});
+  const std::string header = csv.substr(0, csv.find('\n'));
+  EXPECT_NE(header.find(",repetitions,precompute_ms,precompute_ms_q1,precompute_ms_q3,frame_ms,frame_ms_q1,"
+                        "frame_ms_q3,total_ms,"),
+            std::string::npos)
+      << header;
+  // The old columns are all still there.
+  for (const char* c : {"scene", "method", "params", "samples", "width", "height", "frames", "mae", "rmse", "p99",
+                        "penumbra_mae", "irr_mae", "pixels", "penumbra_pixels", "layers_mean", "ref_mae", "resolved",
+                        "device", "clock", "diff"})
+    EXPECT_NE(("," + header + ",").find("," + std::string(c) + ","), std::string::npos) << c;
+  EXPECT_NE(csv.find(",5,100,90,120,8,7,9.5,"), std::string::npos) << csv;
+}
+
+TEST(BenchReport, SvgDrawsOneErrorBarPerTimedRow) {
+  std::vector<BenchRow> rows = {timed("a", 10, 9, 12, 0.05), timed("b", 100, 80, 130, 0.01),
+                                timed("c", 1, kNoQuartile, kNoQuartile, 0.2)};
+  const std::string svg = formatSvgPlot("s", rows);
+  EXPECT_EQ(countOf(svg, "class=\"error-bar\""), 2u);  // c has no quartiles: no bar
+  EXPECT_NE(svg.find("frame q1-q3 80.0-130 ms"), std::string::npos);
+  EXPECT_NE(svg.find("frame time q1-q3"), std::string::npos);  // the legend
+  // Its ends: q1 and q3 on the log axis (decades 1 to 1000 over 480 px from x = 80).
+  const double px80 = 80 + (std::log10(80.0) - 0) / 3 * 480, px130 = 80 + std::log10(130.0) / 3 * 480;
+  char want[64];
+  std::snprintf(want, sizeof want, "M%.1f", px80);
+  EXPECT_NE(svg.find(want), std::string::npos) << want;
+  std::snprintf(want, sizeof want, "H%.1f", px130);
+  EXPECT_NE(svg.find(want), std::string::npos) << want;
+}
