@@ -76,22 +76,9 @@ size_t countOf(const std::string& text, const std::string& what) {
   return n;
 }
 
-// The tiny scene: a ground plane, a thin box occluder 1 m up, a 1 m square light 3 m up.
-fs::path writeTinyScene() {
-  fs::path p = tempDir() / "tiny.json";
-  std::ofstream(p) << R"({
-  "models": [
-    {"shape": "plane", "size": [4, 4], "color": [0.8, 0.8, 0.8]},
-    {"shape": "box", "size": [1, 0.05, 1], "translation": [0, 1, 0], "color": [0.7, 0.3, 0.2]}
-  ],
-  "lights": [
-    {"type": "rect", "position": [0, 3, 0], "direction": [0, -1, 0], "up": [0, 0, -1],
-     "size": [1, 1], "intensity": 30}
-  ],
-  "camera": {"position": [2.5, 2.5, 3.5], "target": [0, 0.4, 0], "fov_y_deg": 45}
-})";
-  return p;
-}
+// The tiny scene (tests/bench/tiny.json): a ground plane, a thin box occluder 1 m up, a 1 m
+// square light 3 m up.
+fs::path writeTinyScene() { return fs::path(PENUMBRA_SOURCE_DIR) / "tests/bench/tiny.json"; }
 
 // What --quick promises: (method, params) once each.
 const std::vector<std::pair<std::string, std::string>> kQuickRuns = {

@@ -25,22 +25,9 @@ fs::path tempDir() {
   return d;
 }
 
-// A ground plane, a thin box occluder 1 m up, a 1 m square light 3 m up (tests/app/bench_test.cpp's).
-scene::Scene tinyScene() {
-  fs::path p = tempDir() / "tiny.json";
-  std::ofstream(p) << R"({
-  "models": [
-    {"shape": "plane", "size": [4, 4], "color": [0.8, 0.8, 0.8]},
-    {"shape": "box", "size": [1, 0.05, 1], "translation": [0, 1, 0], "color": [0.7, 0.3, 0.2]}
-  ],
-  "lights": [
-    {"type": "rect", "position": [0, 3, 0], "direction": [0, -1, 0], "up": [0, 0, -1],
-     "size": [1, 1], "intensity": 30}
-  ],
-  "camera": {"position": [2.5, 2.5, 3.5], "target": [0, 0.4, 0], "fov_y_deg": 45}
-})";
-  return scene::loadScene(p.string());
-}
+// A ground plane, a thin box occluder 1 m up, a 1 m square light 3 m up (shared with
+// tests/app/bench_test.cpp).
+scene::Scene tinyScene() { return scene::loadScene(std::string(PENUMBRA_SOURCE_DIR) + "/tests/bench/tiny.json"); }
 
 platform::Context& context() {
   static std::unique_ptr<platform::Context> c = platform::createHeadlessContext();
