@@ -36,35 +36,22 @@ CpuShadowResult computeCpuShadow(const scene::Scene& scene, render::Renderer& re
   }
   if (!bars.empty()) bars.back()->finish();
 
-  out.factors.resize(scene.lights.size());
-  out.rays = Image(width, height, {"Y"});
-  double depthMs = 0.0;
+  render::CpuShadow gathered = render::gatherCpuShadow(renderer, traced, irradianceRatio);
   nlohmann::json perLight = nlohmann::json::array();
-  raytrace::Stats total;
   for (size_t l = 0; l < traced.lights.size(); ++l) {
-    if (!traced.lights[l].traced) {
+    const raytrace::Stats& st = traced.lights[l].result.stats;
+    if (traced.lights[l].traced)
+      perLight.push_back({{"rays_per_pixel_mean", st.raysPerPixelMean}, {"tracing_ms", st.tracingMs}});
+    else
       perLight.push_back(nullptr);
-      continue;
-    }
-    const raytrace::VisibilityResult& v = traced.lights[l].result;
-    out.factors[l] = irradianceRatio ? v.irradianceRatio : v.attenuation;
-    for (size_t i = 0; i < out.rays.data().size(); ++i) out.rays.data()[i] += v.raysPerPixel.data()[i];
-    depthMs += v.stats.depthImagesMs;
-    out.traceMs += v.stats.tracingMs;
-    total.raysTotal += v.stats.raysTotal;
-    total.raysPerPixelMax = std::max(total.raysPerPixelMax, v.stats.raysPerPixelMax);
-    total.raysPerPixelMean += v.stats.raysPerPixelMean;
-    total.shadedPixels = std::max(total.shadedPixels, v.stats.shadedPixels);
-    perLight.push_back({{"rays_per_pixel_mean", v.stats.raysPerPixelMean}, {"tracing_ms", v.stats.tracingMs}});
   }
-  PENUMBRA_CHECK(lightIndex >= 0 && lightIndex < static_cast<int>(out.factors.size()), "light index");
-  out.factor = out.factors[lightIndex];
-  if (out.factor.width() == 0) {  // a light not traced (no shadow pass): unshadowed where covered
-    out.factor = Image(width, height, {"Y", "A"});
-    const Image pos = renderer.readPositions();
-    for (int y = 0; y < height; ++y)
-      for (int x = 0; x < width; ++x) out.factor.at(x, y, 0) = out.factor.at(x, y, 1) = pos.at(x, y, 3);
-  }
+  out.factors = gathered.factors;
+  PENUMBRA_CHECK(lightIndex >= 0 && lightIndex < static_cast<int>(gathered.factors.size()), "light index");
+  out.factor = gathered.factors[lightIndex];
+  out.rays = std::move(gathered.rays);
+  const raytrace::Stats& total = gathered.total;
+  const double depthMs = total.depthImagesMs;
+  out.traceMs = total.tracingMs;
   out.precomputeMs = bvhMs + depthMs;
   const int cells = s.lightCells * s.lightCells;
   if (compareBruteForce && s.method == shadow::Method::kCbrt && s.coherence && traced.lights[lightIndex].traced) {

@@ -13,7 +13,7 @@ namespace penumbra::app {
 
 struct CpuShadowResult {
   Image factor;  // light `light`'s: Y = ATT (or the irradiance ratio), A = coverage; row 0 at the top
-  std::vector<Image> factors;  // per light: as factor; empty for a light the plan does not trace
+  std::vector<Image> factors;  // per light: as factor; unshadowed where covered for a light not traced
   Image rays;    // Y = shadow rays traced per pixel, all lights together
   double precomputeMs = 0.0;  // BVH and depth images
   double traceMs = 0.0;

@@ -158,11 +158,9 @@ int runRender(RenderOptions& o) {
   if (kind == OutputKind::kColor && raysImage.width() > 0 && ext == ".exr") {
     // Offline stills also carry the attenuation (Y: light --light's; with several lights
     // also Y0, Y1, ... one per light, 1 for a light not traced) and the shadow rays per pixel.
-    const Image coverage = out.channel(3);  // a light not traced: unshadowed where covered
     Image full = withChannel(out, shadowImage, "Y");
-    if (lightFactors.size() > 1)
-      for (size_t l = 0; l < lightFactors.size(); ++l)
-        full = withChannel(full, lightFactors[l].width() > 0 ? lightFactors[l] : coverage, "Y" + std::to_string(l));
+    if (lightFactors.size() > 1)  // a light not traced: unshadowed where covered
+      for (size_t l = 0; l < lightFactors.size(); ++l) full = withChannel(full, lightFactors[l], "Y" + std::to_string(l));
     out = withChannel(full, raysImage, "rays");
   }
   if (!out.allFinite()) throw InternalError("the rendered image holds a non-finite value");

@@ -76,23 +76,11 @@ CpuTrace traceCpu(const scene::Scene& scene, render::Renderer& r, const ShadowSe
   } catch (const raytrace::Cancelled&) {
     throw Interrupted("interrupted");
   }
+  const render::CpuShadow gathered = render::gatherCpuShadow(r, traced, irradianceRatio);
   CpuTrace out;
-  double depthMs = 0.0;
-  for (const render::CpuPassResult::Light& l : traced.lights) {
-    if (!l.traced) continue;
-    depthMs += l.result.stats.depthImagesMs;
-    out.times.frameMs += l.result.stats.tracingMs;
-  }
-  out.times.precomputeMs = bvhMs + depthMs;
-  if (!traced.lights.empty() && traced.lights[0].traced) {
-    const raytrace::VisibilityResult& v = traced.lights[0].result;
-    out.factor = irradianceRatio ? v.irradianceRatio : v.attenuation;
-  } else {  // light 0 not traced (nothing to shadow, out of view): unshadowed where covered
-    out.factor = Image(width, height, {"Y", "A"});
-    const Image pos = r.readPositions();
-    for (int y = 0; y < height; ++y)
-      for (int x = 0; x < width; ++x) out.factor.at(x, y, 0) = out.factor.at(x, y, 1) = pos.at(x, y, 3);
-  }
+  out.times.precomputeMs = bvhMs + gathered.total.depthImagesMs;
+  out.times.frameMs = gathered.total.tracingMs;
+  out.factor = gathered.factors.at(0);  // light 0's (unshadowed where covered if not traced)
   return out;
 }
 

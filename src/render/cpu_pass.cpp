@@ -1,6 +1,8 @@
 // runCpuPasses: G-buffer receivers -> raytrace integrators -> the renderer's shadow inputs.
 #include "render/cpu_pass.h"
 
+#include <algorithm>
+
 #include "core/error.h"
 #include "raytrace/primary_hits.h"
 #include "raytrace/trace_light.h"
@@ -43,6 +45,37 @@ CpuPassResult runCpuPasses(Renderer& renderer, const raytrace::EmbreeScene& embr
   for (size_t l = 0; l < out.lights.size(); ++l)
     if (out.lights[l].traced)
       renderer.setShadowImage(static_cast<int>(l), out.lights[l].result.attenuation.channel(0));
+  return out;
+}
+
+CpuShadow gatherCpuShadow(const Renderer& renderer, const CpuPassResult& traced, bool irradianceRatio) {
+  const int w = renderer.frameWidth(), h = renderer.frameHeight();
+  CpuShadow out;
+  out.rays = Image(w, h, {"Y"});
+  Image unshadowed;  // Y = A = coverage, made when a light needs it
+  for (const CpuPassResult::Light& l : traced.lights) {
+    out.traced.push_back(l.traced);
+    if (!l.traced) {
+      if (unshadowed.width() == 0) {
+        const Image pos = renderer.readPositions();
+        unshadowed = Image(w, h, {"Y", "A"});
+        for (int y = 0; y < h; ++y)
+          for (int x = 0; x < w; ++x) unshadowed.at(x, y, 0) = unshadowed.at(x, y, 1) = pos.at(x, y, 3);
+      }
+      out.factors.push_back(unshadowed);
+      continue;
+    }
+    const raytrace::VisibilityResult& v = l.result;
+    out.factors.push_back(irradianceRatio ? v.irradianceRatio : v.attenuation);
+    for (size_t i = 0; i < out.rays.data().size(); ++i) out.rays.data()[i] += v.raysPerPixel.data()[i];
+    raytrace::Stats& t = out.total;
+    t.raysTotal += v.stats.raysTotal;
+    t.raysPerPixelMean += v.stats.raysPerPixelMean;
+    t.raysPerPixelMax = std::max(t.raysPerPixelMax, v.stats.raysPerPixelMax);
+    t.shadedPixels = std::max(t.shadedPixels, v.stats.shadedPixels);
+    t.depthImagesMs += v.stats.depthImagesMs;
+    t.tracingMs += v.stats.tracingMs;
+  }
   return out;
 }
 

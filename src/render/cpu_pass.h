@@ -44,4 +44,18 @@ CpuPassResult runCpuPasses(Renderer& renderer, const raytrace::EmbreeScene& embr
                            int width, int height,
                            const std::function<raytrace::ProgressCallback(int light)>& progress = {});
 
+// runCpuPasses' results gathered per light and over all lights (what `penumbra render` and
+// the bench report).
+struct CpuShadow {
+  // Per light: ATT, or with irradianceRatio the irradiance ratio (Y) and the coverage (A); a
+  // light the plan does not trace is unshadowed where covered (Y = A).
+  std::vector<Image> factors;
+  std::vector<bool> traced;  // per light: whether it was traced
+  Image rays;                // Y: shadow rays traced per pixel, every light together
+  // Over the traced lights: rays and per-pixel means summed, the per-pixel maximum and the
+  // shaded pixels the largest, depth-image and tracing times summed.
+  raytrace::Stats total;
+};
+CpuShadow gatherCpuShadow(const Renderer& renderer, const CpuPassResult& traced, bool irradianceRatio);
+
 }  // namespace penumbra::render
