@@ -12,6 +12,7 @@ function(penumbra_add_test name)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(platform)
 add_subdirectory(compare)
 add_subdirectory(scene)
 add_subdirectory(shadow)

@@ -25,6 +25,7 @@ CLI::App* addInitTestCommand(CLI::App& cli, InitTestOptions& o) {
 
 int runInitTest(InitTestOptions& o) {
   std::error_code ec;
+  const bool existed = fs::exists(o.dir, ec);
   fs::create_directories(o.dir, ec);
   if (ec || !fs::is_directory(o.dir)) throw InputError(o.dir + ": cannot create the folder");
   const std::string name = fs::path(o.scene).stem().string() + "_" + o.method;
@@ -36,7 +37,22 @@ int runInitTest(InitTestOptions& o) {
   r.width = o.width;
   r.height = o.height;
   r.out = golden.string();
-  if (int code = runRender(r); code != 0) return code;
+  // A render that fails (a bad scene, device or flag) leaves no folder it made behind.
+  auto dropMadeFolder = [&] {
+    std::error_code e;
+    if (!existed && fs::is_empty(dir, e)) fs::remove(dir, e);
+  };
+  int code = 0;
+  try {
+    code = runRender(r);
+  } catch (...) {
+    dropMadeFolder();
+    throw;
+  }
+  if (code != 0) {
+    dropMadeFolder();
+    return code;
+  }
 
   char tolerance[96];
   std::snprintf(tolerance, sizeof tolerance, "--max-diff %g --max-fraction %g", compare::kRecommendedMaxDiff,

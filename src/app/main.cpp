@@ -4,6 +4,7 @@
 // images differ).
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -12,6 +13,7 @@
 #include "core/interrupt.h"
 #include "core/parallel.h"
 #include "core/text.h"
+#include "platform/context.h"
 #include "shadow/settings_schema.h"
 
 namespace {
@@ -47,6 +49,18 @@ int main(int argc, char** argv) {
   app::InitTestOptions initTest;
   CLI::App* initTestCmd = app::addInitTestCommand(cli, initTest);
   CLI::App* flagsCmd = cli.add_subcommand("flags", "print the shadow flags as a Markdown table (the README's)");
+  // The EGL device of headless runs: listed by `penumbra devices` (or --devices), picked with
+  // --gpu-device I on the commands that make a headless context, or PENUMBRA_GPU_DEVICE=I.
+  CLI::App* devicesCmd = cli.add_subcommand(
+      "devices", "list the EGL devices for headless runs (index, software or hardware, names) and the default");
+  bool listDevices = false;
+  cli.add_flag("--devices", listDevices, "same as `penumbra devices`");
+  std::string gpuDevice;
+  std::vector<CLI::Option*> gpuDeviceOpts;
+  for (CLI::App* cmd : {renderCmd, benchCmd, initTestCmd})
+    gpuDeviceOpts.push_back(cmd->add_option("--gpu-device", gpuDevice,
+                    "EGL device index for the headless context (`penumbra devices` lists them); "
+                    "overrides PENUMBRA_GPU_DEVICE; no fallback when it fails"));
   // `penumbra SCENE` is `penumbra view SCENE`.
   std::string bareScene;
   cli.add_option("scene", bareScene, "scene file (.json, .gltf, .glb): opens the previewer");
@@ -62,6 +76,9 @@ int main(int argc, char** argv) {
   }
   try {
     auto threadLimit = threadLimitFromEnvironment();  // PENUMBRA_THREADS
+    for (CLI::Option* opt : gpuDeviceOpts)
+      if (opt->count() > 0) platform::requestGpuDevice(gpuDevice);
+    if (devicesCmd->parsed() || listDevices) return std::printf("%s", platform::formatEglDevices().c_str()) < 0 ? 1 : 0;
     if (renderCmd->parsed()) return finished(app::runRender(render));
     if (viewCmd->parsed()) return finished(app::runView(view));
     if (planCmd->parsed()) return finished(app::runPlan(plan));

@@ -12,3 +12,6 @@ add_dependencies(hostile_input_test penumbra)
 penumbra_add_test(compare_cli_test SOURCES compare_cli_test.cpp cli_run.cpp
   LIBS penumbra_core LABELS app)
 add_dependencies(compare_cli_test penumbra)
+# The EGL device of headless runs: `penumbra devices`, PENUMBRA_GPU_DEVICE / --gpu-device.
+penumbra_add_test(device_test SOURCES device_test.cpp cli_run.cpp LIBS penumbra_core LABELS app)
+add_dependencies(device_test penumbra)

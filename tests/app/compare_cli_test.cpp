@@ -181,6 +181,14 @@ TEST(CompareCli, InitTestWritesAGoldenAndAnAddTestThatPassesAndCanFail) {
   ASSERT_EQ(runPenumbra("render " + scenePath("boxes.json") + " --width 40 --height 30 --method none --out " + q(golden)).code, 0);
   EXPECT_NE(std::system(("ctest --test-dir " + build + " >/dev/null 2>&1").c_str()), 0);
   EXPECT_EQ(runPenumbra("init-test /nonexistent/scene.json " + q(dir)).code, 2);
+  // A failed render leaves no folder that init-test made, and keeps one that was there.
+  const fs::path fresh = tempDir() / "init_fresh";
+  fs::remove_all(fresh);
+  EXPECT_EQ(runPenumbra("init-test /nonexistent/scene.json " + q(fresh)).code, 2);
+  EXPECT_FALSE(fs::exists(fresh));
+  EXPECT_EQ(runPenumbra("init-test " + scenePath("boxes.json") + " " + q(fresh) + " --gpu-device 999").code, 2);
+  EXPECT_FALSE(fs::exists(fresh));
+  EXPECT_TRUE(fs::is_directory(dir));
 }
 
 TEST(CompareCli, RenderBackgroundMakesTheColourOpaqueOverIt) {
