@@ -51,17 +51,16 @@ std::vector<BenchRun> benchRuns(bool quick) {
 }
 
 BenchConfig benchConfig(bool quick, int width, int height, int frames) {
-  BenchConfig c;
-  c.width = width;
-  c.height = height;
-  c.frames = frames;
-  c.quick = quick;
-  c.repetitions = kRepetitions;
-  c.referenceCells = quick ? 16 : 32;
-  c.ratioWidth = quick ? 320 : 1280;
-  c.ratioHeight = quick ? 180 : 720;
-  c.ratioRepetitions = quick ? 1 : kRepetitions;
-  return c;
+  return BenchConfig{.width = width,
+                     .height = height,
+                     .frames = frames,
+                     .repetitions = kRepetitions,
+                     .referenceCells = quick ? 16 : 32,
+                     .ratios = true,
+                     .ratioWidth = quick ? 320 : 1280,
+                     .ratioHeight = quick ? 180 : 720,
+                     .ratioRepetitions = quick ? 1 : kRepetitions,
+                     .quick = quick};
 }
 
 ShadowSettings referenceSettings(int cells) { return benchSettings(Method::kRaytrace, 1, 512, cells); }
