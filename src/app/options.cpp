@@ -81,9 +81,7 @@ void finishShadowOptions(RenderOptions& o) {
       throw InputError("--" + std::string(e.what()));
     }
   }
-  for (const auto& [name, arg] : o.lightArgs)
-    for (const shadow::LightSettingSpec& spec : shadow::lightSettingSpecs())
-      if (name == spec.value.name) shadow::applyLightSettingArgument(o.shadow, spec, arg);
+  for (const auto& [name, arg] : o.lightArgs) shadow::applyLightSettingArgument(o.shadow, name, arg);
 }
 
 }  // namespace penumbra::app

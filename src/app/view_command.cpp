@@ -56,8 +56,7 @@ void applyExplicitFlags(const ViewOptions& o, ui::ViewerSettings& s) {
     shadow::setShadowSetting(s.shadow, name, value);  // checked when parsed
   }
   for (const auto& [name, arg] : o.render.lightArgs)  // checked by finishShadowOptions
-    for (const shadow::LightSettingSpec& spec : shadow::lightSettingSpecs())
-      if (name == spec.value.name) shadow::applyLightSettingArgument(s.shadow, spec, arg);
+    shadow::applyLightSettingArgument(s.shadow, name, arg);
   if (given("--width")) s.width = o.render.width;
   if (given("--height")) s.height = o.render.height;
 }

@@ -65,6 +65,7 @@ bool Viewer::openScene(const std::string& path, bool keepView, std::unique_ptr<s
     // Replace in dependency order: the worker, the renderers, then the scene they reference.
     loaded_.still.reset();
     loaded_.stillRenderer.reset();
+    if (loaded_.renderer) earlierStarts_ += loaded_.renderer->precomputeStarts();
     loaded_.renderer = std::move(renderer);
     loaded_.scene = std::move(s);
     loaded_.still = std::make_unique<StillJob>(*loaded_.scene);
@@ -145,7 +146,6 @@ void Viewer::frame() {
       if (lightDirty_) r.setLight(0, lightForRenderer());  // restarts light 0's precompute only
       settingsDirty_ = lightDirty_ = false;
       renderDirty_ = true;
-      if (r.precomputeStarts() != startsBefore) ++precomputeStarts_;
       // A change the precompute depends on: coalesce the next one.
       if (!r.precomputeValid() || r.precomputeStarts() != startsBefore) rebuild_.restarted(uptime_.elapsedMs());
     }
@@ -232,7 +232,7 @@ void Viewer::writeStats() const {
   const render::Renderer& r = *loaded_.renderer;
   nlohmann::json j;
   j["frames"] = frameLog_.frames();
-  j["precompute_starts"] = precomputeStarts_;
+  j["precompute_starts"] = precomputeStarts();
   j["scene"] = info_.scenePath;
   j["load_error"] = info_.loadError;
   j["message"] = state_.message;

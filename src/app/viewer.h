@@ -121,7 +121,9 @@ class Viewer {
   Stopwatch uptime_;  // the scheduler's clock
   ui::RebuildScheduler rebuild_;
   bool restartedThisFrame_ = false;
-  int precomputeStarts_ = 0;
+  int earlierStarts_ = 0;  // precompute starts of the renderers of scenes opened before
+  // Precompute starts since the previewer opened (whole or one light's), every scene's.
+  int precomputeStarts() const { return earlierStarts_ + loaded_.renderer->precomputeStarts(); }
   ui::AdaptiveResolution adaptive_;
 
   // What the display cache holds; it is redrawn when this or the rendered image changes.

@@ -49,7 +49,6 @@ void Viewer::stepPrecompute() {
   // build finishes sooner.
   const double budget = state_.settings.rebuildBudgetMs * (interacting_ ? 1.0 : kQuietRebuildFactor);
   restartedThisFrame_ = !r.precomputeValid();
-  if (restartedThisFrame_) ++precomputeStarts_;
   const int views = rebuild_.viewsFor(budget, restartedThisFrame_);
   if (views == 0) return;  // not paid for yet: this frame votes nothing
   const int doneBefore = r.lamViewsDone();
@@ -307,7 +306,7 @@ void Viewer::fillFrameInfo() {
   info_.precomputeMs = r.precomputeTimings().totalMs();
   info_.precomputeViewsMs = r.precomputeTimings().viewsMs;
   info_.precomputeMergeMs = r.precomputeTimings().mergeMs;
-  info_.precomputeStarts = precomputeStarts_;
+  info_.precomputeStarts = precomputeStarts();
   info_.epsilonMetres = r.epsilonMetres();
   info_.hasLam = r.lam() != nullptr;
   info_.viewsDone = info_.viewsTotal = info_.layersUsed = info_.layersMax = 0;

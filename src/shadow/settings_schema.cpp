@@ -214,6 +214,12 @@ void applyLightSettingArgument(ShadowSettings& s, const LightSettingSpec& spec, 
   spec.set(s, static_cast<int>(*light), arg.substr(eq + 1));
 }
 
+void applyLightSettingArgument(ShadowSettings& s, const std::string& name, const std::string& arg) {
+  for (const LightSettingSpec& spec : lightSettingSpecs())
+    if (name == spec.value.name) return applyLightSettingArgument(s, spec, arg);
+  throw InputError("--light-" + name + ": unknown per-light setting");
+}
+
 std::vector<int> lightsWithSettings(const ShadowSettings& s) {
   std::vector<int> all;
   for (const LightSettingSpec& spec : lightSettingSpecs())

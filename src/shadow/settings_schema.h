@@ -53,6 +53,8 @@ std::optional<LightSettingKey> parseLightSettingKey(const std::string& key);
 void setLightSetting(ShadowSettings& s, int light, const LightSettingSpec& spec, const std::string& value);
 // The command line's "I=V" for --light-<name>; throws InputError "--light-<name> <arg>: <problem>".
 void applyLightSettingArgument(ShadowSettings& s, const LightSettingSpec& spec, const std::string& arg);
+// The same for the row named `name` (InputError when no row has that name).
+void applyLightSettingArgument(ShadowSettings& s, const std::string& name, const std::string& arg);
 // Every light index any per-light row has a value for, ascending, each once.
 std::vector<int> lightsWithSettings(const ShadowSettings& s);
 const SettingSpec* findShadowSetting(const std::string& name);  // null: not a shadow setting
