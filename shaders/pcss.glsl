@@ -36,6 +36,9 @@ float pcssShadow(int slot, vec3 p, vec3 n, LightGpu L) {
   float dq = c.w;
   float res = v.params.w;
   float texelAngle = v.params.z;
+  // A face smaller than the maps lives in their lower-left res^2 texels (render/depth_views.h):
+  // the view's uv in [0, 1] is that corner's.
+  vec2 toMap = vec2(res) / vec2(textureSize(uHardMaps, 0).xy);
   float phi = 6.2831853 * fract(sin(dot(gl_FragCoord.xy, vec2(12.9898, 78.233))) * 43758.5453);
   // Receiver-plane depth: each tap compares against the depth q's tangent plane has at that
   // texel, not q's own (a wall seen obliquely is not its own blocker). 1 / depth is affine in
@@ -55,7 +58,7 @@ float pcssShadow(int slot, vec3 p, vec3 n, LightGpu L) {
   int blockers = 0;
   for (int i = 0; i < kPcssBlockerTaps; ++i) {
     vec2 t = uv + vogelTap(i, kPcssBlockerTaps, phi) * searchTexels / res;
-    float z = texture(uHardMaps, vec3(t, float(slot))).r;
+    float z = texture(uHardMaps, vec3(t * toMap, float(slot))).r;
     if (z <= 0.0) continue;
     float stored = linearDepthRz(z, v.params.x, v.params.y);
     if (stored * (1.0 + L.shade.z) < planeDepth(dq, gradW, t - uv)) {
@@ -74,7 +77,7 @@ float pcssShadow(int slot, vec3 p, vec3 n, LightGpu L) {
   float lit = 0.0;
   for (int i = 0; i < kPcssFilterTaps; ++i) {
     vec2 t = uv + vogelTap(i, kPcssFilterTaps, phi) * filterTexels / res;
-    float z = texture(uHardMaps, vec3(t, float(slot))).r;
+    float z = texture(uHardMaps, vec3(t * toMap, float(slot))).r;
     float stored = z <= 0.0 ? 1e30 : linearDepthRz(z, v.params.x, v.params.y);
     lit += planeDepth(dq, gradW, t - uv) <= stored * (1.0 + L.shade.z) ? 1.0 : 0.0;
   }

@@ -115,10 +115,16 @@ int runRender(RenderOptions& o) {
     stats.precomputeMergeMs = renderer.precomputeTimings().mergeMs;
     // "lam": the first LAM's (light 0's in a one-light scene); "lams": per light, null
     // for a light without one.
-    auto lamJson = [](const render::Lam& lam) {
+    auto faceResolutions = [](const render::Lam& lam) {
+      nlohmann::json r = nlohmann::json::array();
+      for (int f = 0; f < lam.faceCount(); ++f) r.push_back(lam.faceResolution(f));
+      return r;
+    };
+    auto lamJson = [&](const render::Lam& lam) {
       const render::LamStats& ls = lam.stats();
       return nlohmann::json{{"views", ls.viewsTotal},         {"faces", ls.faces},
-                            {"resolution", lam.config().resolution}, {"samples", lam.config().samples},
+                            {"resolution", lam.config().resolution}, {"face_resolutions", faceResolutions(lam)},
+                            {"samples", lam.config().samples},
                             {"layers_mean", ls.layersMean},   {"layers_max", ls.layersMax},
                             {"layers_used", ls.layersUsed},   {"bytes", ls.bytes},
                             {"scratch_bytes", ls.scratchBytes}, {"fallback_bytes", ls.fallbackBytes},
@@ -143,7 +149,7 @@ int runRender(RenderOptions& o) {
     for (const shadow::LightFace& f : lp.faces) names.push_back(shadow::faceName(f.kind));
     faces.push_back(names);
     lightPasses.push_back({{"pass", shadow::passName(lp.pass)}, {"why", lp.why}, {"samples", lp.samples},
-                           {"resolution", lp.resolution}});
+                           {"resolution", lp.resolution}, {"face_resolutions", lp.faceResolutions}});
   }
   stats.extra["light_faces"] = faces;
   stats.extra["light_passes"] = lightPasses;

@@ -1,6 +1,8 @@
 // DepthImage rendering, continuity flags and pyramid; viewpoints and frusta for a light.
 #include "raytrace/depth_image.h"
 
+#include <algorithm>
+#include <cmath>
 #include <mutex>
 
 #include "core/error.h"
@@ -9,6 +11,7 @@
 #include "core/sampling.h"
 #include "raytrace/light_cells.h"
 #include "raytrace/shadow_tracer.h"
+#include "shadow/shadow_region.h"
 
 namespace penumbra::raytrace {
 
@@ -137,13 +140,29 @@ struct Rect {
   bool empty() const { return !(lo.x <= hi.x && lo.y <= hi.y); }
 };
 
-// Bounds of the scene's triangles clipped to `box` and to z >= zNear (z from the light's
-// plane, the same for every viewpoint since they all lie in it), projected into each view.
-std::vector<Rect> geometryBounds(const scene::Scene& scene, const Bounds3& box, const scene::Light& light,
-                                 float zNear, const std::vector<DepthImage>& views) {
+// Bounds of the scene's triangles clipped to `box`, projected into each view: the part of each
+// triangle in the view's frustum (z >= zNear along its axis, and inside its owned tangent
+// rectangle `owned[v]`; an unbounded one clips nothing sideways).
+std::vector<Rect> geometryBounds(const scene::Scene& scene, const Bounds3& box, float zNear,
+                                 const std::vector<DepthImage>& views, const std::vector<Rect>& owned) {
+  // The frustum's half-spaces dot(n, p) >= d per view, world space.
+  struct Plane {
+    glm::vec3 n;
+    float d;
+  };
+  std::vector<std::vector<Plane>> frusta(views.size());
+  for (size_t v = 0; v < views.size(); ++v) {
+    const DepthImage& d = views[v];
+    auto add = [&](const glm::vec3& n) { frusta[v].push_back({n, glm::dot(n, d.viewpoint)}); };
+    frusta[v].push_back({d.forward, zNear + glm::dot(d.forward, d.viewpoint)});
+    const Rect& o = owned[v];
+    if (std::isfinite(o.lo.x)) add(d.right - o.lo.x * d.forward);   // x >= lo.x z
+    if (std::isfinite(o.hi.x)) add(o.hi.x * d.forward - d.right);   // x <= hi.x z
+    if (std::isfinite(o.lo.y)) add(d.up - o.lo.y * d.forward);
+    if (std::isfinite(o.hi.y)) add(o.hi.y * d.forward - d.up);
+  }
   std::vector<Rect> total(views.size());
   std::mutex mutex;
-  const float nearPlane = zNear + glm::dot(light.direction, light.position);
   for (const scene::Mesh& mesh : scene.meshes) {
     const int tris = static_cast<int>(mesh.triangleCount());
     const int chunk = 4096;
@@ -158,19 +177,55 @@ std::vector<Rect> geometryBounds(const scene::Scene& scene, const Bounds3& box, 
           poly = clipToHalfSpace(poly, n, box.lo[axis]);
           if (poly.size() >= 3) poly = clipToHalfSpace(poly, -n, -box.hi[axis]);
         }
-        if (poly.size() >= 3) poly = clipToHalfSpace(poly, light.direction, nearPlane);
         if (poly.size() < 3) continue;
-        for (size_t v = 0; v < views.size(); ++v)
-          for (const glm::vec3& q : poly) {
+        for (size_t v = 0; v < views.size(); ++v) {
+          Polygon3 part = poly;
+          for (const Plane& h : frusta[v]) {
+            bool allIn = true, allOut = true;  // skip the clip when the plane misses the polygon
+            for (const glm::vec3& q : part) {
+              const bool in = glm::dot(h.n, q) >= h.d;
+              allIn = allIn && in;
+              allOut = allOut && !in;
+            }
+            if (allOut) part.clear();
+            else if (!allIn) part = clipToHalfSpace(part, h.n, h.d);
+            if (part.size() < 3) break;
+          }
+          if (part.size() < 3) continue;
+          for (const glm::vec3& q : part) {
             glm::vec3 p = views[v].toView(q);
             if (p.z > 0.0f) local[v].extend(glm::vec2(p.x, p.y) / p.z);
           }
+        }
       }
       std::lock_guard<std::mutex> lock(mutex);  // min/max merges: order-independent
       for (size_t v = 0; v < views.size(); ++v) total[v].extend(local[v]);
     });
   }
   return total;
+}
+
+// The tangent rectangle a view owns in its frame: a hemicube face's cone (shadow::hemicubeFaces),
+// everything for a single view.
+Rect ownedRect(shadow::FaceKind face) {
+  Rect r;
+  if (face == shadow::FaceKind::kSingle) {
+    r.lo = glm::vec2(-kInfinity);
+    r.hi = glm::vec2(kInfinity);
+  } else if (face == shadow::FaceKind::kFront) {
+    r.lo = glm::vec2(-1.0f);
+    r.hi = glm::vec2(1.0f);
+  } else {  // a side face: up is the light's direction
+    r.lo = glm::vec2(-1.0f, 0.0f);
+    r.hi = glm::vec2(1.0f);
+  }
+  return r;
+}
+
+float median(std::vector<float> v) {
+  if (v.empty()) return 0.0f;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
 }
 
 }  // namespace
@@ -184,20 +239,32 @@ std::vector<DepthImage> buildDepthImages(const EmbreeScene& embree, const scene:
   if (!(settings.nearFraction > 0.0f && settings.nearFraction < 1.0f))
     throw InputError("depth-image near fraction must be in (0, 1)");
   const std::vector<glm::vec2> params = depthViewpoints(settings.count, settings.cells, settings.seed);
-  std::vector<DepthImage> views(params.size());
-  for (size_t v = 0; v < views.size(); ++v) {
-    DepthImage& d = views[v];
+  // 0. The faces every viewpoint looks through: the render plan's rule on the light's region.
+  std::vector<shadow::LightFace> faces = {shadow::singleFace(light)};
+  if (!settings.singleView && shadow::needsHemicube(light, shadow::lightRegion(scene, light).bounds))
+    faces = shadow::hemicubeFaces(light);
+  const bool hemicube = faces.size() > 1;
+  std::vector<DepthImage> views;
+  for (size_t v = 0; v < params.size(); ++v) {
     // The parameters span the light's bounding square: the rect itself, or the square around a
     // disk (so that the viewpoints' hull holds the whole disk; on the disk's diagonals only,
     // rays to its rim at 0 and 90 degrees come from far outside it and stay hidden more).
     glm::vec2 u = params[v];
-    d.viewpoint = light.type == scene::LightType::kDisk
-                      ? light.position + light.radius * ((2 * u.x - 1) * light.right() + (2 * u.y - 1) * light.upOrtho())
-                      : light.pointAt(u);
-    d.forward = light.direction;
-    d.right = light.right();
-    d.up = light.upOrtho();
-    d.resolution = settings.resolution;
+    const glm::vec3 eye =
+        light.type == scene::LightType::kDisk
+            ? light.position + light.radius * ((2 * u.x - 1) * light.right() + (2 * u.y - 1) * light.upOrtho())
+            : light.pointAt(u);
+    for (const shadow::LightFace& f : faces) {
+      DepthImage d;
+      d.viewpoint = eye;
+      d.group = static_cast<int>(v);
+      d.face = hemicube ? f.kind : shadow::FaceKind::kSingle;
+      d.forward = hemicube ? f.axis : light.direction;
+      d.up = hemicube ? f.up : light.upOrtho();
+      d.right = !hemicube || f.kind == shadow::FaceKind::kFront ? light.right() : glm::normalize(glm::cross(f.up, f.axis));
+      d.resolution = settings.resolution;
+      views.push_back(d);
+    }
   }
 
   // 1. Ray origins exactly as the tracers offset them, and their depth range.
@@ -215,7 +282,7 @@ std::vector<DepthImage> buildDepthImages(const EmbreeScene& embree, const scene:
   // Margins from what the test needs (the origins' own offsets and float rounding of the
   // depths), never a fraction of the scene.
   const float zNear = settings.nearFraction * zMax;
-  const float zFar = zMax * (1.0f + 1e-3f) + 2.0f * glm::length(slack);
+  const float margin = 2.0f * glm::length(slack);
 
   // 2. H's bounding box: receivers and the light (its lateral extent, as a box), padded.
   Bounds3 box;
@@ -227,43 +294,103 @@ std::vector<DepthImage> buildDepthImages(const EmbreeScene& embree, const scene:
   // Padded by two texels of the images' resolution over the box (geometry that touches H only
   // within a texel is still rasterized where the tracer can see it; more geometry is always
   // safe, it only costs window) and by the origins' offsets.
-  const glm::vec3 pad = glm::vec3(2.0f * glm::length(box.extent()) / static_cast<float>(settings.resolution) +
-                                  2.0f * glm::length(slack));
+  const glm::vec3 pad = glm::vec3(2.0f * glm::length(box.extent()) / static_cast<float>(settings.resolution) + margin);
   box.lo -= pad;
   box.hi += pad;
-  std::vector<Rect> geometry = geometryBounds(scene, box, light, zNear, views);
+  std::vector<Rect> owned;
+  for (const DepthImage& d : views) owned.push_back(ownedRect(d.face));
+  std::vector<Rect> geometry = geometryBounds(scene, box, zNear, views, owned);
 
-  // 3. Per view: receivers' projections, H's projection (segments from each origin o to the
-  // light, cut at zNear: tangent (L - v)/zNear + (o - L)/z_o, extreme at the light's lateral
-  // extremes since 1/zNear > 1/z_o), and the clipped geometry.
+  // 3. Per view, its window (tangent rectangle) and depth range.
+  std::vector<Rect> windows(views.size());
+  std::vector<float> depths(views.size(), 0.0f);  // the receivers' median depth it sees (hemicube)
+  std::vector<float> allDepths;
   for (size_t v = 0; v < views.size(); ++v) {
     DepthImage& d = views[v];
-    Rect recv, hull;
-    glm::vec2 vl(glm::dot(d.viewpoint - light.position, light.right()),
-                 glm::dot(d.viewpoint - light.position, light.upOrtho()));
-    for (const glm::vec3& o : origins) {
-      glm::vec3 q = d.toView(o);
-      if (q.z <= zNear) continue;
-      glm::vec2 ol = glm::vec2(q.x, q.y) + vl;  // o's lateral position in the light's frame
-      recv.extend(glm::vec2(q.x, q.y) / q.z);
-      hull.extend(glm::vec2(q.x, q.y) / q.z);
-      float k = 1.0f / zNear - 1.0f / q.z;
-      hull.extend(glm::vec2(lr, lu) * k + ol / q.z - vl / zNear);
-      hull.extend(-glm::vec2(lr, lu) * k + ol / q.z - vl / zNear);
+    Rect recv;
+    float zFar = 0.0f;
+    std::vector<float> mine;
+    if (!hemicube) {
+      // Receivers' projections, H's projection (segments from each origin o to the light, cut
+      // at zNear: tangent (L - v)/zNear + (o - L)/z_o, extreme at the light's lateral extremes
+      // since 1/zNear > 1/z_o), and the clipped geometry.
+      Rect hull;
+      glm::vec2 vl(glm::dot(d.viewpoint - light.position, light.right()),
+                   glm::dot(d.viewpoint - light.position, light.upOrtho()));
+      for (const glm::vec3& o : origins) {
+        glm::vec3 q = d.toView(o);
+        if (q.z <= zNear) continue;
+        glm::vec2 ol = glm::vec2(q.x, q.y) + vl;  // o's lateral position in the light's frame
+        recv.extend(glm::vec2(q.x, q.y) / q.z);
+        hull.extend(glm::vec2(q.x, q.y) / q.z);
+        float k = 1.0f / zNear - 1.0f / q.z;
+        hull.extend(glm::vec2(lr, lu) * k + ol / q.z - vl / zNear);
+        hull.extend(-glm::vec2(lr, lu) * k + ol / q.z - vl / zNear);
+      }
+      Rect seen = recv;
+      seen.extend(geometry[v]);
+      seen.lo = glm::max(seen.lo, hull.lo);
+      seen.hi = glm::min(seen.hi, hull.hi);
+      if (seen.empty() || recv.empty()) continue;
+      windows[v] = seen;
+      zFar = zMax;
+    } else {
+      // The receivers and geometry in the face's cone; every segment's far end (an origin, or
+      // the light) bounds its depth.
+      const Rect& o = owned[v];
+      for (const glm::vec3& p : origins) {
+        glm::vec3 q = d.toView(p);
+        zFar = std::max(zFar, q.z);
+        if (q.z <= zNear) continue;
+        glm::vec2 t = glm::vec2(q.x, q.y) / q.z;
+        if (t.x < o.lo.x || t.x > o.hi.x || t.y < o.lo.y || t.y > o.hi.y) continue;
+        recv.extend(t);
+        mine.push_back(q.z);
+      }
+      zFar = std::max(zFar, 2.0f * std::max(lr, lu));
+      Rect seen = recv;
+      seen.extend(geometry[v]);
+      seen.lo = glm::max(seen.lo, o.lo);
+      seen.hi = glm::min(seen.hi, o.hi);
+      if (seen.empty()) continue;
+      windows[v] = seen;
+      depths[v] = median(mine);
+      allDepths.insert(allDepths.end(), mine.begin(), mine.end());
     }
-    Rect seen = recv;
-    seen.extend(geometry[v]);
-    seen.lo = glm::max(seen.lo, hull.lo);
-    seen.hi = glm::min(seen.hi, hull.hi);
-    if (seen.empty() || recv.empty()) continue;
+    d.zNear = zNear;
+    d.zFar = zFar * (1.0f + 1e-3f) + margin;
+    d.empty = false;
+  }
+  // The texel budget of each viewpoint among its faces: one footprint on the receivers.
+  if (hemicube) {
+    const float everyone = median(allDepths);
+    for (size_t first = 0; first < views.size(); first += faces.size()) {
+      std::vector<double> weight(faces.size(), 0.0);
+      double sumSq = 0.0;
+      for (size_t f = 0; f < faces.size(); ++f) {
+        const size_t v = first + f;
+        if (views[v].empty) continue;
+        const glm::vec2 ext = windows[v].hi - windows[v].lo;
+        weight[f] = static_cast<double>(std::max(ext.x, ext.y)) * (depths[v] > 0.0f ? depths[v] : everyone);
+        sumSq += weight[f] * weight[f];
+      }
+      for (size_t f = 0; f < faces.size(); ++f) {
+        const size_t v = first + f;
+        if (views[v].empty || !(sumSq > 0.0)) continue;
+        const double r = settings.resolution * weight[f] / std::sqrt(sumSq);
+        views[v].resolution = std::max(16, static_cast<int>(std::lround(r)));
+      }
+    }
+  }
+  for (size_t v = 0; v < views.size(); ++v) {
+    DepthImage& d = views[v];
+    if (d.empty) continue;
     // Pad by two texels (plus a floor for a degenerate extent) so edges are sampled inside.
+    const Rect& seen = windows[v];
     glm::vec2 ext = glm::max(seen.hi - seen.lo, glm::vec2(1e-6f * (1.0f + glm::length(seen.hi))));
-    glm::vec2 pad = ext * (2.0f / static_cast<float>(settings.resolution - 4));
+    glm::vec2 pad = ext * (2.0f / static_cast<float>(std::max(d.resolution - 4, 1)));
     d.tanLo = seen.lo - pad;
     d.tanHi = seen.lo + ext + pad;
-    d.zNear = zNear;
-    d.zFar = zFar;
-    d.empty = false;
   }
 
   // 4. Render.

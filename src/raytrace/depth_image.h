@@ -7,6 +7,7 @@
 #include "raytrace/embree_scene.h"
 #include "raytrace/progress.h"
 #include "raytrace/receivers.h"
+#include "shadow/light_view.h"
 
 namespace penumbra::raytrace {
 
@@ -22,6 +23,9 @@ struct DepthImageSettings {
   float continuityTolerance = 5e-3f;
   uint32_t seed = 1;         // places viewpoints beyond the first four
   float offsetScale = 1.0f;  // the shadow rays' origin offset scale (shadowRayOrigin)
+  // One image per viewpoint along the light's direction even where the light's shadow region
+  // calls for a hemicube's faces (see buildDepthImages): the comparison `--single-view` makes.
+  bool singleView = false;
 };
 
 // Perspective view from `viewpoint` (in the light's plane, see depthViewpoints) along the
@@ -60,6 +64,10 @@ class DepthImage {
   };
 
   glm::vec3 viewpoint{0.0f}, forward{0.0f, -1.0f, 0.0f}, right{1.0f, 0.0f, 0.0f}, up{0.0f, 0.0f, -1.0f};
+  // The viewpoint's index: the images of one viewpoint (its hemicube faces, or its one image)
+  // split the directions from it between them, so that together they see every segment once.
+  int group = 0;
+  shadow::FaceKind face = shadow::FaceKind::kSingle;
   glm::vec2 tanLo{-1.0f}, tanHi{1.0f};
   float zNear = 0.0f;  // metres: the image (and the ray test) covers z >= zNear only
   float zFar = 0.0f;   // metres: the farthest receiver (plus a margin)
@@ -117,14 +125,28 @@ class DepthImage {
 // often hidden from all of them and count as blocked (M = 1 is the centre's hard shadow).
 std::vector<glm::vec2> depthViewpoints(int count, int cells, uint32_t seed);
 
-// Builds the M images for shadow rays from these receivers to this light.
+// Builds the images for shadow rays from these receivers to this light: M viewpoints, each
+// with one image or, where the light's shadow region reaches further than kSingleFaceTan off
+// its axis (shadow::needsHemicube, the render plan's rule: a room), one per hemicube face.
 //
-// Frustum: every shadow segment lies in H = hull(receivers' ray origins, light). Each image
-// covers the projection of the scene's triangles clipped to H's bounding box and to z >= zNear,
-// plus the receivers, intersected with the projection of H itself: outside it, a ray meets no
-// geometry, so the tracer counts such stretches as unblocked. zNear = nearFraction * the
-// farthest receiver's depth: closer to the light, segments fan out without bound in the image;
-// occluders nearer to the light than zNear are ignored (documented limitation).
+// One image per viewpoint: every shadow segment lies in H = hull(receivers' ray origins,
+// light). Each image covers the projection of the scene's triangles clipped to H's bounding
+// box and to z >= zNear, plus the receivers, intersected with the projection of H itself:
+// outside it, a ray meets no geometry, so the tracer counts such stretches as unblocked.
+// zNear = nearFraction * the farthest receiver's depth: closer to the light, segments fan out
+// without bound in the image; occluders nearer to the light than zNear are ignored
+// (documented limitation).
+//
+// Hemicube faces (shadow::hemicubeFaces): face f of a viewpoint owns the directions from it in
+// f's cone (the front face's tangent square [-1, 1]^2, a side face's [-1, 1] x [0, 1]), so the
+// faces of one viewpoint see every point in front of the light exactly once (up to two texels
+// of overlap at their seams) at a bounded angle: no texel stretches over a wall seen edge-on.
+// Each covers what of H's box holds geometry or receivers in its cone beyond zNear along its
+// own axis; a face with nothing there is empty (a segment passing through it meets nothing).
+// The viewpoint's texel budget, settings.resolution^2, is shared among its faces so that their
+// texels have one footprint on the receivers: face f gets R_f proportional to its window's
+// tangent extent times its receivers' median depth along its axis (the median of all of them
+// for a face holding none: its occluders shadow the others'), sum R_f^2 = R^2, R_f >= 16.
 std::vector<DepthImage> buildDepthImages(const EmbreeScene& embree, const scene::Scene& scene,
                                          const scene::Light& light, const Receivers& receivers,
                                          const DepthImageSettings& settings, const ProgressSpan& progress);

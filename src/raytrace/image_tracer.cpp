@@ -233,7 +233,12 @@ March march(const DepthImage& img, const glm::vec3& q0, const glm::vec3& q1, flo
 
 ImageTracer::ImageTracer(std::vector<DepthImage> images, ImageTracerSettings settings)
     : images_(std::move(images)), settings_(settings) {
-  PENUMBRA_CHECK(!images_.empty() && images_.size() <= 64, "image tracer: need 1 to 64 depth images");
+  PENUMBRA_CHECK(!images_.empty(), "image tracer: need at least one depth image");
+  // One group per viewpoint: consecutive images of one `group` (buildDepthImages' order).
+  for (size_t i = 0; i < images_.size(); ++i)
+    if (i == 0 || images_[i].group != images_[i - 1].group) groups_.push_back(static_cast<int>(i));
+  groups_.push_back(static_cast<int>(images_.size()));
+  PENUMBRA_CHECK(groups_.size() - 1 <= 64, "image tracer: need 1 to 64 viewpoints");
 }
 
 bool ImageTracer::occluded(const glm::vec3& origin, const glm::vec3& lightPoint) const {
@@ -242,10 +247,10 @@ bool ImageTracer::occluded(const glm::vec3& origin, const glm::vec3& lightPoint)
   // light point does, so it usually settles the ray alone.
   std::array<int, 64> order;
   std::array<float, 64> dist;
-  const int m = static_cast<int>(images_.size());
+  const int m = static_cast<int>(groups_.size()) - 1;
   for (int i = 0; i < m; ++i) {
     order[i] = i;
-    glm::vec3 d = images_[i].viewpoint - lightPoint;
+    glm::vec3 d = images_[groups_[i]].viewpoint - lightPoint;
     dist[i] = glm::dot(d, d);
   }
   std::sort(order.begin(), order.begin() + m, [&](int x, int y) { return dist[x] < dist[y] || (dist[x] == dist[y] && x < y); });
@@ -253,13 +258,18 @@ bool ImageTracer::occluded(const glm::vec3& origin, const glm::vec3& lightPoint)
   IntervalList unresolved, next;
   unresolved.add(0.0f, 1.0f);
   for (int oi = 0; oi < m; ++oi) {
-    const DepthImage& img = images_[order[oi]];
-    if (img.empty) return false;  // sees nothing anywhere: every stretch is unblocked
-    const glm::vec3 q0 = img.toView(origin), q1 = img.toView(end);
+    // The viewpoint's images split its directions: each marches the stretches in its window
+    // (a face's window overlaps its neighbours' by two texels at most: marched twice, the
+    // union of what each hides stays hidden).
     next.clear();
-    for (int u = 0; u < unresolved.size(); ++u)
-      if (march(img, q0, q1, unresolved[u].t0, unresolved[u].t1, settings_.relativeBias, next) == March::kBlocked)
-        return true;
+    for (int i = groups_[order[oi]]; i < groups_[order[oi] + 1]; ++i) {
+      const DepthImage& img = images_[i];
+      if (img.empty) continue;  // sees nothing: every stretch in its window is unblocked
+      const glm::vec3 q0 = img.toView(origin), q1 = img.toView(end);
+      for (int u = 0; u < unresolved.size(); ++u)
+        if (march(img, q0, q1, unresolved[u].t0, unresolved[u].t1, settings_.relativeBias, next) == March::kBlocked)
+          return true;
+    }
     if (next.empty()) return false;
     unresolved = next;
   }

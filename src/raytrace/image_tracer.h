@@ -14,7 +14,8 @@ struct ImageTracerSettings {
   float relativeBias = 2e-4f;
 };
 
-// Tests a segment against the depth images (see occluded()). Holds the images; thread-safe.
+// Tests a segment against the depth images (see occluded()). Holds the images (consecutive
+// images of one `group` are one viewpoint's faces, at most 64 viewpoints); thread-safe.
 // Valid for segments from the receivers the images were built for to the light (inside the
 // hull their frusta cover); anything outside that hull counts as empty space.
 class ImageTracer final : public ShadowTracer {
@@ -34,8 +35,9 @@ class ImageTracer final : public ShadowTracer {
   //     ray passes through that surface or behind a silhouette. It is *blocked* for sure where
   //     the ray crosses the surface inside an interior texel (continuous with its four
   //     neighbours, so the surface really spans the crossing point, no silhouette near).
-  // Combining: images are taken nearest viewpoint to lightPoint first; each one marches only
-  // the stretches all earlier images found hidden. Result: blocked at the first sure crossing,
+  // Combining: viewpoints are taken nearest to lightPoint first (a viewpoint's hemicube faces
+  // together act as one image: each marches the part of a stretch in its window); each
+  // viewpoint marches only the stretches all earlier ones found hidden. Result: blocked at the first sure crossing,
   // unblocked as soon as every stretch has been seen in front of the surfaces by some image,
   // blocked if a stretch stays hidden from every image (it lies inside or behind geometry from
   // every viewpoint: a genuine blocker, unless a gap between occluders hides from them all,
@@ -47,6 +49,7 @@ class ImageTracer final : public ShadowTracer {
 
  private:
   std::vector<DepthImage> images_;
+  std::vector<int> groups_;  // viewpoint g's images are [groups_[g], groups_[g + 1])
   ImageTracerSettings settings_;
 };
 

@@ -10,6 +10,7 @@ CbrtSettings cbrtSettings(const shadow::ShadowSettings& s) {
   c.cells = s.lightCells;
   c.depth.count = s.depthImages;
   c.depth.resolution = s.depthImageSize;
+  c.depth.singleView = s.singleView;
   c.tracer = s.embreeTracer ? TracerKind::kEmbree : TracerKind::kImage;
   c.coherence.enabled = s.coherence;
   c.seed = s.seed;

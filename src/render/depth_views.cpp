@@ -27,7 +27,6 @@ DepthViews::DepthViews(int resolution, int capacity)
 void DepthViews::render(const GpuScene& scene, const std::vector<shadow::LightView>& views, int first,
                         int count) {
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
-  glViewport(0, 0, resolution_, resolution_);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_GREATER);  // reversed Z
   glDepthMask(GL_TRUE);
@@ -35,6 +34,10 @@ void DepthViews::render(const GpuScene& scene, const std::vector<shadow::LightVi
   program_.use();
   const GLint loc = program_.location("uViewProj");
   for (int i = 0; i < count; ++i) {
+    // A view smaller than the maps uses their lower-left corner (its own texel grid).
+    const int r = views[first + i].resolution;
+    PENUMBRA_CHECK(r >= 1 && r <= resolution_, "a view's resolution is at most its maps'");
+    glViewport(0, 0, r, r);
     glNamedFramebufferTextureLayer(fbo_.id(), GL_DEPTH_ATTACHMENT, maps_.id(), 0, i);
     glClearDepthf(0.0f);
     glClear(GL_DEPTH_BUFFER_BIT);

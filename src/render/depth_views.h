@@ -19,7 +19,8 @@ class DepthViews {
   // Room for `capacity` views of resolution x resolution texels.
   DepthViews(int resolution, int capacity);
 
-  // Renders views[first .. first+count) into slots 0 .. count-1 (count <= capacity).
+  // Renders views[first .. first+count) into slots 0 .. count-1 (count <= capacity), each into
+  // the lower-left resolution^2 texels of its slot (a view's resolution <= the maps').
   void render(const GpuScene& scene, const std::vector<shadow::LightView>& views, int first, int count);
   // Uploads every view's parameters to the SSBO at binding `binding` (shader index = view index).
   static void uploadViews(gpu::Buffer& ssbo, const std::vector<shadow::LightView>& views);

@@ -58,11 +58,16 @@ Lam::Lam(const scene::Light& light, const Bounds3& region, const LamConfig& conf
   PENUMBRA_CHECK(faces.size() <= MAX_LIGHT_FACES, "at most MAX_LIGHT_FACES faces");
   const std::vector<int> subset = stratifiedSubset(config.samples, config.seed);
   std::vector<shadow::LightView> resident;
-  for (const shadow::LightFace& lf : faces) {
+  PENUMBRA_CHECK(config.faceResolutions.empty() || config.faceResolutions.size() == faces.size(),
+                 "one resolution per face");
+  for (size_t i = 0; i < faces.size(); ++i) {
+    const shadow::LightFace& lf = faces[i];
     Face f;
     f.face = lf;
-    f.centre = shadow::fitLightView(light, lf, light.position, region, r);
-    f.views = shadow::fitLightViews(light, lf, samples_, region, r);
+    f.resolution = config.faceResolutions.empty() ? r : config.faceResolutions[i];
+    PENUMBRA_CHECK(f.resolution >= 1 && f.resolution <= r, "a face's resolution is at most the LAM's");
+    f.centre = shadow::fitLightView(light, lf, light.position, region, f.resolution);
+    f.views = shadow::fitLightViews(light, lf, samples_, region, f.resolution);
     DepthViews::uploadViews(f.viewsSsbo, f.views);
     if (shadow::eyesOnViewPlane(lf))
       f.uniforms = std::make_unique<SampleViewsUniforms>(f.views, light.position);
@@ -102,7 +107,7 @@ Lam::Lam(const scene::Light& light, const Bounds3& region, const LamConfig& conf
 }
 
 void Lam::peel(const GpuScene& scene, Face& f, int index) {
-  const int r = config_.resolution;
+  const int r = f.resolution;
   const float zero[4] = {0, 0, 0, 0};
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
   glViewport(0, 0, r, r);
@@ -152,7 +157,7 @@ void Lam::peel(const GpuScene& scene, Face& f, int index) {
 }
 
 void Lam::vote(Face& f, int index, int first, int count) {
-  const int r = config_.resolution;
+  const int r = f.resolution;
   const gpu::Program& p = voteProgram_;
   p.set("uCentreInvView", glm::inverse(f.centre.view));
   p.set("uCentreView", f.centre.view);
@@ -177,7 +182,6 @@ void Lam::vote(Face& f, int index, int first, int count) {
 }
 
 bool Lam::build(const GpuScene& scene, int maxViews) {
-  const int r = config_.resolution;
   int budget = maxViews;
   std::vector<char> touched(faces_.size(), 0);
   // Batch by batch, the face with the fewest views voted next: a progressive rebuild shows
@@ -196,7 +200,8 @@ bool Lam::build(const GpuScene& scene, int maxViews) {
       // Keep the batch's views that belong to the resident subset.
       while (f.fallbackDone < static_cast<int>(f.fallback.size()) && f.fallback[f.fallbackDone] < first + count) {
         glCopyImageSubData(batch_->texture(), GL_TEXTURE_2D_ARRAY, 0, 0, 0, f.fallback[f.fallbackDone] - first,
-                           fallbackMaps_.id(), GL_TEXTURE_2D_ARRAY, 0, 0, 0, f.fallbackFirst + f.fallbackDone, r, r, 1);
+                           fallbackMaps_.id(), GL_TEXTURE_2D_ARRAY, 0, 0, 0, f.fallbackFirst + f.fallbackDone,
+                           f.resolution, f.resolution, 1);
         ++f.fallbackDone;
       }
     });
@@ -212,7 +217,7 @@ bool Lam::build(const GpuScene& scene, int maxViews) {
 }
 
 void Lam::finalize(const Face& f, int index) {
-  const int r = config_.resolution;
+  const int r = f.resolution;
   finalizeProgram_.set("uResolution", r);
   finalizeProgram_.set("uLayers", std::max(f.layersUsed, 1));
   finalizeProgram_.set("uSliceFirst", index * config_.maxLayers);
@@ -231,8 +236,8 @@ void Lam::computeLayerStats() {
   glGetTextureImage(peel_.id(), 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(data.size() * 4), data.data());
   size_t covered = 0, total = 0;
   for (int f = 0; f < faceCount(); ++f)
-    for (int y = 0; y < r; ++y)
-      for (int x = 0; x < r; ++x) {
+    for (int y = 0; y < faces_[f].resolution; ++y)
+      for (int x = 0; x < faces_[f].resolution; ++x) {
         int n = 0;
         for (int k = 0; k < layers; ++k)
           if (data[((static_cast<size_t>(f * layers + k) * r + y) * r + x) * 4] != 0.0f) n = k + 1;
@@ -255,7 +260,7 @@ void Lam::bindForDisplay(const gpu::Program& p) const {
     auto set = [&](const char* name, const auto& value) { p.set((name + i).c_str(), value); };
     set("uLamViewProj", c.viewProj);
     set("uLamView", c.view);
-    set("uLamParams", glm::vec4(c.nearPlane, c.farPlane, c.texelAngle, float(config_.resolution)));
+    set("uLamParams", glm::vec4(c.nearPlane, c.farPlane, c.texelAngle, float(faces_[f].resolution)));
     set("uLamProj", glm::vec4(c.proj[0][0], c.proj[1][1], c.proj[2][0], c.proj[2][1]));
     set("uLamLayers", std::max(faces_[f].layersUsed, 1));
     set("uLamFallbackFirst", faces_[f].fallbackFirst);
@@ -270,7 +275,7 @@ void Lam::bindForDisplay(const gpu::Program& p) const {
 }
 
 Image Lam::readLayer(int k, int face) const {
-  const int r = config_.resolution;
+  const int r = faces_[face].resolution;
   std::vector<float> data(static_cast<size_t>(r) * r * 4);
   glGetTextureSubImage(lam_.id(), 0, 0, 0, face * config_.maxLayers + k, r, r, 1, GL_RGBA, GL_FLOAT,
                        static_cast<GLsizei>(data.size() * 4), data.data());

@@ -28,6 +28,9 @@ struct LamConfig {
   bool weighted = false;    // irradiance-weighted votes
   uint32_t seed = 1;
   std::vector<shadow::LightFace> faces;  // the light's faces (shadow::lightFaces); empty: its single face
+  // Texels per side of each face (the plan's faceResolutions, each <= resolution; the textures
+  // are resolution^2 and a face uses their lower-left corner); empty: resolution for every face.
+  std::vector<int> faceResolutions;
 };
 
 struct LamStats {
@@ -63,9 +66,10 @@ class Lam {
   int faceCount() const { return static_cast<int>(faces_.size()); }
   const shadow::LightView& centreView(int face) const { return faces_[face].centre; }
   const shadow::LightFace& face(int f) const { return faces_[f].face; }
+  int faceResolution(int f) const { return faces_[f].resolution; }
   const std::vector<glm::vec3>& samplePoints() const { return samples_; }
-  // Layer k of face `face` as an image (row 0 at the top): channels depth (metres, 0 empty)
-  // and ATT.
+  // Layer k of face `face` as an image of its resolution (row 0 at the top): channels depth
+  // (metres, 0 empty) and ATT.
   Image readLayer(int k, int face = 0) const;
 
  private:
@@ -73,6 +77,7 @@ class Lam {
   // LAM and display textures are its layers.
   struct Face {
     shadow::LightFace face;
+    int resolution = 0;  // texels per side (its views'), <= config.resolution
     shadow::LightView centre;
     std::vector<shadow::LightView> views;  // N sample views
     gpu::Buffer viewsSsbo;

@@ -16,6 +16,11 @@
 namespace penumbra::render {
 
 namespace {
+// Face f's texels per side: the plan's footprint-based share of the light's resolution.
+int faceResolution(const shadow::LightPlan& lp, size_t f) {
+  return f < lp.faceResolutions.size() ? lp.faceResolutions[f] : lp.resolution;
+}
+
 
 using shadow::Method;
 
@@ -169,8 +174,10 @@ void Renderer::buildHardMaps() {
     shadow::ShadowPass pass = plan_.lights[l].pass;
     if (pass != shadow::ShadowPass::kHardMap && pass != shadow::ShadowPass::kPcss) continue;
     hardSlot_[l] = static_cast<int>(hardViews_.size());
-    for (const shadow::LightFace& f : plan_.lights[l].faces) {
-      hardViews_.push_back(shadow::fitLightView(lights_[l], f, lights_[l].position, regions_[l].bounds, settings_.lamSize));
+    const shadow::LightPlan& lp = plan_.lights[l];
+    for (size_t f = 0; f < lp.faces.size(); ++f) {
+      hardViews_.push_back(shadow::fitLightView(lights_[l], lp.faces[f], lights_[l].position, regions_[l].bounds,
+                                                faceResolution(lp, f)));
       ++hardFaces_[l];
     }
   }
@@ -231,6 +238,7 @@ void Renderer::replan(bool rebuild) {
       c.weighted = settings_.weighting == shadow::LamWeighting::kIrradiance;
       c.seed = settings_.seed;
       c.faces = lp.faces;
+      c.faceResolutions = lp.faceResolutions;
       st.lam = std::make_unique<Lam>(light, region, c);
       st.lamSamples = lp.samples;
       st.lamResolution = lp.resolution;
@@ -247,13 +255,14 @@ void Renderer::replan(bool rebuild) {
       const std::vector<glm::vec3> eyes = scene::lightSamples(light, lp.samples, settings_.seed);
       std::vector<shadow::LightView> centres;
       st.accumFaces.clear();
-      for (const shadow::LightFace& f : lp.faces) {
+      for (size_t fi = 0; fi < lp.faces.size(); ++fi) {
+        const shadow::LightFace& f = lp.faces[fi];
         AccumFace a;
-        a.views = shadow::fitLightViews(light, f, eyes, region, lp.resolution);
+        a.views = shadow::fitLightViews(light, f, eyes, region, faceResolution(lp, fi));
         DepthViews::uploadViews(a.ssbo, a.views);
         if (shadow::eyesOnViewPlane(f)) a.uniforms = std::make_unique<SampleViewsUniforms>(a.views, light.position);
         st.accumFaces.push_back(std::move(a));
-        centres.push_back(shadow::fitLightView(light, f, light.position, region, lp.resolution));
+        centres.push_back(shadow::fitLightView(light, f, light.position, region, faceResolution(lp, fi)));
       }
       DepthViews::uploadViews(st.accumFaceViews, centres);
       st.accumBatch = std::make_unique<DepthViews>(lp.resolution, std::min(kAccumBatch, lp.samples));
@@ -431,7 +440,7 @@ void Renderer::uploadLights() {
     const float pcssWidth = L.type == scene::LightType::kDisk ? 2.0f * L.radius : std::sqrt(L.area());
     g.shade = glm::vec4(static_cast<float>(shadePass[l]),
                         pass == shadow::ShadowPass::kPcss && L.isArea() ? pcssWidth : 0.0f, passes_[l].epsilonRel,
-                        0.0f);
+                        L.type == scene::LightType::kDisk ? L.radius : 0.0f);
     gl.push_back(g);
   }
   lightsSsbo_ = gpu::createBuffer(static_cast<GLsizeiptr>(gl.size() * sizeof(LightGpu)), gl.data(), 0);

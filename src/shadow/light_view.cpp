@@ -1,6 +1,9 @@
 // fitLightView: off-axis frusta around a region, from points on a light.
 #include "shadow/light_view.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/projection.h"
 
 namespace penumbra::shadow {
@@ -123,20 +126,27 @@ float regionTan(const scene::Light& light, const Bounds3& region) {
   return widest;
 }
 
-std::vector<LightFace> lightFaces(const scene::Light& light, const Bounds3& region, const std::vector<Bounds3>& parts) {
-  if (!light.isArea() || regionTan(light, region) <= kSingleFaceTan) return {singleFace(light)};
-  const glm::vec3 n = light.direction, r = light.right(), u = light.upOrtho();
+std::vector<LightFace> hemicubeFaces(const scene::Light& light) {
+  const glm::vec3 n = light.direction, r = lightRight(light), u = lightUp(light);
   auto unit = [](const glm::vec3& v) { return glm::normalize(v); };
-  std::vector<LightFace> all = {
+  return {
       {FaceKind::kFront, n, u, {unit(n - r), unit(n + r), unit(n - u), unit(n + u)}, {}},
       {FaceKind::kRight, r, n, {unit(r - n), unit(r - u), unit(r + u), n}, {}},
       {FaceKind::kLeft, -r, n, {unit(-r - n), unit(-r - u), unit(-r + u), n}, {}},
       {FaceKind::kUp, u, n, {unit(u - n), unit(u - r), unit(u + r), n}, {}},
       {FaceKind::kDown, -u, n, {unit(-u - n), unit(-u - r), unit(-u + r), n}, {}},
   };
+}
+
+bool needsHemicube(const scene::Light& light, const Bounds3& region) {
+  return light.isArea() && regionTan(light, region) > kSingleFaceTan;
+}
+
+std::vector<LightFace> lightFaces(const scene::Light& light, const Bounds3& region, const std::vector<Bounds3>& parts) {
+  if (!needsHemicube(light, region)) return {singleFace(light)};
   const float dMin = nearDistance(region);
   std::vector<LightFace> out;
-  for (LightFace& f : all) {
+  for (LightFace& f : hemicubeFaces(light)) {
     const std::vector<HalfSpace> hs = faceHalfSpaces(light, f, light.position, dMin);
     if (clipBox(region, hs).empty()) continue;
     for (const Bounds3& b : parts)
@@ -235,6 +245,21 @@ std::vector<LightView> fitLightViews(const scene::Light& light, const LightFace&
     v.proj = reversedZFrustum(lo.x * n, hi.x * n, lo.y * n, hi.y * n, n, f);
     v.viewProj = v.proj * v.view;
     v.texelAngle = std::max(size.x, size.y) / float(resolution);
+  }
+  return out;
+}
+
+std::vector<int> faceResolutions(const std::vector<LightView>& centres, int resolution) {
+  std::vector<float> footprint;
+  float widest = 0.0f;
+  for (const LightView& c : centres) {
+    footprint.push_back(c.texelAngle * c.farPlane);
+    widest = std::max(widest, footprint.back());
+  }
+  std::vector<int> out;
+  for (float f : footprint) {
+    const float r = widest > 0.0f ? resolution * f / widest : static_cast<float>(resolution);
+    out.push_back(std::clamp(static_cast<int>(std::ceil(r)), std::min(kMinFaceResolution, resolution), resolution));
   }
   return out;
 }

@@ -68,6 +68,13 @@ inline constexpr float kSingleFaceTan = 2.0f;
 // `parts` (shadow::lightRegion): the boxes a face keeps those of that touch its cone.
 std::vector<LightFace> lightFaces(const scene::Light& light, const Bounds3& region,
                                   const std::vector<Bounds3>& parts = {});
+// The rule lightFaces applies: true when `region`, seen from the area light's centre, reaches
+// further than kSingleFaceTan off its axis (a point light never needs one).
+bool needsHemicube(const scene::Light& light, const Bounds3& region);
+// All five faces of the hemicube around the area light's normal, none of them trimmed to a
+// region (front: up = the light's up; the side faces: up = the light's direction, so each owns
+// the tangent rectangle [-1, 1] x [0, 1] of its frame).
+std::vector<LightFace> hemicubeFaces(const scene::Light& light);
 // The widest tangent off the light's axis at which `region` is seen from the light's centre
 // (kInfinity where it reaches the light's plane; 0 if nothing is in front of the light).
 float regionTan(const scene::Light& light, const Bounds3& region);
@@ -103,6 +110,14 @@ struct HalfSpace {
   glm::vec3 point;
 };
 std::vector<glm::vec3> clipBox(const Bounds3& region, const std::vector<HalfSpace>& halfSpaces);
+
+// A light's texel budget spread over its faces by the footprint their texels give on their
+// receivers: `centres` are the faces' centre views fitted at `resolution`; the face whose
+// texels are widest on its farthest receivers (texelAngle x far plane) keeps `resolution`, and
+// every other face gets the resolution that gives its own farthest receivers that footprint,
+// at least kMinFaceResolution (and never more than `resolution`). One face: {resolution}.
+inline constexpr int kMinFaceResolution = 64;
+std::vector<int> faceResolutions(const std::vector<LightView>& centres, int resolution);
 
 // The world-space texel footprint (metres) of `view` at the depth of `p`.
 float texelFootprint(const LightView& view, const glm::vec3& p);

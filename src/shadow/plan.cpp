@@ -176,19 +176,23 @@ RenderPlan makePlan(const std::vector<scene::Light>& lights, const std::vector<L
     lp.importance = light.intensity * luminance(light.color) * (light.isArea() ? light.area() : 1.0f);
     const bool rendersViews = lp.pass == ShadowPass::kHardMap || lp.pass == ShadowPass::kPcss ||
                               lp.pass == ShadowPass::kLam || lp.pass == ShadowPass::kAccum;
-    if (rendersViews && region) {
-      lp.faces = s.singleView ? std::vector<LightFace>{singleFace(light)}
-                              : lightFaces(light, region->bounds, region->parts);
+    // CBRT's depth images (its image tracer) look through the same faces, all five of the
+    // hemicube where it is needed: one viewpoint's faces must hold every segment from it.
+    const bool depthImages = lp.pass == ShadowPass::kCpu && s.method == Method::kCbrt && !s.embreeTracer &&
+                             light.isArea();
+    if ((rendersViews || depthImages) && region) {
+      if (s.singleView || !needsHemicube(light, region->bounds)) lp.faces = {singleFace(light)};
+      else lp.faces = depthImages ? hemicubeFaces(light) : lightFaces(light, region->bounds, region->parts);
       float t = regionTan(light, region->bounds);
       std::ostringstream why;
       if (lp.faces.size() == 1 && lp.faces[0].kind == FaceKind::kSingle) {
-        why << "1 view per light point";
+        why << "1 view per " << (depthImages ? "depth-image viewpoint" : "light point");
         if (s.singleView && light.isArea()) why << " (--single-view)";
         else if (light.isArea())
           why << ": the shadow region lies within " << std::lround(glm::degrees(std::atan(t)))
               << " degrees of the light's axis";
       } else {
-        why << lp.faces.size() << " hemicube faces per light point (";
+        why << lp.faces.size() << " hemicube faces per " << (depthImages ? "depth-image viewpoint" : "light point") << " (";
         for (size_t f = 0; f < lp.faces.size(); ++f) why << (f ? " " : "") << faceName(lp.faces[f].kind);
         why << "): the shadow region reaches ";
         if (std::isinf(t)) why << "the light's plane";
@@ -248,6 +252,21 @@ RenderPlan makePlan(const std::vector<scene::Light>& lights, const std::vector<L
     lp.resolutionWhy = why.str();
   }
   plan.lamBytes = total();
+  // The faces' resolutions at each light's final resolution.
+  for (size_t i = 0; i < plan.lights.size(); ++i) {
+    LightPlan& lp = plan.lights[i];
+    if (lp.faces.empty() || lp.pass == ShadowPass::kCpu || i >= regions.size()) continue;  // depth images: their own
+    std::vector<LightView> centres;
+    for (const LightFace& f : lp.faces)
+      centres.push_back(fitLightView(lights[i], f, lights[i].position, regions[i].bounds, lp.resolution));
+    lp.faceResolutions = faceResolutions(centres, lp.resolution);
+    if (lp.faces.size() > 1) {
+      std::ostringstream why;
+      why << "; texels per side by footprint on their receivers:";
+      for (int r : lp.faceResolutions) why << " " << r;
+      lp.facesWhy += why.str();
+    }
+  }
   for (size_t i = 0; i < plan.lights.size(); ++i)
     if (!plan.lights[i].resolutionWhy.empty())
       budget << (budget.tellp() > 0 ? "; " : "") << "light " << i << " " << plan.lights[i].resolutionWhy;
@@ -268,10 +287,11 @@ std::string formatPlan(const RenderPlan& plan, const scene::Scene& scene, const 
     o << "  light " << i << "      " << passName(lp.pass) << ": " << lp.why;
     if (lp.pass == ShadowPass::kLam)
       o << "; precompute once per light/geometry/setting change: " << lp.samples * lp.faces.size()
-        << " views of " << lp.resolution << "^2, up to " << s.maxLayers << " layers, "
+        << " views of " << (lp.faces.size() > 1 ? "up to " : "") << lp.resolution << "^2, up to " << s.maxLayers << " layers, "
         << (lp.lamBytes + (1u << 19)) / (1u << 20) << " MiB";
     if (lp.pass == ShadowPass::kAccum)
-      o << "; " << lp.samples * lp.faces.size() << " views of " << lp.resolution << "^2 every frame";
+      o << "; " << lp.samples * lp.faces.size() << " views of " << (lp.faces.size() > 1 ? "up to " : "")
+        << lp.resolution << "^2 every frame";
     if (lp.pass == ShadowPass::kCpu) o << "; " << s.lightCells << "x" << s.lightCells << " light cells";
     o << "\n";
     if (!lp.facesWhy.empty()) o << "               views: " << lp.facesWhy << "\n";

@@ -37,6 +37,9 @@ struct LightPlan {
   // camera inside its shadow region).
   float penumbraPixels = kInfinity;
   int resolution = 0;          // texels per side of its views (the LAM budget may lower it)
+  // Per face (same order as faces), texels per side: `resolution` spread by the footprint on
+  // the receivers (faceResolutions); the face with the widest footprint keeps `resolution`.
+  std::vector<int> faceResolutions;
   std::string resolutionWhy;   // why resolution != settings.lamSize, if so
   size_t lamBytes = 0;         // GPU memory of its LAM (lamMemoryBytes), 0 without one
   float importance = 0.0f;     // radiant power, W-like (intensity x luminance x area): the

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include "raytrace/light_cells.h"
+#include "raytrace/primary_hits.h"
+#include "scene/load.h"
 #include "scene/shapes.h"
 #include "test_scenes.h"
 
@@ -88,6 +90,112 @@ TEST(ImageTracer, LightLeaksAgainstEmbree) {
     EXPECT_LE(static_cast<double>(leaks) / std::max(blocked, 1L), 0.02) << t.name;
     EXPECT_LE(falseRate, 0.002) << t.name;
   }
+}
+
+// scenes/room.json (a closed room under a 0.8 m ceiling panel: walls up to the ceiling, a
+// shelf and a box beside the light) seen from its camera: receivers on every wall.
+struct RoomCase {
+  scene::Scene scene;
+  Receivers receivers;
+};
+RoomCase roomCase(int w, int h) {
+  RoomCase c{scene::loadScene(std::string(PENUMBRA_SOURCE_DIR) + "/scenes/room.json"), {}};
+  c.receivers = primaryHits(EmbreeScene(c.scene), c.scene.camera, w, h);
+  return c;
+}
+
+// Leaks and false blocks of `image` against Embree over every traced (receiver, cell) pair.
+struct RayErrors {
+  long rays = 0, blocked = 0, leaks = 0, falseBlocks = 0;
+};
+RayErrors rayErrors(const ShadowTracer& image, const EmbreeScene& embree, const scene::Light& light,
+                    const Receivers& recv, int cellsPerSide) {
+  EmbreeTracer exact(embree);
+  LightCells cells(light, cellsPerSide, 1);
+  RayErrors r;
+  for (size_t k = 0; k < recv.pixelCount(); ++k) {
+    if (!recv.covered[k] || !inFrontOfLight(light, recv.position[k])) continue;
+    glm::vec3 o = shadowRayOrigin(recv, k);
+    for (const glm::vec3& l : cells.points()) {
+      if (belowSurface(recv.position[k], recv.normal[k], l)) continue;  // never traced
+      bool e = exact.occluded(o, l), i = image.occluded(o, l);
+      ++r.rays;
+      r.blocked += e;
+      r.leaks += e && !i;
+      r.falseBlocks += i && !e;
+    }
+  }
+  return r;
+}
+
+// In a room each viewpoint looks through the five faces of the hemicube around the light's
+// normal (the render plan's rule), each window inside the face's own cone, and the faces share
+// the viewpoint's texel budget; --single-view keeps one image per viewpoint.
+TEST(DepthImages, ARoomSplitsEachViewpointIntoHemicubeFacesWithinItsTexelBudget) {
+  RoomCase room = roomCase(80, 60);
+  const scene::Light& light = room.scene.lights[0];
+  EmbreeScene embree(room.scene);
+  DepthImageSettings ds;
+  ds.resolution = 256;
+  std::vector<DepthImage> images = buildDepthImages(embree, room.scene, light, room.receivers, ds, {});
+  ASSERT_EQ(images.size(), 20u);
+  for (int g = 0; g < 4; ++g) {
+    long texels = 0;
+    int seen = 0;
+    for (int f = 0; f < 5; ++f) {
+      const DepthImage& img = images[5 * g + f];
+      EXPECT_EQ(img.group, g);
+      EXPECT_EQ(img.viewpoint, images[5 * g].viewpoint);
+      EXPECT_NE(img.face, shadow::FaceKind::kSingle);
+      if (img.empty) continue;
+      ++seen;
+      texels += static_cast<long>(img.resolution) * img.resolution;
+      // The window lies in the face's cone, up to its two texels of padding.
+      const glm::vec2 lo = img.face == shadow::FaceKind::kFront ? glm::vec2(-1.0f) : glm::vec2(-1.0f, 0.0f);
+      const glm::vec2 pad = 3.0f * (img.tanHi - img.tanLo) / static_cast<float>(img.resolution);
+      EXPECT_GE(img.tanLo.x, lo.x - pad.x);
+      EXPECT_GE(img.tanLo.y, lo.y - pad.y);
+      EXPECT_LE(img.tanHi.x, 1.0f + pad.x);
+      EXPECT_LE(img.tanHi.y, 1.0f + pad.y);
+      EXPECT_NEAR(glm::length(img.forward), 1.0f, 1e-5f);
+      EXPECT_NEAR(glm::dot(img.forward, img.up), 0.0f, 1e-5f);
+      EXPECT_NEAR(glm::dot(img.forward, img.right), 0.0f, 1e-5f);
+      EXPECT_NEAR(glm::dot(img.up, img.right), 0.0f, 1e-5f);
+    }
+    // Walls all round: every face sees something; the budget is one 256^2 image's (rounding).
+    EXPECT_EQ(seen, 5) << "viewpoint " << g;
+    EXPECT_NEAR(static_cast<double>(texels), 256.0 * 256.0, 0.03 * 256.0 * 256.0) << "viewpoint " << g;
+  }
+  ds.singleView = true;
+  std::vector<DepthImage> single = buildDepthImages(embree, room.scene, light, room.receivers, ds, {});
+  ASSERT_EQ(single.size(), 4u);
+  for (const DepthImage& img : single) EXPECT_EQ(img.face, shadow::FaceKind::kSingle);
+  // An open scene keeps one image per viewpoint.
+  testing::TestScene open = testing::boxOnPlaneScene(16);
+  EmbreeScene openEmbree(open.scene);
+  EXPECT_EQ(buildDepthImages(openEmbree, open.scene, open.light, open.receivers, DepthImageSettings{}, {}).size(), 4u);
+}
+
+// Per ray in the room, against Embree: through the faces, leaks and false blocks stay as rare
+// as in the open test scenes; one image per viewpoint (its texels stretched over walls seen
+// from the light's plane) lets far more through.
+TEST(ImageTracer, InARoomTheFacesKeepLeaksRare) {
+  RoomCase room = roomCase(96, 72);
+  const scene::Light& light = room.scene.lights[0];
+  EmbreeScene embree(room.scene);
+  DepthImageSettings ds;
+  ImageTracer faces(buildDepthImages(embree, room.scene, light, room.receivers, ds, {}));
+  ds.singleView = true;
+  ImageTracer single(buildDepthImages(embree, room.scene, light, room.receivers, ds, {}));
+  const RayErrors f = rayErrors(faces, embree, light, room.receivers, 8);
+  const RayErrors s = rayErrors(single, embree, light, room.receivers, 8);
+  for (auto [name, r] : {std::pair{"faces", f}, std::pair{"single view", s}})
+    std::printf("[room, %s] %ld rays, %ld blocked: leaks %ld (%.4f%%), false blocks %ld (%.4f%%)\n", name, r.rays,
+                r.blocked, r.leaks, 100.0 * r.leaks / r.rays, r.falseBlocks, 100.0 * r.falseBlocks / r.rays);
+  ASSERT_GT(f.blocked, f.rays / 20);  // the room shadows a fair part of its rays (8%)
+  EXPECT_LE(static_cast<double>(f.leaks) / f.rays, 0.002);
+  EXPECT_LE(static_cast<double>(f.falseBlocks) / f.rays, 0.002);
+  EXPECT_LT(f.leaks + f.falseBlocks, (s.leaks + s.falseBlocks) / 4);
 }
 
 TEST(ImageTracer, SegmentsOutsideEveryFrustumAreUnblocked) {

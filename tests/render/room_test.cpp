@@ -81,6 +81,13 @@ TEST(Room, ThePlanSplitsTheCeilingPanelsViewsIntoHemicubeFaces) {
   shadow::RenderPlan open = shadow::makePlan(openRoom(), settings(Method::kLam));
   ASSERT_EQ(open.lights[0].faces.size(), 1u) << open.lights[0].facesWhy;
   EXPECT_EQ(open.lights[0].faces[0].kind, shadow::FaceKind::kSingle);
+  // CBRT's depth images look through all five faces (each viewpoint's must hold every segment
+  // from it); its Embree tracer renders no views.
+  shadow::ShadowSettings images = settings(Method::kCbrt);
+  images.embreeTracer = false;
+  EXPECT_EQ(shadow::makePlan(s, images).lights[0].faces.size(), 5u);
+  EXPECT_EQ(shadow::makePlan(openRoom(), images).lights[0].faces.size(), 1u);
+  EXPECT_TRUE(shadow::makePlan(s, settings(Method::kCbrt)).lights[0].faces.empty());
 }
 
 // One test, so the exact image (the double tracer at K = 32: the slow part) is traced once.
@@ -92,6 +99,11 @@ TEST(Room, EveryMethodMatchesTheExactAttenuation) {
   EXPECT_LE(rt.mean, 0.003);
   Errors cbrt = measure(s, exact, settings(Method::kCbrt), "cbrt (Embree)");
   EXPECT_LE(cbrt.mean, 0.003);
+  // The paper's tracer: its depth images through each viewpoint's hemicube faces.
+  shadow::ShadowSettings images = settings(Method::kCbrt);
+  images.embreeTracer = false;
+  Errors cbrtImages = measure(s, exact, images, "cbrt (depth images)");
+  EXPECT_LE(cbrtImages.mean, 0.003);
   for (Method m : {Method::kLam, Method::kAccum}) {
     Errors e = measure(s, exact, settings(m), std::string(hc::name(m)) + " N=256");
     EXPECT_LE(e.mean, 0.005) << hc::name(m);

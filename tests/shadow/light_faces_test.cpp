@@ -134,6 +134,47 @@ TEST(LightFaces, EveryPointInFrontOfTheLightIsInExactlyOneFaceAndItsViews) {
   EXPECT_GT(tested, 2000);
 }
 
+// The texel budget by footprint: the face whose texels are widest on its farthest receivers
+// keeps the resolution, the others get the same footprint there (worked by hand), with a floor.
+TEST(FaceResolutions, GiveEveryFaceTheWidestFacesFootprintOnItsFarthestReceivers) {
+  auto view = [](float texelAngle, float far) {
+    LightView v;
+    v.texelAngle = texelAngle;
+    v.farPlane = far;
+    return v;
+  };
+  // Footprints 0.0112, 0.008 and 0.001 m: 512, 512 * 0.008 / 0.0112 = 365.7 -> 366, and
+  // 45.7 -> the floor of 64.
+  EXPECT_EQ(faceResolutions({view(0.004f, 2.8f), view(0.004f, 2.0f), view(0.001f, 1.0f)}, 512),
+            (std::vector<int>{512, 366, 64}));
+  // Order does not matter; equal footprints keep the resolution; one face keeps it.
+  EXPECT_EQ(faceResolutions({view(0.002f, 2.0f), view(0.004f, 2.0f)}, 256), (std::vector<int>{128, 256}));
+  EXPECT_EQ(faceResolutions({view(0.004f, 1.0f), view(0.002f, 2.0f)}, 100), (std::vector<int>{100, 100}));
+  EXPECT_EQ(faceResolutions({view(0.01f, 3.0f)}, 512), (std::vector<int>{512}));
+  // Below the floor the resolution itself is the most a face gets.
+  EXPECT_EQ(faceResolutions({view(0.01f, 3.0f), view(0.001f, 1.0f)}, 32), (std::vector<int>{32, 32}));
+}
+
+// In the room the faces' footprints follow their receivers: walls nearer the light than the
+// floor get fewer texels than the front face, none more than the LAM size.
+TEST(FaceResolutions, InARoomTheFrontFaceKeepsTheSizeAndTheNearWallsGetLess) {
+  scene::Light l = ceilingPanel();
+  const Bounds3 room = box({-2.6f, -0.1f, -2.1f}, {2.6f, 2.9f, 2.1f});
+  std::vector<LightFace> f = lightFaces(l, room);
+  ASSERT_EQ(f.size(), 5u);
+  std::vector<LightView> centres;
+  for (const LightFace& face : f) centres.push_back(fitLightView(l, face, l.position, room, 512));
+  std::vector<int> r = faceResolutions(centres, 512);
+  ASSERT_EQ(r.size(), 5u);
+  EXPECT_EQ(r[0], 512);  // the floor, 2.8 m below: the widest footprint
+  // up / down face the walls 2.1 m away (z), right / left those 2.6 m away (x): nearer walls,
+  // smaller footprints, fewer texels; symmetric pairs equal.
+  EXPECT_EQ(r[1], r[2]);
+  EXPECT_EQ(r[3], r[4]);
+  EXPECT_LT(r[3], r[1]);
+  EXPECT_LT(r[1], 512);
+}
+
 TEST(LightFaces, APointLightKeepsOneFace) {
   scene::Light l = ceilingPanel();
   l.type = scene::LightType::kPoint;
