@@ -15,7 +15,7 @@ struct LightViewGpu {
 // radiance = colour * intensity; outline = (first vertex, vertex count) in the outline buffer,
 // first hard shadow-map slot (-1 none), hard slots (one per face); shade = (the shade pass
 // that adds this light, its PCSS filter width in metres (0: not filtered), its shadow-test
-// depth tolerance as a fraction of view depth, 0).
+// depth tolerance as a fraction of view depth, a disk's radius in metres (0 otherwise)).
 struct LightGpu {
   vec4 position;
   vec4 direction;
@@ -40,6 +40,25 @@ float lambertEdge(vec3 a, vec3 b, vec3 n) {
   float s = length(c);
   if (s < 1e-9) return 0.0;
   return atan(s, dot(a, b)) * dot(n, c / s);
+}
+
+// The integral of cos_i cos_l / r^2 over a whole disk (centre c, unit normal d on its emitting
+// side, radius R) at p in front of it with unit normal n, for a disk entirely above p's
+// horizon: n . V, V the disk's vector irradiance in closed form (scene::diskIrradianceVector,
+// whose comment derives it), in units of A = h^2 + r^2 + R^2 so that no term over- or
+// underflows, with the cancellation-free form of the axial factor.
+float diskIrradiance(vec3 c, vec3 d, float R, vec3 p, vec3 n) {
+  vec3 v = p - c;
+  float h = dot(v, d);
+  vec3 w = v - h * d;  // offset from the axis
+  float inv = 1.0 / (dot(v, v) + R * R);
+  float h2 = h * h * inv, r2 = dot(w, w) * inv, R2 = R * R * inv;
+  float r = sqrt(r2), Rn = sqrt(R2);
+  float D = sqrt((h2 + (r - Rn) * (r - Rn)) * (h2 + (r + Rn) * (r + Rn)));
+  float B = h2 + r2 - R2;
+  float F = B > 0.0 ? 2.0 * R2 * h2 / (D * (D + B)) : 0.5 * (D - B) / D;
+  float G = 2.0 * h * R2 * inv / (D * (1.0 + D));
+  return max(-3.14159265358979 * (F * dot(n, d) + G * dot(n, w)), 0.0);
 }
 
 // Octahedral encoding of unit vectors (Cigolle et al. 2014): the G-buffer keeps two normals

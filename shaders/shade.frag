@@ -42,7 +42,9 @@ void lambertEmit(inout LambertState st, vec3 v, vec3 n) {
   st.any = true;
 }
 
-// Integral of cos_i cos_l / r^2 over the part of light l above p's horizon (scene/light.h).
+// Integral of cos_i cos_l / r^2 over the part of light l above p's horizon
+// (scene::unoccludedIrradianceFactor): a disk entirely above it in closed form, a rect or a
+// disk straddling it by Lambert's formula on its outline.
 float irradianceFactor(int l, vec3 p, vec3 n) {
   LightGpu L = lights[l];
   vec3 toLight = L.position.xyz - p;
@@ -51,6 +53,15 @@ float irradianceFactor(int l, vec3 p, vec3 n) {
     return r2 > 0.0 ? max(dot(n, toLight), 0.0) / (r2 * sqrt(r2)) : 0.0;
   }
   if (dot(p - L.position.xyz, L.direction.xyz) <= 0.0) return 0.0;  // behind a one-sided light
+  if (L.position.w == 2.0) {
+    // A disk (scene::diskHorizon): n . (q - p) over its points q spans centre +- spread.
+    float R = L.shade.w;
+    float centre = dot(n, toLight), nd = dot(n, L.direction.xyz);
+    float spread = R * sqrt(max(1.0 - nd * nd, 0.0));
+    if (centre + spread <= 0.0) return 0.0;  // entirely below the horizon
+    if (centre - spread >= 0.0) return diskIrradiance(L.position.xyz, L.direction.xyz, R, p, n);
+    // Straddling the horizon: its equal-area outline, clipped, below.
+  }
   int first = L.outline.x, count = L.outline.y;
   // Stream the outline through a horizon clip (Sutherland-Hodgman against dot(n, v) >= 0),
   // summing Lambert's edge terms over the clipped polygon's consecutive vertices.

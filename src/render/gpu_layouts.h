@@ -20,7 +20,7 @@ struct LightGpu {
   glm::vec4 direction;  // w: 1 shadowed
   glm::vec4 radiance;   // colour * intensity
   glm::ivec4 outline;   // first vertex, count, first hard slot (-1 none), hard slots (one per face)
-  glm::vec4 shade;      // shade pass, PCSS width (metres; 0: no filter), depth tolerance (fraction), 0
+  glm::vec4 shade;      // shade pass, PCSS width (metres; 0: no filter), depth tolerance (fraction), disk radius (metres; 0: not a disk)
 };
 static_assert(sizeof(LightGpu) == 80);
 

@@ -102,18 +102,10 @@ std::vector<glm::vec3> lightSamples(const Light& light, int n, uint32_t seed) {
   return out;
 }
 
-float unoccludedIrradianceFactor(const Light& light, const glm::vec3& p, const glm::vec3& n) {
-  glm::vec3 toLight = light.position - p;
-  if (!light.isArea()) {
-    float r2 = glm::dot(toLight, toLight);
-    if (!(r2 > 0.0f)) return 0.0f;
-    return std::max(0.0f, glm::dot(n, toLight)) / (r2 * std::sqrt(r2));
-  }
-  // One-sided emitter: p must lie in front of the light's plane.
-  if (glm::dot(p - light.position, light.direction) <= 0.0f) return 0.0f;
+float polygonIrradianceFactor(const std::vector<glm::vec3>& outline, const glm::vec3& p, const glm::vec3& n) {
   // Light polygon relative to p, clipped to p's upper hemisphere (the horizon).
   Polygon3 poly;
-  for (const glm::vec3& v : light.outline()) poly.push_back(v - p);
+  for (const glm::vec3& v : outline) poly.push_back(v - p);
   poly = clipToHalfSpace(poly, n, 0.0f);
   if (poly.size() < 3) return 0.0f;
   // Lambert (1760): integral of cos_i cos_l / r^2 dA = 1/2 sum_i theta_i (n . gamma_i).
@@ -128,6 +120,52 @@ float unoccludedIrradianceFactor(const Light& light, const glm::vec3& p, const g
     sum += theta * glm::dot(glm::dvec3(n), c / s);
   }
   return static_cast<float>(std::abs(0.5 * sum));
+}
+
+DiskHorizon diskHorizon(const Light& disk, const glm::dvec3& p, const glm::dvec3& n) {
+  // n . (q - p) over the disk's points q ranges over n . (c - p) +- R |n - (n . d) d|.
+  const double centre = glm::dot(n, glm::dvec3(disk.position) - p);
+  const double nd = glm::dot(n, glm::normalize(glm::dvec3(disk.direction)));
+  const double half = disk.radius * std::sqrt(std::max(0.0, 1.0 - nd * nd));
+  if (centre - half >= 0.0) return DiskHorizon::kAbove;
+  if (centre + half <= 0.0) return DiskHorizon::kBelow;
+  return DiskHorizon::kStraddles;
+}
+
+glm::dvec3 diskIrradianceVector(const Light& disk, const glm::dvec3& p) {
+  const glm::dvec3 d = glm::normalize(glm::dvec3(disk.direction)), v = p - glm::dvec3(disk.position);
+  const double h = glm::dot(v, d), R = disk.radius;
+  if (!(h > 0.0)) return glm::dvec3(0.0);
+  const glm::dvec3 w = v - h * d;  // offset from the axis
+  // In units of A = h^2 + r^2 + R^2 (every term in [0, 1]).
+  const double A = glm::dot(v, v) + R * R, inv = 1.0 / A;
+  const double h2 = h * h * inv, r2 = glm::dot(w, w) * inv, R2 = R * R * inv;
+  const double r = std::sqrt(r2), Rn = std::sqrt(R2);
+  const double D = std::sqrt((h2 + (r - Rn) * (r - Rn)) * (h2 + (r + Rn) * (r + Rn)));
+  const double B = h2 + r2 - R2;
+  const double F = B > 0.0 ? 2.0 * R2 * h2 / (D * (D + B)) : 0.5 * (D - B) / D;
+  const double G = 2.0 * h * R2 * inv / (D * (1.0 + D));  // 2 h R^2 / (D (A + D)) in world units
+  return -M_PI * (F * d + G * w);
+}
+
+float unoccludedIrradianceFactor(const Light& light, const glm::vec3& p, const glm::vec3& n) {
+  glm::vec3 toLight = light.position - p;
+  if (!light.isArea()) {
+    float r2 = glm::dot(toLight, toLight);
+    if (!(r2 > 0.0f)) return 0.0f;
+    return std::max(0.0f, glm::dot(n, toLight)) / (r2 * std::sqrt(r2));
+  }
+  // One-sided emitter: p must lie in front of the light's plane.
+  if (glm::dot(p - light.position, light.direction) <= 0.0f) return 0.0f;
+  if (light.type == LightType::kDisk) {
+    switch (diskHorizon(light, glm::dvec3(p), glm::dvec3(n))) {
+      case DiskHorizon::kAbove:
+        return static_cast<float>(std::max(0.0, glm::dot(glm::dvec3(n), diskIrradianceVector(light, glm::dvec3(p)))));
+      case DiskHorizon::kBelow: return 0.0f;
+      case DiskHorizon::kStraddles: break;
+    }
+  }
+  return polygonIrradianceFactor(light.outline(), p, n);
 }
 
 }  // namespace penumbra::scene

@@ -49,7 +49,8 @@ struct Light {
   // vertices for a rect; for a disk a regular `segments`-gon of the disk's area (its radius
   // scaled by sqrt(2 pi / (n sin(2 pi / n)))), whose Lambert irradiance matches the disk's
   // within 3e-5 relative at 32 vertices (the inscribed 64-gon was 1.6e-3 low; tested in
-  // tests/scene/light_test.cpp against a double-precision integral of the disk).
+  // tests/scene/light_test.cpp against a double-precision integral of the disk). Irradiance
+  // uses it only where the disk straddles the receiver's horizon (diskHorizon).
   std::vector<glm::vec3> outline(int segments = kDiskOutlineVertices) const;
   static constexpr int kDiskOutlineVertices = 32;
   // Makes direction unit length and up orthogonal to it; false if either is degenerate.
@@ -61,9 +62,35 @@ struct Light {
 std::vector<glm::vec3> lightSamples(const Light& light, int n, uint32_t seed = 1);
 
 // Unoccluded irradiance factor at p with unit normal n: for area lights the integral of
-// cos_i cos_l / r^2 dA over the part of the light above p's tangent plane, computed exactly
-// for the polygon by Lambert's formula (disk: its equal-area 32-gon outline); for a point light
-// max(cos_i, 0) / r^2. Multiply by color * intensity for irradiance.
+// cos_i cos_l / r^2 dA over the part of the light above p's tangent plane; for a point light
+// max(cos_i, 0) / r^2. Multiply by color * intensity for irradiance. A rect: Lambert's formula
+// on its outline clipped to the horizon (exact). A disk (diskHorizon): entirely above the
+// horizon, n . diskIrradianceVector (closed form, exact); straddling it, Lambert's formula on
+// the equal-area 32-gon clipped to the horizon (within 1e-5 of |diskIrradianceVector|, the
+// most the whole disk gives at p); entirely below, 0. The shader computes the same
+// (shaders/common.glsl diskIrradiance, shaders/shade.frag).
 float unoccludedIrradianceFactor(const Light& light, const glm::vec3& p, const glm::vec3& n);
+
+// Lambert (1760): the integral of cos_i cos_l / r^2 dA over the polygon `outline` (world
+// space, one-sided emitter with unit normal `lightNormal`) clipped to the half-space above
+// p's tangent plane: 1/2 |sum_i theta_i (n . gamma_i)|, summed in double.
+float polygonIrradianceFactor(const std::vector<glm::vec3>& outline, const glm::vec3& p, const glm::vec3& n);
+
+// Where a disk light lies against the tangent plane of a receiver at p with unit normal n.
+enum class DiskHorizon { kAbove, kStraddles, kBelow };
+DiskHorizon diskHorizon(const Light& disk, const glm::dvec3& p, const glm::dvec3& n);
+
+// The vector irradiance of a whole disk light at p in front of it (the configuration factors
+// of a differential element parallel and perpendicular to a disk, Howell's catalogue): for every
+// unit normal n whose horizon the disk lies entirely above, n . V is the integral of
+// cos_i cos_l / r^2 dA over the disk. With h the height of p above the disk's plane, w its
+// offset from the axis (r = |w|), R the radius, A = h^2 + r^2 + R^2 and
+// D = sqrt((h^2 + (r - R)^2) (h^2 + (r + R)^2)) = sqrt(A^2 - 4 r^2 R^2):
+//   V = -pi (F d + G w),  F = (D - (h^2 + r^2 - R^2)) / (2 D) = 2 R^2 h^2 / (D (D + h^2 + r^2 - R^2)),
+//   G = 2 h R^2 / (D (A + D)),
+// d the disk's normal (F is the parallel element's form factor, G r the perpendicular one's).
+// Evaluated in units of A with the cancellation-free form of F, so exact to rounding at any
+// distance and scale; 0 behind the disk's plane.
+glm::dvec3 diskIrradianceVector(const Light& disk, const glm::dvec3& p);
 
 }  // namespace penumbra::scene

@@ -2,6 +2,7 @@
 // ATT = 0 behind the light's plane, for every GPU method.
 #include <gtest/gtest.h>
 
+#include "../scene/disk_integral.h"
 #include "render_fixture.h"
 #include "shadow/plan.h"
 
@@ -119,6 +120,60 @@ INSTANTIATE_TEST_SUITE_P(LightsAndAngles, ShadedIrradiance,
                          [](const ::testing::TestParamInfo<ShadingCase>& i) {
                            return std::string(i.param.type == scene::LightType::kRect ? "Rect" : "Disk") +
                                   std::to_string(static_cast<int>(i.param.elevationDeg)) + "Deg";
+                         });
+
+}  // namespace penumbra::test
+
+namespace penumbra::test {
+
+// The shader's disk irradiance against the double-precision quadrature over the true disk
+// (tests/scene/disk_integral.h), not against the CPU's code: at 8 and 90 degrees the disk is
+// entirely above the floor's horizon (the closed form, shaders/common.glsl diskIrradiance):
+// pi R within 1e-4 relative of the integral; at 4 degrees it straddles the horizon at every
+// floor point (the clipped 32-gon, Lambert's sum in float, which cancels at grazing incidence:
+// the light is 4 degrees above the floor): within 1e-4 relative plus 1e-4 of the whole disk's
+// |V|, the most it can give there (measured: 4.1e-5 of |V|, up to 8e-4 of E itself).
+class ShadedDiskIrradiance : public ::testing::TestWithParam<float> {};
+
+TEST_P(ShadedDiskIrradiance, MatchesAnIntegralOverTheTrueDisk) {
+  const float elevation = GetParam();
+  scene::Scene sc = planeUnderTiltedLight(elevation, 1.0f);
+  scene::Light& l = sc.lights[0];
+  l.type = scene::LightType::kDisk;
+  l.radius = 0.4f;
+  shadow::ShadowSettings st;
+  st.method = shadow::Method::kNone;
+  RenderResult r = renderMethod(sc, st, 96, 96);
+  const glm::dvec3 n(0.0, 1.0, 0.0);
+  int tested = 0, straddling = 0;
+  double worst = 0.0, worstOfV = 0.0;
+  for (int y = 1; y < 96; y += 3)
+    for (int x = 1; x < 96; x += 3) {
+      if (r.positions.at(x, y, 3) == 0.0f) continue;
+      const glm::dvec3 p(r.positions.at(x, y, 0), r.positions.at(x, y, 1), r.positions.at(x, y, 2));
+      if (glm::dot(glm::vec3(p) - l.position, l.direction) <= 1e-3f) continue;  // behind the light
+      const double ref = diskIrradianceIntegral(l, p, n);
+      const double gpu = kPi * r.color.at(x, y, 0);
+      const bool straddles = scene::diskHorizon(l, p, n) == scene::DiskHorizon::kStraddles;
+      const double v = glm::length(scene::diskIrradianceVector(l, p));
+      const double allowed = 1e-4 * ref + (straddles ? 1e-4 * v : 0.0);
+      EXPECT_NEAR(gpu, ref, allowed) << "pixel " << x << " " << y;
+      worst = std::max(worst, std::abs(gpu - ref) / ref);
+      worstOfV = std::max(worstOfV, std::abs(gpu - ref) / v);
+      straddling += straddles;
+      ++tested;
+    }
+  EXPECT_GT(tested, 300);
+  if (elevation < 5.0f) EXPECT_EQ(straddling, tested);  // the fallback, everywhere
+  else EXPECT_EQ(straddling, 0);                        // the closed form, everywhere
+  std::printf("[shading] disk at %g degrees: worst difference from the integral %g of E, %g of |V| (%d pixels, %d "
+              "straddling)\n",
+              elevation, worst, worstOfV, tested, straddling);
+}
+
+INSTANTIATE_TEST_SUITE_P(Elevations, ShadedDiskIrradiance, ::testing::Values(4.0f, 8.0f, 90.0f),
+                         [](const ::testing::TestParamInfo<float>& i) {
+                           return "Disk" + std::to_string(static_cast<int>(i.param)) + "Deg";
                          });
 
 }  // namespace penumbra::test

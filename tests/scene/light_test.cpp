@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 
+#include "disk_integral.h"
 #include "scene/light.h"
 
 namespace penumbra::scene {
@@ -146,9 +147,7 @@ TEST(UnoccludedIrradiance, DiskOnAxisMatchesClosedForm) {
       glm::vec3 p = l.position + h * l.direction;  // in front: the light emits along direction
       double exact = kPi * radius * radius / (h * h + radius * radius);
       double got = unoccludedIrradianceFactor(l, p, l.direction * -1.0f);
-      // The inscribed 64-gon has 0.16% less area, so slightly less irradiance.
-      EXPECT_LE(got, exact * (1.0 + 1e-5));
-      EXPECT_GE(got, exact * (1.0 - 2e-3));
+      EXPECT_NEAR(got, exact, 1e-6 * exact);  // the closed form, in float
     }
   Light l = diskLight(0.5f);
   glm::vec3 p(1.0f, 1.0f, 0.0f);
@@ -184,7 +183,8 @@ TEST(UnoccludedIrradiance, PointLightIsInverseSquareCosine) {
 namespace penumbra::scene {
 namespace {
 
-// The disk's outline (the regular 32-gon of its area) against the disk itself: its Lambert
+// The disk's outline (the regular 32-gon of its area, what irradiance uses where the disk
+// straddles the receiver's horizon) against the disk itself: its Lambert
 // irradiance within 1e-4 relative of a double-precision midpoint integral over the true disk
 // (polar grid, 600 x 600), at points from which the whole disk is above the horizon, near and
 // far, head-on and oblique; and on the axis against the closed form pi R^2 / (h^2 + R^2).
@@ -221,15 +221,135 @@ TEST(Light, DiskOutlineIrradianceMatchesTheTrueDisk) {
     for (const glm::vec3& v : l.outline(256)) above = above && glm::dot(n, v - p) > 0.0f;
     if (!above || glm::dot(p - l.position, l.direction) <= 0.0f) continue;
     const double e = exact(glm::dvec3(p), glm::dvec3(n));
-    EXPECT_NEAR(unoccludedIrradianceFactor(l, p, n), e, 1e-4 * e) << "at " << p.x << " " << p.y << " " << p.z;
+    EXPECT_NEAR(polygonIrradianceFactor(l.outline(), p, n), e, 1e-4 * e) << "at " << p.x << " " << p.y << " " << p.z;
     ++tested;
   }
   EXPECT_GT(tested, 15);
   for (float h : {0.1f, 0.5f, 3.0f}) {
     const glm::vec3 p = l.position + h * l.direction;
     const double closed = M_PI * l.radius * l.radius / (h * h + l.radius * l.radius);
-    EXPECT_NEAR(unoccludedIrradianceFactor(l, p, -l.direction), closed, 1e-4 * closed) << "h = " << h;
+    EXPECT_NEAR(polygonIrradianceFactor(l.outline(), p, -l.direction), closed, 1e-4 * closed) << "h = " << h;
   }
+}
+
+}  // namespace
+}  // namespace penumbra::scene
+
+namespace penumbra::scene {
+namespace {
+
+Light tiltedDisk(float radius, float scale) {
+  Light l;
+  l.type = LightType::kDisk;
+  l.position = scale * glm::vec3(0.3f, 2.0f, -0.2f);
+  l.direction = glm::normalize(glm::vec3(0.1f, -1.0f, 0.2f));
+  l.up = {0.0f, 0.0f, -1.0f};
+  EXPECT_TRUE(l.orthonormalize());
+  l.radius = scale * radius;
+  return l;
+}
+
+// Points in front of the disk at heights 0.003 R to 30 R above its plane (log-uniform) and
+// lateral offsets up to 4 R (uniform in the square), with random unit normals, rounded to
+// float as the renderer has them.
+struct Receiver {
+  glm::vec3 p, n;
+};
+std::vector<Receiver> receivers(const Light& l, int count, uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> uni(-1.0, 1.0);
+  const glm::dvec3 c(l.position), d(l.direction), r(l.right()), u(l.upOrtho());
+  const double R = l.radius;
+  std::vector<Receiver> out;
+  for (int i = 0; i < count; ++i) {
+    const double h = R * std::pow(10.0, -2.5 + 4.0 * 0.5 * (uni(rng) + 1.0));
+    const glm::dvec3 p = c + h * d + 4.0 * R * (uni(rng) * r + uni(rng) * u);
+    out.push_back({glm::vec3(p), glm::normalize(glm::vec3(uni(rng), uni(rng), uni(rng)))});
+  }
+  return out;
+}
+
+// The closed form (diskIrradianceVector; unoccludedIrradianceFactor for a disk entirely above
+// the horizon) against the double-precision quadrature over the true disk
+// (test::diskIrradianceIntegral): within 1e-11 relative in double, 1e-6 in the float
+// function's result (the stated bound is 1e-4), for radii 0.01 to 3 m at scales 1e-3 to 1e4,
+// from 0.003 R above the disk to 30 R away (the 32-gon it replaces, measured on the same
+// kind of points: 1.1e-2 off within 0.03 R of the disk's plane, 7.8e-4 within 0.25 R, 5.5e-5 beyond).
+TEST(DiskIrradiance, ClosedFormMatchesAnIntegralOverTheTrueDisk) {
+  int tested = 0;
+  double worstDouble = 0.0, worstFloat = 0.0;
+  for (float scale : {1e-3f, 1.0f, 1e4f})
+    for (float radius : {0.01f, 0.4f, 3.0f}) {
+      const Light l = tiltedDisk(radius, scale);
+      for (const Receiver& k : receivers(l, 40, 11)) {
+        const glm::dvec3 p(k.p), n(k.n);
+        if (glm::dot(p - glm::dvec3(l.position), glm::dvec3(l.direction)) <= 0.0) continue;
+        if (diskHorizon(l, p, n) != DiskHorizon::kAbove) continue;
+        const double ref = test::diskIrradianceIntegral(l, p, n);
+        ASSERT_GT(ref, 0.0);
+        const double cf = glm::dot(n, diskIrradianceVector(l, p));
+        const double got = unoccludedIrradianceFactor(l, k.p, k.n);
+        worstDouble = std::max(worstDouble, std::abs(cf - ref) / ref);
+        worstFloat = std::max(worstFloat, std::abs(got - ref) / ref);
+        EXPECT_NEAR(cf, ref, 1e-11 * ref) << "scale " << scale << " R " << radius;
+        EXPECT_NEAR(got, ref, 1e-6 * ref) << "scale " << scale << " R " << radius;
+        ++tested;
+      }
+    }
+  EXPECT_GT(tested, 60);
+  std::printf("[disk] closed form against the integral, %d points: worst relative %.3g (double), %.3g (float)\n",
+              tested, worstDouble, worstFloat);
+}
+
+// On the axis, the closed form is pi R^2 / (h^2 + R^2) exactly; just off it (r -> 0) it is
+// continuous (no 0/0), and the radial component grows linearly with r.
+TEST(DiskIrradiance, OnAndNearTheAxis) {
+  const Light l = tiltedDisk(0.4f, 1.0f);
+  const glm::dvec3 c(l.position), d = glm::normalize(glm::dvec3(l.direction));
+  const glm::dvec3 r = glm::normalize(glm::cross(d, glm::dvec3(l.up)));  // in the disk's plane, in double
+  for (double h : {1e-4, 0.1, 0.4, 3.0, 300.0}) {
+    const double R = l.radius, exact = M_PI * R * R / (h * h + R * R);
+    const glm::dvec3 v = diskIrradianceVector(l, c + h * d);
+    EXPECT_NEAR(glm::dot(v, -d), exact, 1e-13 * exact) << "h = " << h;
+    EXPECT_NEAR(glm::length(v + glm::dot(v, -d) * d), 0.0, 1e-15) << "h = " << h;  // no radial part
+    const glm::dvec3 v1 = diskIrradianceVector(l, c + h * d + 1e-6 * r), v2 = diskIrradianceVector(l, c + h * d + 2e-6 * r);
+    const double rad1 = glm::dot(v1, -r), rad2 = glm::dot(v2, -r);  // points back to the axis
+    EXPECT_GT(rad1, 0.0);
+    EXPECT_NEAR(rad2, 2.0 * rad1, 1e-6 * rad1);
+    EXPECT_NEAR(glm::dot(v1, -d), exact, 1e-10 * exact);  // changes as (r / R)^2
+  }
+}
+
+// Where the disk straddles the horizon, the clipped 32-gon, against the same quadrature over
+// the part of the true disk above the horizon: within 1e-5 of the whole disk's |V| (the most
+// it can give at p) from 0.5 R above its plane; closer, the outline's edges show (measured:
+// 5.6e-5 from 0.25 R, 1.3e-3 from 0.1 R, 2.5e-2 from 0.03 R). Entirely below: 0.
+TEST(DiskIrradiance, StraddlingTheHorizonIsTheClippedOutline) {
+  int tested = 0, below = 0;
+  double worst = 0.0;
+  for (float radius : {0.05f, 0.4f, 2.0f}) {
+    const Light l = tiltedDisk(radius, 1.0f);
+    for (const Receiver& k : receivers(l, 800, 5)) {
+      const glm::dvec3 p(k.p), n(k.n);
+      const double h = glm::dot(p - glm::dvec3(l.position), glm::dvec3(l.direction));
+      if (!(h > 0.0)) continue;
+      const DiskHorizon side = diskHorizon(l, p, n);
+      if (side == DiskHorizon::kBelow) {
+        EXPECT_EQ(unoccludedIrradianceFactor(l, k.p, k.n), 0.0f);
+        ++below;
+      }
+      if (side != DiskHorizon::kStraddles || h < 0.5 * l.radius) continue;
+      const double ref = test::diskIrradianceIntegral(l, p, n);
+      const double scaleV = glm::length(diskIrradianceVector(l, p));
+      const double got = unoccludedIrradianceFactor(l, k.p, k.n);
+      worst = std::max(worst, std::abs(got - ref) / scaleV);
+      EXPECT_NEAR(got, ref, 1e-5 * scaleV) << "R " << radius << " h " << h;
+      ++tested;
+    }
+  }
+  EXPECT_GT(tested, 100);
+  EXPECT_GT(below, 20);
+  std::printf("[disk] straddling: %d points, worst |E - ref| / |V| %.3g\n", tested, worst);
 }
 
 }  // namespace
