@@ -77,6 +77,7 @@ bool Viewer::openScene(const std::string& path, bool keepView, std::unique_ptr<s
   }
   const scene::Scene& scene = *loaded_.scene;
   info_.loadError.clear();
+  liveSince_ = frameLog_.frames();  // the live frame time restarts with the scene
   info_.scenePath = path;
   info_.triangles = scene.triangleCount();
   info_.sceneOrigin = scene.origin;

@@ -150,6 +150,7 @@ class Viewer {
   Stopwatch clock_;
   Stopwatch sinceStats_;
   ui::FrameLog frameLog_;
+  int liveSince_ = 0;  // the first frame at the current shadow settings and scene (FrameLog::liveSince)
   double swapMs_ = 0.0;
   std::vector<std::string> screenshots_, stillsSaved_;  // paths written (PNG; EXR)
   std::string benchStatus_;

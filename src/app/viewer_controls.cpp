@@ -30,6 +30,7 @@ constexpr float kLightTurnRadPerPixel = 0.005f;
 
 void Viewer::markSettingsChanged() {
   settingsDirty_ = true;
+  liveSince_ = frameLog_.frames();  // frames from the next one on time the new settings
   stillErrorValid_ = false;
   sinceInteraction_.reset();  // a slider being dragged: keep the frame rate up as when moving
 }

@@ -327,6 +327,13 @@ void Viewer::fillFrameInfo() {
     info_.fallbackBytes += s.fallbackBytes;
     info_.scratchBytes += s.scratchBytes;
   }
+  info_.shadowInForce = r.settings();
+  if (!r.plan().lights.empty()) {
+    const shadow::LightPlan& lp = r.plan().lights[0];
+    info_.shadowInForce.lightSamples = lp.samples;
+    if (lp.resolution > 0) info_.shadowInForce.lamSize = lp.resolution;
+  }
+  info_.live = frameLog_.liveSince(liveSince_);
   ui::StillInfo& si = info_.still;
   si.running = loaded_.still && loaded_.still->running();
   si.progress = loaded_.still ? loaded_.still->progress() : 0.0f;

@@ -8,6 +8,11 @@
 
 namespace penumbra::bench {
 
+const char* quantityName(Quantity q) { return q == Quantity::kIrradianceRatio ? "irradiance_ratio" : "att"; }
+Quantity parseQuantity(const std::string& name) {
+  return name == quantityName(Quantity::kIrradianceRatio) ? Quantity::kIrradianceRatio : Quantity::kAtt;
+}
+
 namespace {
 
 int coverageChannel(const Image& img) {

@@ -2,6 +2,7 @@
 // ray-traced reference, the previewer's interactive image against its still.
 #pragma once
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/image.h"
@@ -20,6 +21,16 @@ struct ErrorMetrics {
   int64_t pixels = 0;        // covered in both
   int64_t penumbraPixels = 0;
 };
+
+// What a run's image estimates, and so what its error is scored against: the shadow factor ATT
+// (every method by default), or the irradiance ratio E / E_unoccluded (the irradiance-weighted
+// LAM, whose votes weight each light sample by its irradiance).
+enum class Quantity { kAtt, kIrradianceRatio };
+// "att" | "irradiance_ratio": the CSV's `estimates` column. parseQuantity: kAtt for anything else.
+const char* quantityName(Quantity q);
+Quantity parseQuantity(const std::string& name);
+// The error against the quantity a run estimates: mae (against ATT) or irrMae.
+inline double errorAgainst(const ErrorMetrics& e, Quantity q) { return q == Quantity::kIrradianceRatio ? e.irrMae : e.mae; }
 
 // The reference's ATT is strictly inside (kPenumbraLow, kPenumbraHigh) on penumbra pixels.
 inline constexpr double kPenumbraLow = 0.02;

@@ -68,6 +68,16 @@ std::string runName(const BenchRow& r) { return r.method + " " + r.params; }
 
 }  // namespace
 
+const char* scoreErrorName(const BenchRow& r) { return r.estimates == Quantity::kIrradianceRatio ? "irr mae" : "mae"; }
+const char* scoreAgainst(const BenchRow& r) {
+  return r.estimates == Quantity::kIrradianceRatio ? "the irradiance ratio" : "ATT";
+}
+
+std::string describeRun(const BenchRow& r) {
+  return runName(r) + ": " + fmtMs(r.frameMs) + " ms (q1-q3 " + fmtRange(r.frameMsQ1, r.frameMsQ3) + "), " +
+         scoreErrorName(r) + " " + fmtErr(scoreError(r)) + " against " + scoreAgainst(r);
+}
+
 std::string csvNumber(double v) { return printf1("%.6g", v); }
 double asPrinted(double v) { return std::strtod(csvNumber(v).c_str(), nullptr); }
 
@@ -83,10 +93,10 @@ bool tieWithinNoise(const BenchRow& a, const BenchRow& b) { return !clearlyFaste
 std::vector<size_t> paretoFront(const std::vector<BenchRow>& rows) {
   std::vector<size_t> front;
   for (size_t i = 0; i < rows.size(); ++i) {
-    const double ei = asPrinted(rows[i].err.mae);
+    const double ei = asPrinted(scoreError(rows[i]));
     bool dominated = false;
     for (size_t j = 0; j < rows.size() && !dominated; ++j) {
-      const double ej = asPrinted(rows[j].err.mae);
+      const double ej = asPrinted(scoreError(rows[j]));
       dominated = j != i && ej <= ei && !clearlyFaster(rows[i], rows[j]) &&
                   (clearlyFaster(rows[j], rows[i]) || ej < ei);
     }
@@ -94,7 +104,7 @@ std::vector<size_t> paretoFront(const std::vector<BenchRow>& rows) {
   }
   std::sort(front.begin(), front.end(), [&](size_t a, size_t b) {
     double ta = asPrinted(rows[a].frameMs), tb = asPrinted(rows[b].frameMs);
-    return ta != tb ? ta < tb : asPrinted(rows[a].err.mae) < asPrinted(rows[b].err.mae);
+    return ta != tb ? ta < tb : asPrinted(scoreError(rows[a])) < asPrinted(scoreError(rows[b]));
   });
   return front;
 }
@@ -102,7 +112,7 @@ std::vector<size_t> paretoFront(const std::vector<BenchRow>& rows) {
 namespace {
 
 // Unresolved rows score as the reference's error itself: no better than each other.
-double budgetScore(const BenchRow& r) { return r.resolved ? r.err.mae : kResolvedFactor * r.refMae; }
+double budgetScore(const BenchRow& r) { return r.resolved ? scoreError(r) : kResolvedFactor * r.refMae; }
 
 }  // namespace
 
@@ -133,7 +143,7 @@ std::string formatCsv(const std::vector<BenchRow>& rows) {
   std::ostringstream o;
   o << "scene,method,params,samples,width,height,frames,repetitions,precompute_ms,precompute_ms_q1,"
        "precompute_ms_q3,frame_ms,frame_ms_q1,frame_ms_q3,total_ms,mae,rmse,p99,"
-       "penumbra_mae,irr_mae,pixels,penumbra_pixels,layers_mean,ref_mae,resolved,device,clock,diff\n";
+       "penumbra_mae,irr_mae,pixels,penumbra_pixels,layers_mean,ref_mae,resolved,device,clock,diff,series,estimates\n";
   for (const BenchRow& r : rows) {
     o << csvField(r.scene) << ',' << csvField(r.method) << ',' << csvField(r.params) << ',' << r.samples << ','
       << r.width << ',' << r.height << ',' << r.frames << ',' << r.repetitions << ',' << csvNumber(r.precomputeMs)
@@ -144,9 +154,60 @@ std::string formatCsv(const std::vector<BenchRow>& rows) {
       << csvNumber(r.err.irrMae) << ',' << r.err.pixels << ',' << r.err.penumbraPixels << ','
       << csvNumber(r.layersMean) << ',' << csvNumber(r.refMae) << ',' << (r.resolved ? 1 : 0) << ','
       << csvField(r.device) << ',' << csvField(r.clock) << ','
-      << csvField(r.diff) << '\n';
+      << csvField(r.diff) << ',' << csvField(r.series) << ',' << quantityName(r.estimates) << '\n';
   }
   return o.str();
+}
+
+std::vector<BenchRow> rowsFromCsv(const std::vector<std::string>& header,
+                                  const std::vector<std::vector<std::string>>& rows) {
+  std::vector<BenchRow> out;
+  for (const std::vector<std::string>& fields : rows) {
+    auto has = [&](const char* name) { return std::find(header.begin(), header.end(), name) != header.end(); };
+    auto text = [&](const char* name) -> std::string {
+      const size_t i = std::find(header.begin(), header.end(), name) - header.begin();
+      return i < fields.size() ? fields[i] : std::string();
+    };
+    // A number column: as printed; `missing` when the file has no such column or field.
+    auto number = [&](const char* name, double missing) {
+      const std::string t = text(name);
+      return t.empty() ? missing : std::strtod(t.c_str(), nullptr);
+    };
+    auto integer = [&](const char* name, int missing) { return static_cast<int>(number(name, missing)); };
+    BenchRow r;
+    r.scene = text("scene");
+    r.method = text("method");
+    r.params = text("params");
+    r.series = has("series") ? text("series") : r.method;
+    r.estimates = parseQuantity(text("estimates"));
+    r.samples = integer("samples", 0);
+    r.width = integer("width", 0);
+    r.height = integer("height", 0);
+    r.frames = integer("frames", 0);
+    r.repetitions = integer("repetitions", 1);
+    r.precomputeMs = number("precompute_ms", 0.0);
+    r.precomputeMsQ1 = number("precompute_ms_q1", kNoQuartile);
+    r.precomputeMsQ3 = number("precompute_ms_q3", kNoQuartile);
+    r.frameMs = number("frame_ms", 0.0);
+    r.frameMsQ1 = number("frame_ms_q1", kNoQuartile);
+    r.frameMsQ3 = number("frame_ms_q3", kNoQuartile);
+    r.totalMs = number("total_ms", 0.0);
+    r.err.mae = number("mae", 0.0);
+    r.err.rmse = number("rmse", 0.0);
+    r.err.p99 = number("p99", 0.0);
+    r.err.penumbraMae = number("penumbra_mae", 0.0);
+    r.err.irrMae = number("irr_mae", 0.0);
+    r.err.pixels = static_cast<int64_t>(number("pixels", 0.0));
+    r.err.penumbraPixels = static_cast<int64_t>(number("penumbra_pixels", 0.0));
+    r.layersMean = number("layers_mean", 0.0);
+    r.refMae = number("ref_mae", 0.0);
+    r.resolved = text("resolved") != "0";
+    r.device = text("device");
+    r.clock = text("clock");
+    r.diff = text("diff");
+    out.push_back(std::move(r));
+  }
+  return out;
 }
 
 std::string formatRatios(const std::vector<SpeedRatios>& ratios, const BenchInfo& info) {
@@ -196,7 +257,9 @@ std::string formatMarkdown(const std::vector<BenchRow>& rows, const std::vector<
     << "other's; overlapping ranges are a tie within noise. Errors in ATT units over covered pixels against the "
     << "reference, " << info.reference
     << "; irr mae against its irradiance ratio. Penumbra: reference ATT in (" << kPenumbraLow << ", "
-    << kPenumbraHigh << ").\n\n";
+    << kPenumbraHigh << "). Runs are ranked (Pareto front, best per budget) by the error against what they "
+    << "estimate: mae for ATT, irr mae for the irradiance-weighted runs (lam (irradiance)), which estimate "
+    << "the irradiance ratio.\n\n";
   for (const std::string& scene : scenesOf(rows)) {
     std::vector<BenchRow> sr = rowsOf(rows, scene);
     std::stable_sort(sr.begin(), sr.end(), [](const BenchRow& a, const BenchRow& b) { return a.frameMs < b.frameMs; });
@@ -213,15 +276,19 @@ std::string formatMarkdown(const std::vector<BenchRow>& rows, const std::vector<
       << "| method | params | frame ms | frame q1-q3 | precompute ms | precompute q1-q3 | total ms | mae | rmse | "
          "p99 | penumbra mae | irr mae |\n"
       << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
-    for (const BenchRow& r : sr)
+    for (const BenchRow& r : sr) {
+      // The score error's cell says when it is within the reference's error.
+      const char* unresolved = r.resolved ? "" : " (within reference error)";
+      const bool irr = r.estimates == Quantity::kIrradianceRatio;
       o << "| " << r.method << " | " << r.params << " | " << fmtMs(r.frameMs) << " | "
         << fmtRange(r.frameMsQ1, r.frameMsQ3) << " | " << fmtMs(r.precomputeMs) << " | "
         << fmtRange(r.precomputeMsQ1, r.precomputeMsQ3) << " | " << fmtMs(r.totalMs) << " | " << fmtErr(r.err.mae)
-        << (r.resolved ? "" : " (within reference error)")
-        << " | " << fmtErr(r.err.rmse) << " | "
-        << fmtErr(r.err.p99) << " | " << fmtErr(r.err.penumbraMae) << " | " << fmtErr(r.err.irrMae) << " |\n";
-    o << "\nBest method per frame budget (lowest mae whose median frame fits; runs of equal mae, or both "
-         "within the reference error, whose frame q1-q3 overlap are a tie within noise):\n\n";
+        << (irr ? "" : unresolved) << " | " << fmtErr(r.err.rmse) << " | " << fmtErr(r.err.p99) << " | "
+        << fmtErr(r.err.penumbraMae) << " | " << fmtErr(r.err.irrMae) << (irr ? unresolved : "") << " |\n";
+    }
+    o << "\nBest method per frame budget (lowest error against what it estimates whose median frame fits; runs "
+         "of equal error, or both within the reference error, whose frame q1-q3 overlap are a tie within "
+         "noise):\n\n";
     int previous = -1;
     double previousBudget = 0.0;
     for (double budget : kFrameBudgetsMs) {
@@ -232,8 +299,8 @@ std::string formatMarkdown(const std::vector<BenchRow>& rows, const std::vector<
         continue;
       }
       const BenchRow& r = sr[b];
-      o << runName(r) << " (mae " << fmtErr(r.err.mae) << (r.resolved ? "" : ", within reference error") << ", "
-        << fmtMs(r.frameMs) << " ms)";
+      o << runName(r) << " (" << scoreErrorName(r) << " " << fmtErr(scoreError(r))
+        << (r.resolved ? "" : ", within reference error") << ", " << fmtMs(r.frameMs) << " ms)";
       const std::vector<size_t> ties = tiesWithinBudget(sr, budget, b);
       if (!ties.empty()) {
         o << "; a tie within noise with";
@@ -245,8 +312,8 @@ std::string formatMarkdown(const std::vector<BenchRow>& rows, const std::vector<
       if (previous >= 0 && previous != b && !r.resolved && !sr[previous].resolved)
         o << "; as accurate as the reference can tell, like the " << fmtMs(previousBudget) << " ms pick";
       else if (previous >= 0 && previous != b)
-        o << "; " << fmtRatio(sr[previous].err.mae, r.err.mae) << " lower mae than the " << fmtMs(previousBudget)
-          << " ms pick";
+        o << "; " << fmtRatio(scoreError(sr[previous]), scoreError(r)) << " lower error than the "
+          << fmtMs(previousBudget) << " ms pick";
       else if (previous == b)
         o << "; no gain over the " << fmtMs(previousBudget) << " ms pick";
       o << "\n";
@@ -259,27 +326,50 @@ std::string formatMarkdown(const std::vector<BenchRow>& rows, const std::vector<
   return o.str();
 }
 
+Decades decadesCovering(const std::vector<double>& values) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (double v : values)
+    if (v > 0.0 && std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+  if (!std::isfinite(lo)) return {0, 1};
+  const int a = static_cast<int>(std::floor(std::log10(lo))), b = static_cast<int>(std::ceil(std::log10(hi)));
+  return {a, std::max(b, a + 1)};
+}
+
+std::string decadeLabel(int k) {
+  if (k >= 0 && k <= 6) return printf1("%.0f", std::pow(10.0, k));
+  if (k < 0 && k >= -4) return printf1(("%." + std::to_string(-k) + "f").c_str(), std::pow(10.0, k));
+  return "1e" + std::to_string(k);
+}
+
+uint32_t seriesColourRgb(size_t i) {
+  static const uint32_t palette[] = {0x1f77b4, 0xff7f0e, 0x2ca02c, 0xd62728, 0x9467bd,
+                                     0x8c564b, 0xe377c2, 0x7f7f7f, 0xbcbd22, 0x17becf};
+  return palette[i % (sizeof palette / sizeof *palette)];
+}
+
+std::vector<std::string> seriesOrder(const std::vector<BenchRow>& rows) {
+  std::vector<std::string> series;
+  for (const BenchRow& r : rows)
+    if (std::find(series.begin(), series.end(), r.series) == series.end()) series.push_back(r.series);
+  return series;
+}
+
 std::string formatSvgPlot(const std::string& scene, const std::vector<BenchRow>& rows) {
   const double W = 760, H = 500, left = 80, right = 200, top = 40, bottom = 60;
   const double pw = W - left - right, ph = H - top - bottom;
   // Decades covering the positive values (the frame times' quartiles included); non-positive
   // ones sit on the lower edge.
-  auto decades = [&](const std::vector<double>& values) {
-    double lo = INFINITY, hi = -INFINITY;
-    for (double v : values)
-      if (v > 0.0 && std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
-    if (!std::isfinite(lo)) return std::pair{0, 1};
-    int a = static_cast<int>(std::floor(std::log10(lo))), b = static_cast<int>(std::ceil(std::log10(hi)));
-    return std::pair{a, std::max(b, a + 1)};
-  };
   std::vector<double> times, errors;
   for (const BenchRow& r : rows) {
     const MsRange range = frameRange(r);
     times.insert(times.end(), {range.lo, asPrinted(r.frameMs), range.hi});
-    errors.push_back(asPrinted(r.err.mae));
+    errors.push_back(asPrinted(scoreError(r)));
   }
-  auto [x0, x1] = decades(times);
-  auto [y0, y1] = decades(errors);
+  const bool anyIrradiance = std::any_of(rows.begin(), rows.end(), [](const BenchRow& r) {
+    return r.estimates == Quantity::kIrradianceRatio;
+  });
+  const auto [x0, x1] = decadesCovering(times);
+  const auto [y0, y1] = decadesCovering(errors);
   auto px = [&](double v) {
     double l = v > 0.0 ? std::clamp(std::log10(v), double(x0), double(x1)) : x0;
     return left + (l - x0) / (x1 - x0) * pw;
@@ -289,10 +379,11 @@ std::string formatSvgPlot(const std::string& scene, const std::vector<BenchRow>&
     return top + ph - (l - y0) / (y1 - y0) * ph;
   };
   auto num = [](double v) { return printf1("%.1f", v); };
-  auto tickLabel = [](int k) {
-    if (k >= 0 && k <= 6) return printf1("%.0f", std::pow(10.0, k));
-    if (k < 0 && k >= -4) return printf1(("%." + std::to_string(-k) + "f").c_str(), std::pow(10.0, k));
-    return "1e" + std::to_string(k);
+  // A row's point: its median frame time and its score error, as printed.
+  auto xOf = [&](const BenchRow& r) { return px(asPrinted(r.frameMs)); };
+  auto yOf = [&](const BenchRow& r) { return py(asPrinted(scoreError(r))); };
+  auto errText = [](const BenchRow& r) {
+    return std::string(scoreErrorName(r)) + " " + fmtErr(scoreError(r)) + " against " + scoreAgainst(r);
   };
 
   std::ostringstream o;
@@ -301,7 +392,8 @@ std::string formatSvgPlot(const std::string& scene, const std::vector<BenchRow>&
     << " " << H << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
     << "<rect x=\"0\" y=\"0\" width=\"" << W << "\" height=\"" << H << "\" fill=\"white\"/>\n"
     << "<text x=\"" << left << "\" y=\"24\" font-size=\"15\">" << xmlEscape(scene)
-    << ": error (mae, ATT) against frame time</text>\n";
+    << ": error against frame time" << (anyIrradiance ? " (each run against the quantity it estimates)" : "")
+    << "</text>\n";
   // Axes and decade ticks with grid lines.
   auto line = [&](double xa, double ya, double xb, double yb) {
     o << "<line x1=\"" << num(xa) << "\" y1=\"" << num(ya) << "\" x2=\"" << num(xb) << "\" y2=\"" << num(yb)
@@ -314,30 +406,28 @@ std::string formatSvgPlot(const std::string& scene, const std::vector<BenchRow>&
     << "\" fill=\"none\" stroke=\"black\"/>\n";
   for (int k = x0; k <= x1; ++k)
     o << "<text x=\"" << num(px(std::pow(10.0, k))) << "\" y=\"" << top + ph + 18 << "\" text-anchor=\"middle\">"
-      << tickLabel(k) << "</text>\n";
+      << decadeLabel(k) << "</text>\n";
   for (int k = y0; k <= y1; ++k)
     o << "<text x=\"" << left - 6 << "\" y=\"" << num(py(std::pow(10.0, k)) + 4) << "\" text-anchor=\"end\">"
-      << tickLabel(k) << "</text>\n";
+      << decadeLabel(k) << "</text>\n";
   o << "<text x=\"" << left + pw / 2 << "\" y=\"" << H - 15
     << "\" text-anchor=\"middle\">frame time (ms, log)</text>\n<text transform=\"translate(20 " << top + ph / 2
-    << ") rotate(-90)\" text-anchor=\"middle\">mae (ATT, log)</text>\n";
+    << ") rotate(-90)\" text-anchor=\"middle\">"
+    << (anyIrradiance ? "error (log): mae vs ATT, irr mae vs irradiance ratio" : "mae (ATT, log)") << "</text>\n";
 
   // One colour per series, in order of first appearance.
-  static const char* palette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
-                                  "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
-  std::vector<std::string> series;
-  for (const BenchRow& r : rows)
-    if (std::find(series.begin(), series.end(), r.series) == series.end()) series.push_back(r.series);
+  const std::vector<std::string> series = seriesOrder(rows);
   auto colour = [&](const std::string& s) {
-    size_t i = std::find(series.begin(), series.end(), s) - series.begin();
-    return palette[i % (sizeof palette / sizeof *palette)];
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "#%06x", seriesColourRgb(std::find(series.begin(), series.end(), s) - series.begin()));
+    return std::string(hex);
   };
   // Error bars: the frame time's q1 to q3 over the repetitions, with end caps.
   size_t bars = 0;
   for (const BenchRow& r : rows) {
     if (!std::isfinite(r.frameMsQ1) || !std::isfinite(r.frameMsQ3)) continue;
     const MsRange range = frameRange(r);
-    const double y = py(asPrinted(r.err.mae)), xa = px(range.lo), xb = px(range.hi);
+    const double y = yOf(r), xa = px(range.lo), xb = px(range.hi);
     o << "<path class=\"error-bar\" fill=\"none\" stroke=\"" << colour(r.series) << "\" stroke-width=\"1.2\" d=\"M"
       << num(xa) << " " << num(y) << " H" << num(xb) << " M" << num(xa) << " " << num(y - 5) << " V" << num(y + 5)
       << " M" << num(xb) << " " << num(y - 5) << " V" << num(y + 5) << "\"><title>" << xmlEscape(runName(r))
@@ -346,24 +436,22 @@ std::string formatSvgPlot(const std::string& scene, const std::vector<BenchRow>&
   }
   // Points: squares (circles mark the Pareto front only).
   for (const BenchRow& r : rows)
-    o << "<rect x=\"" << num(px(asPrinted(r.frameMs)) - 4) << "\" y=\"" << num(py(asPrinted(r.err.mae)) - 4)
-      << "\" width=\"8\" height=\"8\" fill=\"" << colour(r.series) << "\"><title>" << xmlEscape(runName(r))
-      << ": " << fmtMs(r.frameMs) << " ms (q1-q3 " << fmtRange(r.frameMsQ1, r.frameMsQ3) << "), mae "
-      << fmtErr(r.err.mae) << "</title></rect>\n";
+    o << "<rect x=\"" << num(xOf(r) - 4) << "\" y=\"" << num(yOf(r) - 4) << "\" width=\"8\" height=\"8\" fill=\""
+      << colour(r.series) << "\"><title>" << xmlEscape(describeRun(r)) << "</title></rect>\n";
   // The Pareto front: the best error reachable within each frame time, a step line.
   std::vector<size_t> front = paretoFront(rows);
   if (!front.empty()) {
     o << "<path fill=\"none\" stroke=\"black\" stroke-dasharray=\"4 3\" d=\"M";
     for (size_t k = 0; k < front.size(); ++k) {
       const BenchRow& r = rows[front[k]];
-      if (k == 0) o << num(px(asPrinted(r.frameMs))) << " " << num(py(asPrinted(r.err.mae)));
-      else o << " H" << num(px(asPrinted(r.frameMs))) << " V" << num(py(asPrinted(r.err.mae)));
+      if (k == 0) o << num(xOf(r)) << " " << num(yOf(r));
+      else o << " H" << num(xOf(r)) << " V" << num(yOf(r));
     }
     o << " H" << num(left + pw) << "\"/>\n";
     for (size_t i : front)
-      o << "<circle cx=\"" << num(px(asPrinted(rows[i].frameMs))) << "\" cy=\""
-        << num(py(asPrinted(rows[i].err.mae))) << "\" r=\"8\" fill=\"none\" stroke=\"black\" stroke-width=\"1.5\">"
-        << "<title>Pareto: " << xmlEscape(runName(rows[i])) << "</title></circle>\n";
+      o << "<circle cx=\"" << num(xOf(rows[i])) << "\" cy=\"" << num(yOf(rows[i]))
+        << "\" r=\"8\" fill=\"none\" stroke=\"black\" stroke-width=\"1.5\"><title>Pareto: "
+        << xmlEscape(runName(rows[i])) << ", " << errText(rows[i]) << "</title></circle>\n";
   }
   // Legend.
   double ly = top + 10;
@@ -371,6 +459,13 @@ std::string formatSvgPlot(const std::string& scene, const std::vector<BenchRow>&
     o << "<rect x=\"" << left + pw + 16 << "\" y=\"" << ly << "\" width=\"10\" height=\"10\" fill=\"" << colour(s)
       << "\"/><text x=\"" << left + pw + 32 << "\" y=\"" << ly + 9 << "\">" << xmlEscape(s) << "</text>\n";
     ly += 18;
+    // A series scored against something other than ATT says so under its name.
+    const auto first = std::find_if(rows.begin(), rows.end(), [&](const BenchRow& r) { return r.series == s; });
+    if (first->estimates != Quantity::kAtt) {
+      o << "<text class=\"scored-against\" x=\"" << left + pw + 32 << "\" y=\"" << ly + 6
+        << "\" font-size=\"10\">error against " << scoreAgainst(*first) << "</text>\n";
+      ly += 14;
+    }
   }
   o << "<path d=\"M" << left + pw + 16 << " " << ly + 5 << " h10\" stroke=\"black\" stroke-dasharray=\"4 3\"/>"
     << "<text x=\"" << left + pw + 32 << "\" y=\"" << ly + 9 << "\">Pareto front (ringed)</text>\n";

@@ -1,6 +1,7 @@
 // `penumbra bench`'s outputs: results.csv, results.md, ratios.md and plot_<scene>.svg.
 #pragma once
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <utility>
@@ -19,6 +20,7 @@ struct BenchRow {
   std::string method;  // shadow::methodName
   std::string params;  // its accuracy knobs, e.g. "N=64 size=512"; unique per method
   std::string series;  // the plot's series: the method, "lam (irradiance)" for weighted votes
+  Quantity estimates = Quantity::kAtt;  // what its image estimates: scored against that (scoreError)
   int samples = 0;     // light samples voted (lam, accum) or K x K cells (raytrace, cbrt); 1 otherwise
   int width = 0, height = 0, frames = 0;  // frames: timed per GPU repetition (1: a CPU trace)
   int repetitions = 1;        // timed repetitions, interleaved with the other runs'
@@ -33,8 +35,9 @@ struct BenchRow {
   double layersMean = 0.0;    // LAM layers per covered texel (lam), else 0
   ErrorMetrics err;
   // The reference's own error on this scene (BenchInfo::referenceError), and whether this
-  // run's mae is clearly above it (more than kResolvedFactor times): an unresolved run is as
-  // close to the truth as the reference can tell, and is not ranked.
+  // run's score error is clearly above it (more than kResolvedFactor times): an unresolved run
+  // is as close to the truth as the reference can tell, and is not ranked. (The irradiance
+  // ratio is traced with the reference's rays and cells: its own error is taken to be ATT's.)
   double refMae = 0.0;
   bool resolved = true;
   std::string device, clock;
@@ -68,10 +71,25 @@ struct BenchInfo {
   std::vector<std::pair<std::string, double>> referenceError;
 };
 
-// A run is ranked only when its mae exceeds this many times the reference's own error.
+// The error a row is plotted and ranked by, against the quantity it estimates: mae (against the
+// reference's ATT) for an ATT run, irr_mae (against the reference's irradiance ratio) for one
+// that estimates the irradiance ratio. scoreErrorName: "mae" | "irr mae"; scoreAgainst:
+// "ATT" | "the irradiance ratio".
+inline double scoreError(const BenchRow& r) { return errorAgainst(r.err, r.estimates); }
+const char* scoreErrorName(const BenchRow& r);
+const char* scoreAgainst(const BenchRow& r);
+
+// A run is ranked only when its score error exceeds this many times the reference's own error.
 inline constexpr double kResolvedFactor = 2.0;
+// Whether a run is told apart from the reference: its score error above kResolvedFactor times
+// the reference's own error (BenchRow::resolved).
+inline bool isResolved(const BenchRow& r, double referenceError) { return scoreError(r) > kResolvedFactor * referenceError; }
 // The reference's error estimated from two independent references' mean difference.
 inline double referenceErrorEstimate(double maeBetweenReferences) { return maeBetweenReferences / std::sqrt(2.0); }
+
+// A run's one-line description, as the plots' tooltips give it: "lam N=64 size=512: 12.3 ms
+// (q1-q3 11.0-14.0), mae 0.0123 against ATT".
+std::string describeRun(const BenchRow& r);
 
 // Numbers as the CSV writes them (6 significant digits), and the value read back from that.
 std::string csvNumber(double v);
@@ -88,15 +106,16 @@ MsRange frameRange(const BenchRow& r);
 bool clearlyFaster(const BenchRow& a, const BenchRow& b);  // a's range wholly below b's
 bool tieWithinNoise(const BenchRow& a, const BenchRow& b);  // the ranges overlap
 
-// Indices of the rows no other row dominates, ordered by frame_ms then mae. Row j dominates
-// row i when j's mae (as printed) is no worse, j is not clearly slower, and j is either
-// clearly faster or has a lower mae: a row is never dropped for a frame time within the noise
-// of another's. With point ranges (no quartiles) this is the plain Pareto front.
+// Indices of the rows no other row dominates, ordered by frame_ms then score error. Row j
+// dominates row i when j's score error (as printed) is no worse, j is not clearly slower, and
+// j is either clearly faster or has a lower score error: a row is never dropped for a frame
+// time within the noise of another's. With point ranges (no quartiles) this is the plain
+// Pareto front. Pure: the bench's plot and the previewer's draw the same front.
 std::vector<size_t> paretoFront(const std::vector<BenchRow>& rows);
 
 // The budgets the "best method per frame budget" list answers, ms.
 inline const std::vector<double> kFrameBudgetsMs = {1.0, 10.0, 100.0, 1000.0};
-// The lowest-mae row whose median frame_ms fits `budgetMs`, or -1. Unresolved rows (within the
+// The lowest-score-error row whose median frame_ms fits `budgetMs`, or -1. Unresolved rows (within the
 // reference's error) tie with each other: among them the fastest median is returned, and
 // tiesWithinBudget names the others it cannot be told apart from.
 int bestWithinBudget(const std::vector<BenchRow>& rows, double budgetMs);
@@ -104,12 +123,33 @@ int bestWithinBudget(const std::vector<BenchRow>& rows, double budgetMs);
 // whose frame ranges overlap best's: the budget's pick is a tie within noise with them.
 std::vector<size_t> tiesWithinBudget(const std::vector<BenchRow>& rows, double budgetMs, int best);
 
+// The plots' shared parts (plot_<scene>.svg and the previewer's accuracy panel): the decades
+// [10^lo, 10^hi] covering the positive finite values (at least one decade; {0, 1} if none), a
+// decade's tick label ("0.01", "100", "1e-5"), and series i's colour as 0xRRGGBB (series in
+// order of first appearance).
+struct Decades {
+  int lo = 0, hi = 1;
+};
+Decades decadesCovering(const std::vector<double>& values);
+std::string decadeLabel(int k);
+uint32_t seriesColourRgb(size_t i);
+// The series of `rows` in order of first appearance.
+std::vector<std::string> seriesOrder(const std::vector<BenchRow>& rows);
+
+// results.csv: one line per row; its last columns, series and estimates (quantityName), came
+// after the others, which keep their order (readers go by column name).
 std::string formatCsv(const std::vector<BenchRow>& rows);
+// The rows of a results.csv split into fields (a header and rows), read by column name: what
+// formatCsv wrote, as printed. Columns it lacks keep BenchRow's defaults (an older file: series
+// = the method, estimates = att); a row shorter than the header reads "" for the rest.
+std::vector<BenchRow> rowsFromCsv(const std::vector<std::string>& header,
+                                  const std::vector<std::vector<std::string>>& rows);
 std::string formatRatios(const std::vector<SpeedRatios>& ratios, const BenchInfo& info);
 std::string formatMarkdown(const std::vector<BenchRow>& rows, const std::vector<SpeedRatios>& ratios,
                            const BenchInfo& info);
-// Log-log mae against frame_ms for the rows of one scene, with the Pareto front; each point has
-// a horizontal error bar from frame_ms_q1 to frame_ms_q3 (an SVG path of class "error-bar").
+// Log-log score error against frame_ms for the rows of one scene, with the Pareto front; each
+// point has a horizontal error bar from frame_ms_q1 to frame_ms_q3 (an SVG path of class
+// "error-bar"). A series that estimates the irradiance ratio says so in the legend.
 std::string formatSvgPlot(const std::string& scene, const std::vector<BenchRow>& rows);
 
 // Writes `text` to `path` under a temporary name, then renames it into place.

@@ -157,6 +157,7 @@ SceneBench benchScene(const scene::Scene& scene, const std::string& name, const 
     row.method = shadow::methodName(run.settings.method);
     row.params = run.params;
     row.series = seriesOf(run);
+    row.estimates = estimatesOf(run.settings);
     row.width = w;
     row.height = h;
     row.device = device;
@@ -199,7 +200,7 @@ SceneBench benchScene(const scene::Scene& scene, const std::string& name, const 
       if (rep == 0) {  // every method is deterministic: the errors of one repetition are all of them
         if (!factor.allFinite()) throw InternalError(row.method + " " + row.params + ": a non-finite shadow factor");
         row.err = computeErrors(factor, refAtt, refIrr);
-        row.resolved = row.err.mae > kResolvedFactor * out.referenceError;
+        row.resolved = isResolved(row, out.referenceError);
         if (!diffFolder.empty()) {
           const std::string file = name + "__" + row.method + "_" + slug(row.params) + ".png";
           row.diff = "diff/" + file;

@@ -20,17 +20,46 @@ ShadowSettings benchSettings(Method m, int samples, int lamSize, int cells) {
   return s;
 }
 
+std::string runParams(const ShadowSettings& s) {
+  const std::string size = "size=" + std::to_string(s.lamSize);
+  switch (s.method) {
+    case Method::kNone: return "";
+    case Method::kHard:
+    case Method::kPcss: return size;
+    case Method::kLam:
+    case Method::kAccum: {
+      std::string p = "N=" + std::to_string(s.lightSamples) + " " + size;
+      if (s.weighting == shadow::LamWeighting::kIrradiance) p += " weighting=irradiance";
+      return p;
+    }
+    case Method::kRaytrace:
+    case Method::kCbrt: return "K=" + std::to_string(s.lightCells);
+  }
+  return "";
+}
+
+std::vector<std::pair<std::string, std::string>> paramKnobs(const std::string& params) {
+  std::vector<std::pair<std::string, std::string>> knobs;
+  size_t p = 0;
+  while (p < params.size()) {
+    size_t end = params.find(' ', p);
+    if (end == std::string::npos) end = params.size();
+    const std::string word = params.substr(p, end - p);
+    const size_t eq = word.find('=');
+    if (!word.empty()) knobs.emplace_back(word.substr(0, eq), eq == std::string::npos ? "" : word.substr(eq + 1));
+    p = end + 1;
+  }
+  return knobs;
+}
+
 std::vector<BenchRun> benchRuns(bool quick) {
   std::vector<BenchRun> runs;
-  auto lam = [&](int n, int size) {
-    runs.push_back({benchSettings(Method::kLam, n, size), "N=" + std::to_string(n) + " size=" + std::to_string(size)});
-  };
-  auto accum = [&](int n) {
-    runs.push_back({benchSettings(Method::kAccum, n, 512), "N=" + std::to_string(n) + " size=512"});
-  };
-  auto cells = [&](Method m, int k) { runs.push_back({benchSettings(m, 1, 512, k), "K=" + std::to_string(k)}); };
-  runs.push_back({benchSettings(Method::kHard), "size=512"});
-  runs.push_back({benchSettings(Method::kPcss), "size=512"});
+  auto add = [&](const ShadowSettings& s) { runs.push_back({s, runParams(s)}); };
+  auto lam = [&](int n, int size) { add(benchSettings(Method::kLam, n, size)); };
+  auto accum = [&](int n) { add(benchSettings(Method::kAccum, n, 512)); };
+  auto cells = [&](Method m, int k) { add(benchSettings(m, 1, 512, k)); };
+  add(benchSettings(Method::kHard));
+  add(benchSettings(Method::kPcss));
   if (quick) {
     for (int size : {256, 512})
       for (int n : {16, 64}) lam(n, size);
@@ -43,7 +72,7 @@ std::vector<BenchRun> benchRuns(bool quick) {
     for (int n : {4, 16, 64, 256}) lam(n, size);
   ShadowSettings weighted = benchSettings(Method::kLam, 256, 512);
   weighted.weighting = shadow::LamWeighting::kIrradiance;
-  runs.push_back({weighted, "N=256 size=512 weighting=irradiance"});
+  add(weighted);
   for (int n : {4, 16, 64, 256}) accum(n);
   for (int k : {8, 16, 32}) cells(Method::kCbrt, k);
   for (int k : {4, 8, 16}) cells(Method::kRaytrace, k);
@@ -65,9 +94,14 @@ BenchConfig benchConfig(bool quick, int width, int height, int frames) {
 
 ShadowSettings referenceSettings(int cells) { return benchSettings(Method::kRaytrace, 1, 512, cells); }
 
-std::string seriesOf(const BenchRun& run) {
-  const std::string method = shadow::methodName(run.settings.method);
-  return run.settings.weighting == shadow::LamWeighting::kIrradiance ? method + " (irradiance)" : method;
+std::string seriesOf(const ShadowSettings& s) {
+  const std::string method = shadow::methodName(s.method);
+  return estimatesOf(s) == Quantity::kIrradianceRatio ? method + " (irradiance)" : method;
+}
+
+Quantity estimatesOf(const ShadowSettings& s) {
+  const bool votes = s.method == Method::kLam || s.method == Method::kAccum;  // both honour the weighting
+  return votes && s.weighting == shadow::LamWeighting::kIrradiance ? Quantity::kIrradianceRatio : Quantity::kAtt;
 }
 
 std::string slug(const std::string& s) {

@@ -4,6 +4,9 @@
 #include <string>
 #include <vector>
 
+#include <utility>
+
+#include "bench/bench_metrics.h"
 #include "shadow/settings.h"
 
 namespace penumbra::bench {
@@ -46,8 +49,20 @@ BenchConfig benchConfig(bool quick, int width, int height, int frames);
 // The reference's settings: raytrace K x K, seed 1 (the second reference uses seed 2).
 shadow::ShadowSettings referenceSettings(int cells);
 
-// The series a run is plotted in: the method, "lam (irradiance)" for irradiance-weighted votes.
-std::string seriesOf(const BenchRun& run);
+// A run's params, the accuracy knobs its method reads: "N=64 size=512" (lam, accum; with
+// " weighting=irradiance" for irradiance-weighted samples), "size=512" (hard, pcss), "K=8" (raytrace, cbrt),
+// "" (none). The sweep names its runs with it, and the previewer finds its own settings' row.
+std::string runParams(const shadow::ShadowSettings& s);
+// "N=64 size=512" -> {{"N", "64"}, {"size", "512"}}: the knobs, in order.
+std::vector<std::pair<std::string, std::string>> paramKnobs(const std::string& params);
+
+// The series a run is plotted in: the method, "lam (irradiance)" for irradiance-weighted votes
+// (and "accum (irradiance)" for weighted accumulation).
+std::string seriesOf(const shadow::ShadowSettings& s);
+inline std::string seriesOf(const BenchRun& run) { return seriesOf(run.settings); }
+// What a run's image estimates (so what it is scored against): the irradiance ratio for
+// irradiance-weighted samples (lam, accum: the renderer weights both), ATT otherwise.
+Quantity estimatesOf(const shadow::ShadowSettings& s);
 
 // "N=64 size=512" -> "N64_size512": the params part of a difference image's file name.
 std::string slug(const std::string& s);

@@ -47,6 +47,21 @@ nlohmann::json FrameLog::recentJson() const {
           {"swap_ms", swp}, {"render_width", widths}, {"kind", kinds}};
 }
 
+LiveFrameTime FrameLog::liveSince(int firstFrame, size_t maxFrames) const {
+  LiveFrameTime t;
+  std::vector<double> ms;
+  int number = frames_;  // one past the newest record's number
+  for (auto it = recent_.rbegin(); it != recent_.rend() && ms.size() < maxFrames; ++it) {
+    if (--number < firstFrame) break;
+    if (it->kind != FrameKind::kMoving) continue;
+    if (ms.empty()) t.renderWidth = it->renderWidth;
+    ms.push_back(it->ms);
+  }
+  t.frames = static_cast<int>(ms.size());
+  if (!ms.empty()) t.medianMs = median(ms);
+  return t;
+}
+
 nlohmann::json FrameLog::summaryJson() const {
   return {{"all", summary(all_)}, {"rebuild", summary(rebuild_)}, {"moving", summary(moving_)},
           {"idle", summary(idle_)}};

@@ -21,6 +21,15 @@ struct FrameRecord {
   int renderWidth = 0;
 };
 
+// The live frame time at the current settings: the median interval of the latest frames that
+// drew the 3-D view with a complete precompute (FrameKind::kMoving), ms; frames: how many (0:
+// none yet, medianMs 0); renderWidth: the last one's 3-D view width, pixels.
+struct LiveFrameTime {
+  double medianMs = 0.0;
+  int frames = 0;
+  int renderWidth = 0;
+};
+
 class FrameLog {
  public:
   static constexpr size_t kHistory = 240;        // intervals the panel's graph shows
@@ -37,6 +46,10 @@ class FrameLog {
   // every interval of that kind since the start (median: core/percentile's; fps_median:
   // 1000 / median, 0 when the median is 0; only "count" when there is none).
   nlohmann::json summaryJson() const;
+  // The live frame time over the latest `maxFrames` drawing frames numbered >= firstFrame (a
+  // frame's number: frames() before it was added), among the last kRecentFrames.
+  LiveFrameTime liveSince(int firstFrame, size_t maxFrames = kLiveFrames) const;
+  static constexpr size_t kLiveFrames = 15;
 
  private:
   int frames_ = 0;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "scene/scene.h"
+#include "ui/frame_log.h"
 #include "ui/settings_store.h"
 
 namespace penumbra::ui {
@@ -75,6 +76,10 @@ struct FrameInfo {
   std::vector<LightPlanLine> lightPlans;
   StillInfo still;
   BenchView bench;
+  // For the accuracy panel's marker: light 0's method and knobs as the renderer runs them (N
+  // and the view size as its plan chose them), and the live frame time at them.
+  shadow::ShadowSettings shadowInForce;
+  LiveFrameTime live;
 };
 
 struct PanelChanges {

@@ -106,7 +106,7 @@ TEST(Bench, QuickRunWritesConsistentResults) {
   for (size_t i = 0; i < csv[0].size(); ++i) col[csv[0][i]] = i;
   for (const char* c : {"scene", "method", "params", "precompute_ms", "frame_ms", "total_ms", "mae", "rmse", "p99",
                         "penumbra_mae", "irr_mae", "device", "repetitions", "frame_ms_q1", "frame_ms_q3",
-                        "precompute_ms_q1", "precompute_ms_q3"})
+                        "precompute_ms_q1", "precompute_ms_q3", "series", "estimates"})
     ASSERT_TRUE(col.count(c)) << "missing column " << c;
   std::vector<std::vector<std::string>> rows(csv.begin() + 1, csv.end());
   ASSERT_EQ(rows.size(), kQuickRuns.size());
@@ -133,18 +133,23 @@ TEST(Bench, QuickRunWritesConsistentResults) {
     EXPECT_LE(v["frame_ms"], v["frame_ms_q3"]) << key.first << " " << key.second;
     EXPECT_LE(v["precompute_ms_q1"], v["precompute_ms"]) << key.first << " " << key.second;
     EXPECT_LE(v["precompute_ms"], v["precompute_ms_q3"]) << key.first << " " << key.second;
+    // No quick run weights its samples by irradiance: every one estimates ATT, in its method's
+    // series, and is scored by its mae.
+    EXPECT_EQ(r[col.at("estimates")], "att") << key.first << " " << key.second;
+    EXPECT_EQ(r[col.at("series")], r[col.at("method")]);
+    const double score = r[col.at("estimates")] == "irradiance_ratio" ? v["irr_mae"] : v["mae"];
     // The reference's own error was measured (two independent references differ in the
-    // penumbra) and each run is marked resolved exactly when its mae is clearly above it.
+    // penumbra) and each run is marked resolved exactly when its score is clearly above it.
     const double refMae = std::strtod(r[col.at("ref_mae")].c_str(), nullptr);
     EXPECT_GT(refMae, 0.0);
     EXPECT_LT(refMae, 0.05);
-    EXPECT_EQ(r[col.at("resolved")] == "1", v["mae"] > bench::kResolvedFactor * refMae) << key.first << " " << key.second;
+    EXPECT_EQ(r[col.at("resolved")] == "1", score > bench::kResolvedFactor * refMae) << key.first << " " << key.second;
     mae[key] = v["mae"];
     bench::BenchRow b;
     b.frameMs = v["frame_ms"];
     b.frameMsQ1 = v["frame_ms_q1"];
     b.frameMsQ3 = v["frame_ms_q3"];
-    b.err.mae = v["mae"];
+    b.err.mae = score;  // the error it is ranked by
     parsed.push_back(b);
   }
   for (const auto& k : kQuickRuns) EXPECT_EQ(seen[k], 1) << k.first << " " << k.second;
@@ -165,8 +170,9 @@ TEST(Bench, QuickRunWritesConsistentResults) {
   EXPECT_NE(svg.find("<svg"), std::string::npos);
   EXPECT_NE(svg.find("</svg>"), std::string::npos);
   // The Pareto front recomputed here from the CSV, by its definition: j dominates i when its
-  // mae is no worse, its frame q1-q3 is not wholly above i's, and it is either wholly below
-  // (clearly faster) or has a lower mae. Frame times within each other's noise never decide.
+  // score error (mae for an ATT run) is no worse, its frame q1-q3 is not wholly above i's, and it
+  // is either wholly below (clearly faster) or has a lower score. Frame times within each
+  // other's noise never decide.
   size_t front = 0;
   for (size_t i = 0; i < parsed.size(); ++i) {
     bool dominated = false;

@@ -210,3 +210,156 @@ TEST(BenchReport, SvgDrawsOneErrorBarPerTimedRow) {
   std::snprintf(want, sizeof want, "H%.1f", px130);
   EXPECT_NE(svg.find(want), std::string::npos) << want;
 }
+
+namespace {
+
+// An irradiance-weighted run (series "lam (irradiance)") with its ATT mae and its irr_mae.
+BenchRow weighted(double ms, double q1, double q3, double mae, double irrMae) {
+  BenchRow r = timed("N=256 size=512 weighting=irradiance", ms, q1, q3, mae);
+  r.series = "lam (irradiance)";
+  r.estimates = Quantity::kIrradianceRatio;
+  r.err.irrMae = irrMae;
+  return r;
+}
+
+// Splits CSV lines without quoted fields (the hand-made rows here have none).
+std::vector<std::vector<std::string>> splitCsv(const std::string& text) {
+  std::vector<std::vector<std::string>> lines;
+  size_t p = 0;
+  while (p < text.size()) {
+    const size_t nl = text.find('\n', p);
+    const std::string line = text.substr(p, nl - p);
+    std::vector<std::string> fields(1);
+    for (char c : line)
+      if (c == ',') fields.emplace_back();
+      else fields.back() += c;
+    lines.push_back(fields);
+    p = nl == std::string::npos ? text.size() : nl + 1;
+  }
+  return lines;
+}
+
+}  // namespace
+
+TEST(Sweep, ParamsAndWhatEachRunEstimates) {
+  shadow::ShadowSettings s = benchSettings(shadow::Method::kLam, 32, 1024);
+  EXPECT_EQ(runParams(s), "N=32 size=1024");
+  EXPECT_EQ(estimatesOf(s), Quantity::kAtt);
+  s.weighting = shadow::LamWeighting::kIrradiance;
+  EXPECT_EQ(runParams(s), "N=32 size=1024 weighting=irradiance");
+  EXPECT_EQ(estimatesOf(s), Quantity::kIrradianceRatio);
+  EXPECT_EQ(seriesOf(s), "lam (irradiance)");
+  EXPECT_EQ(runParams(benchSettings(shadow::Method::kCbrt, 1, 512, 8)), "K=8");
+  EXPECT_EQ(runParams(benchSettings(shadow::Method::kPcss, 1, 256)), "size=256");
+  // The weighting means nothing to the other methods.
+  shadow::ShadowSettings hard = benchSettings(shadow::Method::kHard);
+  hard.weighting = shadow::LamWeighting::kIrradiance;
+  EXPECT_EQ(estimatesOf(hard), Quantity::kAtt);
+  EXPECT_EQ(paramKnobs("N=64 size=512"),
+            (std::vector<std::pair<std::string, std::string>>{{"N", "64"}, {"size", "512"}}));
+  EXPECT_TRUE(paramKnobs("").empty());
+  // Exactly one run of the full sweep estimates the irradiance ratio: the weighted LAM.
+  int irradiance = 0;
+  for (const BenchRun& r : benchRuns(false)) {
+    EXPECT_EQ(r.params, runParams(r.settings));
+    irradiance += estimatesOf(r.settings) == Quantity::kIrradianceRatio;
+  }
+  EXPECT_EQ(irradiance, 1);
+}
+
+TEST(BenchScore, EachRunIsScoredAgainstWhatItEstimates) {
+  const BenchRow att = timed("a", 10, 9, 11, 0.05), irr = weighted(20, 18, 22, 0.30, 0.01);
+  EXPECT_EQ(scoreError(att), 0.05);
+  EXPECT_EQ(scoreError(irr), 0.01);
+  EXPECT_STREQ(scoreErrorName(irr), "irr mae");
+  // Resolved against the reference's error by the score: 0.01 > 2 x 0.004, 0.001 is not.
+  EXPECT_TRUE(isResolved(irr, 0.004));
+  EXPECT_FALSE(isResolved(weighted(20, 18, 22, 0.30, 0.001), 0.004));
+}
+
+TEST(BenchScore, AnIrradianceRunAccurateInItsQuantityIsOnTheFrontAndPicked) {
+  // a: 10 ms, mae 0.05. w: clearly slower (18-22 ms), a large ATT mae (0.30: it does not
+  // estimate ATT) but irr_mae 0.01. Scored by what it estimates, w is more accurate than a and
+  // not dominated; by ATT it would be (a is faster and 0.05 < 0.30).
+  const std::vector<BenchRow> rows = {timed("a", 10, 9, 11, 0.05), weighted(20, 18, 22, 0.30, 0.01)};
+  EXPECT_EQ(paretoFront(rows), (std::vector<size_t>{0, 1}));
+  EXPECT_EQ(bestWithinBudget(rows, 100.0), 1);
+  EXPECT_EQ(bestWithinBudget(rows, 15.0), 0);  // w's 20 ms does not fit
+  const std::string md = formatMarkdown(rows, {}, BenchInfo{});
+  EXPECT_NE(md.find("- 100 ms: lam N=256 size=512 weighting=irradiance (irr mae 0.0100, 20.0 ms); 5.00x lower error"),
+            std::string::npos)
+      << md;
+}
+
+TEST(BenchScore, AnIrradianceRunWithALowAttErrorOnlyIsNotOnTheFront) {
+  // The opposite: w's ATT mae is low (0.01) but its irr_mae, what it estimates, is 0.30. a is
+  // clearly faster and more accurate (0.05 < 0.30): w is dominated and never the pick.
+  const std::vector<BenchRow> rows = {timed("a", 10, 9, 11, 0.05), weighted(20, 18, 22, 0.01, 0.30)};
+  EXPECT_EQ(paretoFront(rows), (std::vector<size_t>{0}));
+  EXPECT_EQ(bestWithinBudget(rows, 100.0), 0);
+}
+
+TEST(BenchScore, SvgPlotsTheIrradianceRunAtItsIrradianceError) {
+  const std::vector<BenchRow> rows = {timed("a", 10, 9, 11, 0.05), weighted(20, 18, 22, 0.30, 0.01)};
+  const std::string svg = formatSvgPlot("s", rows);
+  // Frame times 9..22 ms span decades 1 to 100 over 480 px from x = 80; the score errors 0.05
+  // and 0.01 span 0.01 to 0.1 over 400 px from y = 40 (0.01 at the bottom, y = 440). w's square
+  // is 8 px, centred on (80 + log10(20) / 2 x 480, 440).
+  char want[96];
+  std::snprintf(want, sizeof want, "<rect x=\"%.1f\" y=\"%.1f\"", 80 + std::log10(20.0) / 2 * 480 - 4, 440.0 - 4);
+  EXPECT_NE(svg.find(want), std::string::npos) << want << "\n" << svg;
+  // a's, at 0.05: 440 - (log10(0.05) + 2) x 400.
+  std::snprintf(want, sizeof want, "<rect x=\"%.1f\" y=\"%.1f\"", 80 + 1.0 / 2 * 480 - 4,
+                440 - (std::log10(0.05) + 2) * 400 - 4);
+  EXPECT_NE(svg.find(want), std::string::npos) << want;
+  // It says what it is scored against: tooltip, legend, axis.
+  EXPECT_NE(svg.find("irr mae 0.0100 against the irradiance ratio"), std::string::npos);
+  EXPECT_NE(svg.find("mae 0.0500 against ATT"), std::string::npos);
+  EXPECT_EQ(countOf(svg, "class=\"scored-against\""), 1u);
+  EXPECT_NE(svg.find(">error against the irradiance ratio</text>"), std::string::npos);
+  EXPECT_NE(svg.find("irr mae vs irradiance ratio"), std::string::npos);
+  EXPECT_EQ(countOf(svg, "<circle"), 2u);  // both on the front
+}
+
+TEST(BenchReport, CsvNamesWhatEachRunEstimatesAndReadsBack) {
+  BenchRow a = timed("N=64 size=512", 8.0, 7.0, 9.5, 0.01);
+  a.err.irrMae = 0.02;
+  a.refMae = 0.004;
+  a.resolved = true;
+  BenchRow w = weighted(20, 18, 22, 0.30, 0.0125);
+  w.resolved = false;
+  const std::string csv = formatCsv({a, w});
+  const std::vector<std::vector<std::string>> lines = splitCsv(csv);
+  ASSERT_EQ(lines.size(), 3u);
+  const std::vector<std::string>& header = lines[0];
+  // The new columns come last; the old ones keep their places (scene first, diff before them).
+  ASSERT_GE(header.size(), 3u);
+  EXPECT_EQ(header[0], "scene");
+  EXPECT_EQ(header[header.size() - 3], "diff");
+  EXPECT_EQ(header[header.size() - 2], "series");
+  EXPECT_EQ(header.back(), "estimates");
+  EXPECT_EQ(lines[1].back(), "att");
+  EXPECT_EQ(lines[2].back(), "irradiance_ratio");
+  EXPECT_EQ(lines[2][header.size() - 2], "lam (irradiance)");
+  // Read back by column name: what was written, as printed.
+  const std::vector<BenchRow> back = rowsFromCsv(header, {lines[1], lines[2]});
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0].params, "N=64 size=512");
+  EXPECT_EQ(back[0].estimates, Quantity::kAtt);
+  EXPECT_EQ(back[0].frameMsQ3, 9.5);
+  EXPECT_EQ(back[0].err.irrMae, 0.02);
+  EXPECT_EQ(back[0].refMae, 0.004);
+  EXPECT_TRUE(back[0].resolved);
+  EXPECT_EQ(back[1].series, "lam (irradiance)");
+  EXPECT_EQ(back[1].estimates, Quantity::kIrradianceRatio);
+  EXPECT_EQ(scoreError(back[1]), 0.0125);
+  EXPECT_FALSE(back[1].resolved);
+  // An older file without the new columns: series is the method, estimates ATT; missing
+  // quartiles are not measured.
+  const std::vector<BenchRow> old = rowsFromCsv({"method", "params", "frame_ms", "mae"}, {{"lam", "N=4", "3", "0.5"}});
+  ASSERT_EQ(old.size(), 1u);
+  EXPECT_EQ(old[0].series, "lam");
+  EXPECT_EQ(old[0].estimates, Quantity::kAtt);
+  EXPECT_EQ(old[0].frameMs, 3.0);
+  EXPECT_TRUE(std::isnan(old[0].frameMsQ1));
+}

@@ -48,5 +48,25 @@ TEST(FrameLog, KeepsTheLastFramesInOrder) {
   EXPECT_EQ(log.summaryJson()["all"]["count"], n);  // the summaries cover every frame
 }
 
+TEST(FrameLog, LiveTimeIsTheMedianOfDrawingFramesSinceTheSettingsChanged) {
+  FrameLog log;
+  // Frames 0-2 at the old settings (moving, 50 ms), then the settings change at frame 3: a
+  // rebuild frame (300 ms), an idle one (16 ms) and drawing frames of 20, 40, 30 ms.
+  for (int i = 0; i < 3; ++i) log.add({50.0f, 0.0f, 0.0f, 0.0f, FrameKind::kMoving, 640});
+  const int since = log.frames();
+  EXPECT_EQ(log.liveSince(since).frames, 0);  // none yet
+  EXPECT_EQ(log.liveSince(since).medianMs, 0.0);
+  log.add({300.0f, 250.0f, 0.0f, 0.0f, FrameKind::kRebuild, 320});
+  log.add({16.0f, 0.0f, 0.0f, 0.0f, FrameKind::kIdle, 0});
+  for (float ms : {20.0f, 40.0f, 30.0f}) log.add({ms, 0.0f, 0.0f, 0.0f, FrameKind::kMoving, 480});
+  const LiveFrameTime t = log.liveSince(since);
+  EXPECT_EQ(t.frames, 3);
+  EXPECT_EQ(t.medianMs, 30.0);  // of 20, 40, 30
+  EXPECT_EQ(t.renderWidth, 480);
+  // The latest two only: 40 and 30, median 35. From frame 0: the 50s count too (50 50 50 20 40 30).
+  EXPECT_EQ(log.liveSince(since, 2).medianMs, 35.0);
+  EXPECT_EQ(log.liveSince(0).medianMs, 45.0);
+}
+
 }  // namespace
 }  // namespace penumbra::ui
