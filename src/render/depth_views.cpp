@@ -26,6 +26,8 @@ DepthViews::DepthViews(int resolution, int capacity)
 
 void DepthViews::render(const GpuScene& scene, const std::vector<shadow::LightView>& views, int first,
                         int count) {
+  GLint callerViewport[4];
+  glGetIntegerv(GL_VIEWPORT, callerViewport);  // restored below: views change it per size
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_GREATER);  // reversed Z
@@ -45,6 +47,7 @@ void DepthViews::render(const GpuScene& scene, const std::vector<shadow::LightVi
     scene.drawAll();
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(callerViewport[0], callerViewport[1], callerViewport[2], callerViewport[3]);
 }
 
 void DepthViews::uploadViews(gpu::Buffer& ssbo, const std::vector<shadow::LightView>& views) {

@@ -109,6 +109,8 @@ Lam::Lam(const scene::Light& light, const Bounds3& region, const LamConfig& conf
 void Lam::peel(const GpuScene& scene, Face& f, int index) {
   const int r = f.resolution;
   const float zero[4] = {0, 0, 0, 0};
+  GLint callerViewport[4];
+  glGetIntegerv(GL_VIEWPORT, callerViewport);  // restored below
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
   glViewport(0, 0, r, r);
   glEnable(GL_DEPTH_TEST);
@@ -151,6 +153,7 @@ void Lam::peel(const GpuScene& scene, Face& f, int index) {
   glClearDepthf(0.0f);
   glDeleteQueries(1, &query);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(callerViewport[0], callerViewport[1], callerViewport[2], callerViewport[3]);
   f.peeled = true;
   stats_.layersUsed = 0;
   for (const Face& g : faces_) stats_.layersUsed = std::max(stats_.layersUsed, g.layersUsed);

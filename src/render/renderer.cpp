@@ -484,6 +484,7 @@ void Renderer::renderFrame(const scene::Camera& camera, int width, int height) {
   glNamedBufferSubData(lamCounters_.id(), 0, sizeof zeroCount, &zeroCount);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BIND_SSBO_LAM_COUNTERS, lamCounters_.id());
   glBindFramebuffer(GL_FRAMEBUFFER, shadeFbo_.id());
+  glViewport(0, 0, width, height);  // the soft passes above rendered light views at their sizes
   glDisable(GL_DEPTH_TEST);
   for (size_t k = 0; k < shadePasses_.size(); ++k) {
     const ShadePass& sp = shadePasses_[k];
