@@ -32,6 +32,10 @@ std::string scene(const std::string& name) { return std::string(PENUMBRA_SOURCE_
 const std::string kSmall = "--width 800 --height 600 --set light-samples=16";
 const int kPanelBg[3] = {15, 15, 15};  // ImGui's dark style, opaque (ui/imgui_backend.cpp)
 
+// How long a window test waits for the LAM (seconds): a budget, not a speed claim. Alone the
+// small window's LAM completes in a few seconds, but under `ctest -j2` the quick-bench test's
+// bench child can hold both cores for minutes (a 40 s wait once ran out that way).
+constexpr double kLamWaitS = 120;
 bool lamComplete(const Json& j) { return j.contains("lam") && j["lam"].is_object() && j["lam"].value("complete", false); }
 
 glm::vec3 vec(const Json& v) { return {v[0].get<float>(), v[1].get<float>(), v[2].get<float>()}; }
@@ -66,7 +70,7 @@ class WindowTest : public ::testing::Test {
 TEST_F(WindowTest, PanelsAndTheShadowedSceneAreOnScreen) {
   Viewer v(*x_, scene("boxes.json"), kSmall);
   ASSERT_TRUE(v.hasWindow());
-  ASSERT_TRUE(v.waitFor(lamComplete, 40));
+  ASSERT_TRUE(v.waitFor(lamComplete, kLamWaitS));
   ASSERT_TRUE(v.waitFrames(3, 20));
   Image img = v.screenshot("panels");
   ASSERT_EQ(img.width(), 800);
@@ -91,7 +95,7 @@ TEST_F(WindowTest, PanelsAndTheShadowedSceneAreOnScreen) {
 TEST_F(WindowTest, DragAndKeysMoveTheCamera) {
   Viewer v(*x_, scene("boxes.json"), kSmall);
   ASSERT_TRUE(v.hasWindow());
-  ASSERT_TRUE(v.waitFor(lamComplete, 40));
+  ASSERT_TRUE(v.waitFor(lamComplete, kLamWaitS));
   ASSERT_TRUE(v.waitFrames(3, 20));
   const Json c0 = v.stats()["camera"];
   Image before = v.screenshot("before");
@@ -133,7 +137,7 @@ TEST_F(WindowTest, DragAndKeysMoveTheCamera) {
 TEST_F(WindowTest, MovingTheCameraRunsNoPrecomputeChangingNAndTheLightDo) {
   Viewer v(*x_, scene("boxes.json"), kSmall);
   ASSERT_TRUE(v.hasWindow());
-  ASSERT_TRUE(v.waitFor(lamComplete, 40));
+  ASSERT_TRUE(v.waitFor(lamComplete, kLamWaitS));
   const int starts = v.stats()["precompute_starts"].get<int>();
   EXPECT_EQ(starts, 1);
   const Json c0 = v.stats()["camera"];
@@ -150,7 +154,7 @@ TEST_F(WindowTest, MovingTheCameraRunsNoPrecomputeChangingNAndTheLightDo) {
 
   v.xdo("key bracketright");  // N x 2
   ASSERT_TRUE(v.waitFor([](const Json& j) { return j["settings"]["light-samples"] == 32; }, 10));
-  ASSERT_TRUE(v.waitFor(lamComplete, 40));
+  ASSERT_TRUE(v.waitFor(lamComplete, kLamWaitS));
   EXPECT_EQ(v.stats()["precompute_starts"].get<int>(), starts + 1);
 
   ASSERT_TRUE(v.sync());
@@ -169,7 +173,7 @@ TEST_F(WindowTest, MovingTheCameraRunsNoPrecomputeChangingNAndTheLightDo) {
   EXPECT_NE(l1["position"], l0["position"]);
   EXPECT_NEAR(vec(l1["position"]).y, vec(l0["position"]).y, 1e-4) << "left the light's (horizontal) plane";
   EXPECT_EQ(v.stats()["camera"], cBefore) << "the camera moved with the light";
-  ASSERT_TRUE(v.waitFor(lamComplete, 40));
+  ASSERT_TRUE(v.waitFor(lamComplete, kLamWaitS));
   EXPECT_GE(v.stats()["precompute_starts"].get<int>(), starts + 2);
   EXPECT_EQ(v.quit(), 0);
 }
@@ -229,7 +233,7 @@ TEST_F(WindowTest, ABadSceneShowsItsErrorAndTheViewerKeepsRunning) {
   std::ofstream(bad) << "{ \"models\": [ nope";
   Viewer v(*x_, scene("boxes.json"), kSmall);
   ASSERT_TRUE(v.hasWindow());
-  ASSERT_TRUE(v.waitFor(lamComplete, 40));  // short frames from here: no key is held through a long one
+  ASSERT_TRUE(v.waitFor(lamComplete, kLamWaitS));  // short frames from here: no key is held through a long one
   Json rect = v.stats()["widgets"]["scene path"];
   ASSERT_TRUE(rect.is_array());
   const int cx = static_cast<int>(rect[0].get<float>() + rect[2].get<float>() / 2);
@@ -261,7 +265,7 @@ TEST_F(WindowTest, F12WritesAPngAndAnExrNextToTheConfiguredFolder) {
   const std::string shots = x_->dir() + "/shots";
   Viewer v(*x_, scene("boxes.json"), kSmall + " --set screenshot-dir=" + shots);
   ASSERT_TRUE(v.hasWindow());
-  ASSERT_TRUE(v.waitFor(lamComplete, 40));
+  ASSERT_TRUE(v.waitFor(lamComplete, kLamWaitS));
   v.xdo("key F12");
   ASSERT_TRUE(v.waitFor([](const Json& j) { return j["screenshots"].size() == 1; }, 10));
   std::string png = v.stats()["screenshots"][0];
@@ -281,7 +285,7 @@ TEST_F(WindowTest, AStillCancelsRendersAndMatchesTheInteractiveImage) {
   // First a slow still (4096 Embree rays per pixel), cancelled; then a quick cbrt one.
   Viewer v(*x_, scene("boxes.json"), kSmall + " --set still-method=raytrace --set light-cells=64");
   ASSERT_TRUE(v.hasWindow());
-  ASSERT_TRUE(v.waitFor(lamComplete, 40));
+  ASSERT_TRUE(v.waitFor(lamComplete, kLamWaitS));
   v.xdo("key space");
   ASSERT_TRUE(v.waitFor([](const Json& j) { return j["still"]["running"].get<bool>(); }, 10));
   v.xdo("key space");
@@ -292,7 +296,7 @@ TEST_F(WindowTest, AStillCancelsRendersAndMatchesTheInteractiveImage) {
 
   Viewer w(*x_, scene("boxes.json"), kSmall + " --set still-method=cbrt --set light-cells=8 --set view=error");
   ASSERT_TRUE(w.hasWindow());
-  ASSERT_TRUE(w.waitFor(lamComplete, 40));
+  ASSERT_TRUE(w.waitFor(lamComplete, kLamWaitS));
   w.xdo("key space");
   ASSERT_TRUE(w.waitFor([](const Json& j) { return j["still"]["available"].get<bool>(); }, 50));
   ASSERT_TRUE(w.waitFor([](const Json& j) { return j["still"]["error_valid"].get<bool>(); }, 10));
