@@ -89,6 +89,9 @@ class Viewer {
   void saveStill();
   void screenshotNow(int fbWidth, int fbHeight);
   void pollBench();
+  // Copies the bench job's results into the frame info and reads them once: they change only
+  // when a bench starts (cleared) or ends.
+  void takeBenchResults();
   void fillFrameInfo();
   bool stillMatchesView() const;
 

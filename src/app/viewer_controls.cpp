@@ -214,6 +214,7 @@ void Viewer::applyPanelChanges(const ui::PanelChanges& c) {
   if (c.startBench && !bench_.running()) {
     try {
       bench_.start(info_.scenePath);
+      takeBenchResults();  // the last run's table goes
       benchStatus_ = "bench started";
     } catch (const std::exception& e) {
       benchStatus_ = e.what();

@@ -287,16 +287,23 @@ void Viewer::screenshotNow(int fw, int fh) {
 }
 
 void Viewer::pollBench() {
-  if (bench_.poll() || (bench_.running() && sinceBenchStatus_.elapsedMs() > 500.0)) {
+  const bool ended = bench_.poll();
+  if (ended || (bench_.running() && sinceBenchStatus_.elapsedMs() > 500.0)) {
     benchStatus_ = bench_.status();  // the child's log is read twice a second at most
     sinceBenchStatus_.reset();
   }
+  if (ended) takeBenchResults();
   ui::BenchView& b = info_.bench;
   b.running = bench_.running();
   b.status = benchStatus_;
   b.folder = bench_.folder();
+}
+
+void Viewer::takeBenchResults() {
+  ui::BenchView& b = info_.bench;
   b.header = bench_.results().header;
   b.rows = bench_.results().rows;
+  b.runs = bench::rowsFromCsv(b.header, b.rows);
 }
 
 void Viewer::fillFrameInfo() {

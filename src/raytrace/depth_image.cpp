@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/parallel.h"
+#include "core/percentile.h"
 #include "core/polygon.h"
 #include "core/sampling.h"
 #include "raytrace/light_cells.h"
@@ -205,29 +206,6 @@ std::vector<Rect> geometryBounds(const scene::Scene& scene, const Bounds3& box, 
   return total;
 }
 
-// The tangent rectangle a view owns in its frame: a hemicube face's cone (shadow::hemicubeFaces),
-// everything for a single view.
-Rect ownedRect(shadow::FaceKind face) {
-  Rect r;
-  if (face == shadow::FaceKind::kSingle) {
-    r.lo = glm::vec2(-kInfinity);
-    r.hi = glm::vec2(kInfinity);
-  } else if (face == shadow::FaceKind::kFront) {
-    r.lo = glm::vec2(-1.0f);
-    r.hi = glm::vec2(1.0f);
-  } else {  // a side face: up is the light's direction
-    r.lo = glm::vec2(-1.0f, 0.0f);
-    r.hi = glm::vec2(1.0f);
-  }
-  return r;
-}
-
-float median(std::vector<float> v) {
-  if (v.empty()) return 0.0f;
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
-
 }  // namespace
 
 std::vector<DepthImage> buildDepthImages(const EmbreeScene& embree, const scene::Scene& scene,
@@ -298,18 +276,21 @@ std::vector<DepthImage> buildDepthImages(const EmbreeScene& embree, const scene:
   box.lo -= pad;
   box.hi += pad;
   std::vector<Rect> owned;
-  for (const DepthImage& d : views) owned.push_back(ownedRect(d.face));
+  for (const DepthImage& d : views) {
+    const shadow::TangentWindow w = shadow::faceTangentWindow(d.face);
+    owned.push_back({w.lo, w.hi});
+  }
   std::vector<Rect> geometry = geometryBounds(scene, box, zNear, views, owned);
 
   // 3. Per view, its window (tangent rectangle) and depth range.
   std::vector<Rect> windows(views.size());
-  std::vector<float> depths(views.size(), 0.0f);  // the receivers' median depth it sees (hemicube)
-  std::vector<float> allDepths;
+  std::vector<double> depths(views.size(), 0.0);  // the receivers' median depth it sees (hemicube)
+  std::vector<double> allDepths;
   for (size_t v = 0; v < views.size(); ++v) {
     DepthImage& d = views[v];
     Rect recv;
     float zFar = 0.0f;
-    std::vector<float> mine;
+    std::vector<double> mine;
     if (!hemicube) {
       // Receivers' projections, H's projection (segments from each origin o to the light, cut
       // at zNear: tangent (L - v)/zNear + (o - L)/z_o, extreme at the light's lateral extremes
@@ -363,7 +344,7 @@ std::vector<DepthImage> buildDepthImages(const EmbreeScene& embree, const scene:
   }
   // The texel budget of each viewpoint among its faces: one footprint on the receivers.
   if (hemicube) {
-    const float everyone = median(allDepths);
+    const double everyone = median(allDepths);
     for (size_t first = 0; first < views.size(); first += faces.size()) {
       std::vector<double> weight(faces.size(), 0.0);
       double sumSq = 0.0;
@@ -371,7 +352,7 @@ std::vector<DepthImage> buildDepthImages(const EmbreeScene& embree, const scene:
         const size_t v = first + f;
         if (views[v].empty) continue;
         const glm::vec2 ext = windows[v].hi - windows[v].lo;
-        weight[f] = static_cast<double>(std::max(ext.x, ext.y)) * (depths[v] > 0.0f ? depths[v] : everyone);
+        weight[f] = static_cast<double>(std::max(ext.x, ext.y)) * (depths[v] > 0.0 ? depths[v] : everyone);
         sumSq += weight[f] * weight[f];
       }
       for (size_t f = 0; f < faces.size(); ++f) {

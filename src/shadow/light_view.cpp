@@ -138,6 +138,14 @@ std::vector<LightFace> hemicubeFaces(const scene::Light& light) {
   };
 }
 
+TangentWindow faceTangentWindow(FaceKind kind) {
+  switch (kind) {
+    case FaceKind::kSingle: return {glm::vec2(-kInfinity), glm::vec2(kInfinity)};
+    case FaceKind::kFront: return {glm::vec2(-1.0f), glm::vec2(1.0f)};
+    default: return {glm::vec2(-1.0f, 0.0f), glm::vec2(1.0f)};  // a side face: its cone holds n
+  }
+}
+
 bool needsHemicube(const scene::Light& light, const Bounds3& region) {
   return light.isArea() && regionTan(light, region) > kSingleFaceTan;
 }

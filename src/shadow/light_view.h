@@ -71,6 +71,14 @@ std::vector<LightFace> lightFaces(const scene::Light& light, const Bounds3& regi
 // The rule lightFaces applies: true when `region`, seen from the area light's centre, reaches
 // further than kSingleFaceTan off its axis (a point light never needs one).
 bool needsHemicube(const scene::Light& light, const Bounds3& region);
+// The tangent window a face owns in its own frame (x/z, y/z with x along right = axis x up's
+// complement, y along up, z along the axis): the front face [-1, 1]^2, a side face
+// [-1, 1] x [0, 1] (its up is the light's direction, which it owns only in front of the light);
+// kSingle owns everything (infinite bounds).
+struct TangentWindow {
+  glm::vec2 lo, hi;
+};
+TangentWindow faceTangentWindow(FaceKind kind);
 // All five faces of the hemicube around the area light's normal, none of them trimmed to a
 // region (front: up = the light's up; the side faces: up = the light's direction, so each owns
 // the tangent rectangle [-1, 1] x [0, 1] of its frame).

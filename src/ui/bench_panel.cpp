@@ -33,14 +33,14 @@ void drawPlot(const FrameInfo& info) {
   const float width = std::max(ImGui::GetContentRegionAvail().x, 120.0f);
   ImGui::InvisibleButton("accuracy plot", ImVec2(width, kPlotHeight));
   const bool hovered = ImGui::IsItemHovered();
-  const CsvTable csv{info.bench.header, info.bench.rows};
+  const std::vector<bench::BenchRow>& runs = info.bench.runs;
   // Laid out once to learn the error labels, then with room for the widest of them.
   float padLeft = kPadLeft;
-  for (const PlotTick& t : layoutAccuracyPlot(csv, PlotRect{}, &now).yTicks)
+  for (const PlotTick& t : layoutAccuracyPlot(runs, PlotRect{}, &now).yTicks)
     padLeft = std::max(padLeft, ImGui::CalcTextSize(t.label.c_str()).x + 8.0f);
   const PlotRect rect{origin.x + padLeft, origin.y + kPadTop, width - padLeft - kPadRight,
                       kPlotHeight - kPadTop - kPadBottom};
-  const AccuracyPlot p = layoutAccuracyPlot(csv, rect, &now);
+  const AccuracyPlot p = layoutAccuracyPlot(runs, rect, &now);
 
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const ImVec2 lo(rect.x, rect.y), hi(rect.x + rect.w, rect.y + rect.h);

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_report.h"
 #include "scene/scene.h"
 #include "ui/frame_log.h"
 #include "ui/settings_store.h"
@@ -46,6 +47,7 @@ struct BenchView {
   std::string folder;  // where results.csv and results.md are
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;
+  std::vector<bench::BenchRow> runs;  // rows read by column name (bench::rowsFromCsv): what the plot draws
 };
 
 // What the user saw this frame, for the panels.
