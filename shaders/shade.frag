@@ -1,10 +1,13 @@
 #version 450
 // Deferred shading: Lambertian diffuse under every light with its exact unoccluded
-// irradiance (Lambert's polygon formula), times the light's shadow factor, plus ambient.
+// irradiance (Lambert's polygon formula, a disk's closed forms), times the light's shadow
+// factor, plus ambient.
 // The renderer draws one pass per soft light (render/renderer.h), added together: pass 0
 // shades the ambient term, every light without a soft input (no shadow, shadow maps, PCSS)
 // and the first soft light; pass k > 0 one more soft light. SHADOW_* defines pick the soft
-// input the pass binds (shadow_lookup.glsl).
+// input the pass binds (shadow_lookup.glsl); LIGHT_POINT, LIGHT_RECT and LIGHT_DISK the light
+// types the pass shades: only their code is compiled (with the disk's closed forms compiled
+// in, a rect light's frame was 14% slower on llvmpipe).
 #include "common.glsl"
 #include "shadow_lookup.glsl"
 
@@ -43,16 +46,19 @@ void lambertEmit(inout LambertState st, vec3 v, vec3 n) {
 }
 
 // Integral of cos_i cos_l / r^2 over the part of light l above p's horizon
-// (scene::unoccludedIrradianceFactor): a disk entirely above it in closed form, a rect or a
-// disk straddling it by Lambert's formula on its outline.
+// (scene::unoccludedIrradianceFactor): a disk in closed form (entirely above it: the whole
+// disk's; straddling it: the segment above it), a rect by Lambert's formula on its outline.
 float irradianceFactor(int l, vec3 p, vec3 n) {
   LightGpu L = lights[l];
   vec3 toLight = L.position.xyz - p;
+#ifdef LIGHT_POINT
   if (L.position.w == 0.0) {
     float r2 = dot(toLight, toLight);
     return r2 > 0.0 ? max(dot(n, toLight), 0.0) / (r2 * sqrt(r2)) : 0.0;
   }
+#endif
   if (dot(p - L.position.xyz, L.direction.xyz) <= 0.0) return 0.0;  // behind a one-sided light
+#ifdef LIGHT_DISK
   if (L.position.w == 2.0) {
     // A disk (scene::diskHorizon): n . (q - p) over its points q spans centre +- spread.
     float R = L.shade.w;
@@ -60,8 +66,10 @@ float irradianceFactor(int l, vec3 p, vec3 n) {
     float spread = R * sqrt(max(1.0 - nd * nd, 0.0));
     if (centre + spread <= 0.0) return 0.0;  // entirely below the horizon
     if (centre - spread >= 0.0) return diskIrradiance(L.position.xyz, L.direction.xyz, R, p, n);
-    // Straddling the horizon: its equal-area outline, clipped, below.
+    return diskSegmentIrradiance(L.position.xyz, L.direction.xyz, R, p, n);  // straddling it
   }
+#endif
+#ifdef LIGHT_RECT
   int first = L.outline.x, count = L.outline.y;
   // Stream the outline through a horizon clip (Sutherland-Hodgman against dot(n, v) >= 0),
   // summing Lambert's edge terms over the clipped polygon's consecutive vertices.
@@ -78,6 +86,9 @@ float irradianceFactor(int l, vec3 p, vec3 n) {
   }
   if (st.any) st.sum += lambertEdge(st.last, st.first, n);
   return abs(0.5 * st.sum);
+#else
+  return 0.0;
+#endif
 }
 
 void main() {

@@ -222,6 +222,9 @@ std::string formatRatios(const std::vector<SpeedRatios>& ratios, const BenchInfo
       << "; device: " << info.device
       << "; clock: " << info.clock << ".\n\n"
       << "| measure | value | detail |\n| --- | --- | --- |\n";
+    o << "| shadowless frame / the pipeline's floor | " << fmtRatio(s.noneFrameMs, s.floorFrameMs) << " | "
+      << fmtMs(s.noneFrameMs) << " ms (method none) / " << fmtMs(s.floorFrameMs)
+      << " ms (the same targets and draws, constant fragment shaders) |\n";
     o << "| LAM frame / shadowless frame | " << fmtRatio(s.lamFrameMs64, s.noneFrameMs) << " | "
       << fmtMs(s.lamFrameMs64) << " ms (N=64) / " << fmtMs(s.noneFrameMs) << " ms (method none) |\n";
     o << "| accum frame / LAM frame, N=64 | " << fmtRatio(s.accumFrameMs64, s.lamFrameMs64) << " | "

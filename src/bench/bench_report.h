@@ -50,6 +50,7 @@ struct SpeedRatios {
   int width = 0, height = 0, lamSize = 0, frames = 0;
   int repetitions = 1;  // each time below is the median over these, interleaved with the runs
   double noneFrameMs = 0.0;
+  double floorFrameMs = 0.0;  // the pipeline's floor at the same size (Renderer::renderFloorFrame)
   double lamFrameMs64 = 0.0, lamFrameMs256 = 0.0;
   double accumFrameMs64 = 0.0, accumFrameMs256 = 0.0;
   double lamPrecomputeMs64 = 0.0, lamPrecomputeMs256 = 0.0;  // renderer.precompute() in full

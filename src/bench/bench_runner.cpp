@@ -39,6 +39,15 @@ double timeOneDepthView(const render::Renderer& r, int size) {
   return median(ms);
 }
 
+// The pipeline's floor (Renderer::renderFloorFrame) at the shadowless frame's size: the median
+// of `frames` frames after a warm-up.
+double timeFloorFrames(render::Renderer& r, const scene::Camera& camera, int width, int height, int frames) {
+  r.renderFloorFrame(camera, width, height);  // warm-up: shader compile
+  std::vector<double> ms;
+  for (int k = 0; k < frames; ++k) ms.push_back(gpu::timeGpuMs([&] { r.renderFloorFrame(camera, width, height); }));
+  return median(ms);
+}
+
 int ratioRepetitions(const BenchConfig& c) { return std::clamp(c.ratioRepetitions, 1, c.repetitions); }
 
 }  // namespace
@@ -169,7 +178,7 @@ SceneBench benchScene(const scene::Scene& scene, const std::string& name, const 
   // The ratios' measurements, per repetition.
   struct RatioRep {
     RepetitionTimes none, lam64, lam256, accum64, accum256;
-    double depthViewMs = 0.0;
+    double floorFrameMs = 0.0, depthViewMs = 0.0;
   };
   std::vector<RatioRep> ratioReps;
   const int lamSize = 512;  // the paper's
@@ -214,6 +223,7 @@ SceneBench benchScene(const scene::Scene& scene, const std::string& name, const 
     if (!config.ratios || rep >= ratioRepetitions(config)) continue;
     RatioRep rr;
     rr.none = timeGpuRepetition(renderer, benchSettings(Method::kNone), cam, rw, rh, config.frames);
+    rr.floorFrameMs = timeFloorFrames(renderer, cam, rw, rh, config.frames);  // beside it, in its step
     step();
     rr.lam64 = timeGpuRepetition(renderer, benchSettings(Method::kLam, 64, lamSize), cam, rw, rh, config.frames);
     step();
@@ -243,6 +253,7 @@ SceneBench benchScene(const scene::Scene& scene, const std::string& name, const 
       return median(v);
     };
     s.noneFrameMs = med([](const RatioRep& r) { return r.none.frameMs; });
+    s.floorFrameMs = med([](const RatioRep& r) { return r.floorFrameMs; });
     s.lamFrameMs64 = med([](const RatioRep& r) { return r.lam64.frameMs; });
     s.lamPrecomputeMs64 = med([](const RatioRep& r) { return r.lam64.precomputeMs; });
     s.lamViewsMs64 = med([](const RatioRep& r) { return r.lam64.parts.viewsMs; });

@@ -26,6 +26,24 @@ using shadow::Method;
 
 constexpr int kAccumBatch = 32;
 
+// Appends a define to a space-separated list, once.
+void addDefine(std::string& defines, const std::string& d) {
+  std::istringstream in(defines);
+  for (std::string have; in >> have;)
+    if (have == d) return;
+  defines += defines.empty() ? d : " " + d;
+}
+
+// The define that compiles a light type's irradiance in shade.frag.
+const char* lightTypeDefine(scene::LightType t) {
+  switch (t) {
+    case scene::LightType::kPoint: return "LIGHT_POINT";
+    case scene::LightType::kRect: return "LIGHT_RECT";
+    case scene::LightType::kDisk: return "LIGHT_DISK";
+  }
+  return "LIGHT_RECT";
+}
+
 // The define that binds a soft pass's input in shade.frag (shaders/shadow_lookup.glsl).
 const char* softDefine(shadow::ShadowPass p) {
   return p == shadow::ShadowPass::kLam ? "SHADOW_LAM" : "SHADOW_TEXTURE";  // accum, CPU: a factor per pixel
@@ -279,7 +297,11 @@ void Renderer::replan(bool rebuild) {
       }
     }
   }
-  if (anyPcss) shadePasses_[0].defines += shadePasses_[0].defines.empty() ? "SHADOW_PCSS" : " SHADOW_PCSS";
+  if (anyPcss) addDefine(shadePasses_[0].defines, "SHADOW_PCSS");
+  // Each pass compiles the irradiance code of the light types it shades, and no other.
+  std::vector<size_t> passOf(lights_.size(), 0);
+  for (size_t k = 1; k < shadePasses_.size(); ++k) passOf[shadePasses_[k].softLight] = k;
+  for (size_t l = 0; l < lights_.size(); ++l) addDefine(shadePasses_[passOf[l]].defines, lightTypeDefine(lights_[l].type));
   buildHardMaps();
   uploadLights();  // after the hard-map slots and shade passes are known
 }
@@ -434,7 +456,7 @@ void Renderer::uploadLights() {
     g.direction = glm::vec4(L.direction, pass != shadow::ShadowPass::kNone ? 1.0f : 0.0f);
     g.radiance = glm::vec4(L.color * L.intensity, 0.0f);
     g.outline = glm::ivec4(static_cast<int>(outline.size()), 0, hardSlot_[l], hardFaces_[l]);
-    if (L.isArea())
+    if (L.type == scene::LightType::kRect)  // a disk is shaded in closed form, without one
       for (const glm::vec3& v : L.outline()) outline.emplace_back(v, 1.0f);
     g.outline.y = static_cast<int>(outline.size()) - g.outline.x;
     const float pcssWidth = L.type == scene::LightType::kDisk ? 2.0f * L.radius : std::sqrt(L.area());
@@ -454,16 +476,7 @@ void Renderer::renderFrame(const scene::Camera& camera, int width, int height) {
   ensureTargets(width, height);
 
   // G-buffer.
-  glBindFramebuffer(GL_FRAMEBUFFER, gbufferFbo_.id());
-  glViewport(0, 0, width, height);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_GREATER);
-  glDepthMask(GL_TRUE);
-  glDisable(GL_CULL_FACE);
-  glDisable(GL_BLEND);
-  const float zero[4] = {0, 0, 0, 0};
-  for (int i = 0; i < 3; ++i) glClearNamedFramebufferfv(gbufferFbo_.id(), GL_COLOR, i, zero);
-  glClearNamedFramebufferfv(gbufferFbo_.id(), GL_DEPTH, 0, zero);
+  bindGbufferTargets(width, height);
   for (const gpu::Program* p : {&gbufferProgram_, &gbufferTexturedProgram_}) {
     if (!p->id()) continue;
     p->set("uViewProj", view_.viewProj);
@@ -517,6 +530,40 @@ void Renderer::renderFrame(const scene::Camera& camera, int width, int height) {
   glDisable(GL_BLEND);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   logPass("shade");
+}
+
+void Renderer::bindGbufferTargets(int width, int height) {
+  glBindFramebuffer(GL_FRAMEBUFFER, gbufferFbo_.id());
+  glViewport(0, 0, width, height);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_GREATER);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  const float zero[4] = {0, 0, 0, 0};
+  for (int i = 0; i < 3; ++i) glClearNamedFramebufferfv(gbufferFbo_.id(), GL_COLOR, i, zero);
+  glClearNamedFramebufferfv(gbufferFbo_.id(), GL_DEPTH, 0, zero);
+}
+
+void Renderer::renderFloorFrame(const scene::Camera& camera, int width, int height) {
+  setView(camera, width, height);
+  ensureTargets(width, height);
+  if (!floorGbufferProgram_.id()) {
+    floorGbufferProgram_ = gpu::Program::graphics("mesh.vert", "floor.frag");
+    floorShadeProgram_ = gpu::Program::graphics("fullscreen.vert", "floor.frag");
+  }
+  bindGbufferTargets(width, height);
+  floorGbufferProgram_.set("uViewProj", view_.viewProj);
+  glEnable(GL_FRAMEBUFFER_SRGB);
+  gpuScene_->drawShaded(floorGbufferProgram_, floorGbufferProgram_);
+  glDisable(GL_FRAMEBUFFER_SRGB);
+  glBindFramebuffer(GL_FRAMEBUFFER, shadeFbo_.id());
+  glDisable(GL_DEPTH_TEST);
+  floorShadeProgram_.use();
+  glBindVertexArray(emptyVao_.id());
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  logPass("floor");
 }
 
 Image Renderer::readPositions() const { return readTexture(position_.id(), width_, height_, 4, {"X", "Y", "Z", "A"}); }

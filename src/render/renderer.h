@@ -72,6 +72,13 @@ class Renderer {
   // is one the camera's move has just added (one view voted: precompute() builds the rest).
   void renderFrame(const scene::Camera& camera, int width, int height);
 
+  // The per-pixel path's floor: the G-buffer's targets, clears and draw calls and one shade
+  // pass into the shade targets, as a shadowless frame at width x height, with a fragment
+  // shader that writes constants (shaders/floor.frag). What a frame costs above it is the
+  // per-pixel work (the bench's "shadowless frame / floor"). Leaves the targets' contents
+  // meaningless; the next renderFrame rewrites them.
+  void renderFloorFrame(const scene::Camera& camera, int width, int height);
+
   // For CPU passes (raytrace, cbrt): light `light`'s shadow factor per pixel (row 0 at the
   // top), used by the next renderFrame's shading. The frame's size must be set (renderFrame).
   void setShadowImage(int light, const Image& factor);
@@ -131,6 +138,7 @@ class Renderer {
   void runAccumulation(int light);
   const gpu::Program& shadeProgram(const std::string& defines);
   void uploadLights();
+  void bindGbufferTargets(int width, int height);
 
   // Accumulation (per frame): per face of a light, its N sample views.
   struct AccumFace {
@@ -186,6 +194,7 @@ class Renderer {
   gpu::Framebuffer gbufferFbo_, shadeFbo_;
   gpu::Texture position_, normal_, albedo_, depth_, color_, shadow_;
   gpu::Program gbufferProgram_, gbufferTexturedProgram_;
+  gpu::Program floorGbufferProgram_, floorShadeProgram_;  // renderFloorFrame
   std::vector<std::pair<std::string, gpu::Program>> shadePrograms_;  // by defines
   gpu::Buffer lightsSsbo_, outlinesSsbo_;
   gpu::Buffer lamCounters_;  // uint: the fallback pixel count of the last frame

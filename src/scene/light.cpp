@@ -148,6 +148,57 @@ glm::dvec3 diskIrradianceVector(const Light& disk, const glm::dvec3& p) {
   return -M_PI * (F * d + G * w);
 }
 
+double diskSegmentIrradiance(const Light& disk, const glm::dvec3& p, const glm::dvec3& n) {
+  const glm::dvec3 d = glm::normalize(glm::dvec3(disk.direction)), v = p - glm::dvec3(disk.position);
+  const double hw = glm::dot(v, d), Rw = disk.radius;
+  if (!(hw > 0.0) || !(Rw > 0.0)) return 0.0;
+  const glm::dvec3 w = v - hw * d;  // offset from the axis
+  const double rw = glm::length(w);
+  // The frame (u1, u2, d), u1 along the offset (any in-plane direction on the axis).
+  const glm::dvec3 u1 = rw > 0.0 ? w / rw : glm::normalize(glm::cross(d, glm::dvec3(disk.up)));
+  const glm::dvec3 u2 = glm::cross(d, u1);
+  const double n1 = glm::dot(n, u1), n2 = glm::dot(n, u2), nd = glm::dot(n, d);
+  // Lengths in units of sqrt(A), A = h^2 + r^2 + R^2, so |v(psi)|^2 = 1 - rho cos psi.
+  const double invL = 1.0 / std::sqrt(glm::dot(v, v) + Rw * Rw);
+  const double h = hw * invL, r = rw * invL, R = Rw * invL;
+  // The rim above the horizon: n . v(psi) = s0 + kappa cos(psi - psiN) >= 0, psi in psiN +- mu.
+  const double m12 = std::hypot(n1, n2), s0 = -(r * n1 + h * nd), kappa = R * m12;
+  if (s0 - kappa >= 0.0) return std::max(0.0, glm::dot(n, diskIrradianceVector(disk, p)));  // all above
+  if (s0 + kappa <= 0.0 || m12 == 0.0) return 0.0;                                         // all below
+  const double sinK = std::sqrt(std::max((kappa - s0) * (kappa + s0), 0.0));
+  const double mu = std::atan2(sinK, -s0);
+  // cos and sin of psiN, mu and the arc's ends psi0,1 = psiN -+ mu (angle sums, no trigonometry).
+  const double cMu = -s0 / kappa, sMu = sinK / kappa, cN = n1 / m12, sN = n2 / m12;
+  const double c0 = cN * cMu + sN * sMu, sn0 = sN * cMu - cN * sMu;
+  const double c1 = cN * cMu - sN * sMu, sn1 = sN * cMu + cN * sMu;
+  auto halfSin2 = [](double c, double s) { return c > 0.0 ? s * s / (2.0 * (1.0 + c)) : 0.5 * (1.0 - c); };
+  const double hs0 = halfSin2(c0, sn0), hs1 = halfSin2(c1, sn1);  // sin^2(psi / 2)
+  const double rho = 2.0 * R * r, a = std::sqrt(h * h + (r + R) * (r + R)), b = std::sqrt(h * h + (r - R) * (r - R));
+  const double S = a * b, eps = (a - b) / (a + b), epsRho = 2.0 / ((a + b) * (a + b)), b2 = 2.0 * b / (a + b);
+  const double X = h * h + (R - r) * (R + r);                          // 1 - 2 r^2
+  const double P = X >= 0.0 ? S + X : 4.0 * h * h * r * r / (S - X);  // S + X without cancellation
+  // (Theta - psi) / rho at the arc's ends: 2 atan(z) / rho, z = eps sin psi / (1 - eps cos psi).
+  auto deltaOverRho = [&](double s, double hs) {
+    const double den = b2 + 2.0 * eps * hs, z = eps * s / den;  // den = 1 - eps cos psi
+    const double az = z != 0.0 ? std::atan(z) / z : 1.0;
+    return 2.0 * az * epsRho * s / den;
+  };
+  const double term1 = R * R * (nd * P + 2.0 * r * h * n1) / (S * (1.0 + S)) * (2.0 * mu);
+  const double term2 = R * (h * n1 + r * nd * (X - 2.0 * h * h)) / S * (deltaOverRho(sn1, hs1) - deltaOverRho(sn0, hs0));
+  const double dc = 2.0 * sN * sMu;             // cos psi0 - cos psi1
+  const double q0 = b * b + 2.0 * rho * hs0;    // 1 - rho cos psi0
+  const double x = rho * dc / q0;
+  const double term3 = R * h * n2 * (x != 0.0 ? std::log1p(x) / x : 1.0) * dc / q0;
+  // The chord, from v(psi1) back to v(psi0), in the horizon's plane: Lambert's edge term.
+  const glm::dvec3 v1(R * c1 - r, R * sn1, -h);
+  const glm::dvec3 chord = 2.0 * R * sMu * glm::dvec3(sN, -cN, 0.0);  // v(psi0) - v(psi1)
+  const glm::dvec3 c = glm::cross(v1, chord), nl(n1, n2, nd);
+  const double cl = glm::length(c);
+  const double chordTerm = cl > 0.0 ? std::atan2(cl, glm::dot(v1, v1 + chord)) * glm::dot(nl, c) / cl : 0.0;
+  // The boundary runs counter-clockwise about d, along which the contour integral is -2 E.
+  return std::max(0.0, -0.5 * (term1 + term2 + term3 + chordTerm));
+}
+
 float unoccludedIrradianceFactor(const Light& light, const glm::vec3& p, const glm::vec3& n) {
   glm::vec3 toLight = light.position - p;
   if (!light.isArea()) {
@@ -162,7 +213,8 @@ float unoccludedIrradianceFactor(const Light& light, const glm::vec3& p, const g
       case DiskHorizon::kAbove:
         return static_cast<float>(std::max(0.0, glm::dot(glm::dvec3(n), diskIrradianceVector(light, glm::dvec3(p)))));
       case DiskHorizon::kBelow: return 0.0f;
-      case DiskHorizon::kStraddles: break;
+      case DiskHorizon::kStraddles:
+        return static_cast<float>(diskSegmentIrradiance(light, glm::dvec3(p), glm::dvec3(n)));
     }
   }
   return polygonIrradianceFactor(light.outline(), p, n);

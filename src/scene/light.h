@@ -49,8 +49,8 @@ struct Light {
   // vertices for a rect; for a disk a regular `segments`-gon of the disk's area (its radius
   // scaled by sqrt(2 pi / (n sin(2 pi / n)))), whose Lambert irradiance matches the disk's
   // within 3e-5 relative at 32 vertices (the inscribed 64-gon was 1.6e-3 low; tested in
-  // tests/scene/light_test.cpp against a double-precision integral of the disk). Irradiance
-  // uses it only where the disk straddles the receiver's horizon (diskHorizon).
+  // tests/scene/light_test.cpp against a double-precision integral of the disk). A disk's
+  // irradiance does not use it (diskIrradianceVector, diskSegmentIrradiance).
   std::vector<glm::vec3> outline(int segments = kDiskOutlineVertices) const;
   static constexpr int kDiskOutlineVertices = 32;
   // Makes direction unit length and up orthogonal to it; false if either is degenerate.
@@ -65,10 +65,9 @@ std::vector<glm::vec3> lightSamples(const Light& light, int n, uint32_t seed = 1
 // cos_i cos_l / r^2 dA over the part of the light above p's tangent plane; for a point light
 // max(cos_i, 0) / r^2. Multiply by color * intensity for irradiance. A rect: Lambert's formula
 // on its outline clipped to the horizon (exact). A disk (diskHorizon): entirely above the
-// horizon, n . diskIrradianceVector (closed form, exact); straddling it, Lambert's formula on
-// the equal-area 32-gon clipped to the horizon (within 1e-5 of |diskIrradianceVector|, the
-// most the whole disk gives at p); entirely below, 0. The shader computes the same
-// (shaders/common.glsl diskIrradiance, shaders/shade.frag).
+// horizon, n . diskIrradianceVector (closed form, exact); straddling it, diskSegmentIrradiance
+// (closed form, exact); entirely below, 0. The shader computes the same (shaders/common.glsl
+// diskIrradiance and diskSegmentIrradiance, shaders/shade.frag).
 float unoccludedIrradianceFactor(const Light& light, const glm::vec3& p, const glm::vec3& n);
 
 // Lambert (1760): the integral of cos_i cos_l / r^2 dA over the polygon `outline` (world
@@ -92,5 +91,37 @@ DiskHorizon diskHorizon(const Light& disk, const glm::dvec3& p, const glm::dvec3
 // Evaluated in units of A with the cancellation-free form of F, so exact to rounding at any
 // distance and scale; 0 behind the disk's plane.
 glm::dvec3 diskIrradianceVector(const Light& disk, const glm::dvec3& p);
+
+// The integral of cos_i cos_l / r^2 dA over the part of a disk light above the horizon of a
+// receiver at p with unit normal n, exact, for any n (the disk entirely above the horizon:
+// n . diskIrradianceVector; entirely below: 0; 0 behind the disk's plane). Where the horizon
+// cuts the disk, the part above it is a circular segment. By Stokes, the integral over a planar
+// region seen from p is -1/2 the contour integral of n . (v x dv) / |v|^2 (v = q - p) around
+// its boundary, counter-clockwise about d (Lambert's formula is its polygonal case): the rim's
+// arc above the horizon, then the chord back. In the frame (u1, u2, d), u1 along p's offset w
+// from the axis, and in units of sqrt(A), A = h^2 + r^2 + R^2:
+//   the rim: v(psi) = (R cos psi - r, R sin psi, -h), |v|^2 = 1 - rho cos psi, rho = 2 R r;
+//   n . (v x dv/dpsi) = alpha + beta cos psi + gamma sin psi, alpha = R^2 n_d,
+//     beta = R (h n_1 - r n_d), gamma = R h n_2 (n_i = n . u_i, n_d = n . d);
+//   the arc: n . v(psi) = s0 + kappa cos(psi - psiN) >= 0, s0 = -(r n_1 + h n_d),
+//     kappa = R |(n_1, n_2)|, so psi in psiN -+ mu, cos mu = -s0 / kappa.
+// Its integral, with a^2 = 1 + rho, b^2 = 1 - rho = h^2 + (r - R)^2, S = a b:
+//   gamma sin psi / (1 - rho cos psi) -> (gamma / rho) log(1 - rho cos psi), taken as
+//     gamma (log1p(x) / x) (cos psi0 - cos psi1) / (1 - rho cos psi0), x = rho (cos psi0 - cos psi1) / (1 - rho cos psi0);
+//   alpha + beta cos psi = (alpha + beta / rho) - (beta / rho) (1 - rho cos psi), and
+//     integral dpsi / (1 - rho cos psi) = Theta / S, Theta = 2 atan((a / b) tan(psi / 2)) unwrapped
+//     = psi + delta(psi), delta = 2 atan(z), z = eps sin psi / (1 - eps cos psi), eps = (a - b) / (a + b)
+//     (smooth and periodic: no branch of tan(psi / 2)); so this part is
+//     (alpha (1 + S) + beta rho) / (S (1 + S)) 2 mu + (alpha rho + beta) / S [delta / rho] from psi0 to psi1,
+//     with alpha (1 + S) + beta rho = R^2 (n_d (S + X) + 2 r h n_1), X = h^2 + R^2 - r^2 (S + X as
+//     4 h^2 r^2 / (S - X) where X < 0), alpha rho + beta = R (h n_1 + r n_d (X - 2 h^2)) and
+//     delta / rho = 2 (atan(z) / z) (2 / (a + b)^2) sin psi / (1 - eps cos psi): no 1/rho left.
+// The chord lies in the horizon's plane: Lambert's edge term (its angle, signed by
+// n . (v1 x v0)). The arc's ends' cos and sin come from cos mu, sin mu and (n_1, n_2) / |(n_1, n_2)|
+// by the angle sums, 1 - eps cos psi and 1 - rho cos psi as 2 b / (a + b) + 2 eps sin^2(psi / 2)
+// and b^2 + 2 rho sin^2(psi / 2), so nothing cancels as rho -> 0 (the axis), at the rim (h -> 0,
+// r -> R) or across psi = pi. Measured against the quadrature from 0.003 R to 30 R off the
+// disk's plane, radii 0.01 to 3 m, scales 1e-3 to 1e4: 2.9e-10 relative (tests/scene/light_test.cpp).
+double diskSegmentIrradiance(const Light& disk, const glm::dvec3& p, const glm::dvec3& n);
 
 }  // namespace penumbra::scene

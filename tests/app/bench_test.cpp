@@ -1,11 +1,13 @@
 // `penumbra bench`: the quick run's files checked as a user reads them, and its metrics and
 // Pareto front on hand-made inputs.
+
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -164,7 +166,12 @@ TEST(Bench, QuickRunWritesConsistentResults) {
     EXPECT_NE(md.find("| " + r[col["method"]] + " | " + r[col["params"]] + " |"), std::string::npos)
         << r[col["method"]] << " " << r[col["params"]];
   EXPECT_NE(md.find("Best method per frame budget"), std::string::npos);
-  EXPECT_NE(slurp(out / "ratios.md").find("LAM frame / shadowless frame"), std::string::npos);
+  const std::string ratios = slurp(out / "ratios.md");
+  EXPECT_NE(ratios.find("LAM frame / shadowless frame"), std::string::npos);
+  // The pipeline's floor is measured beside the shadowless frame: a ratio, not "n/a".
+  const size_t floorRow = ratios.find("| shadowless frame / the pipeline's floor | ");
+  ASSERT_NE(floorRow, std::string::npos);
+  EXPECT_NE(ratios.compare(floorRow + std::strlen("| shadowless frame / the pipeline's floor | "), 3, "n/a"), 0);
 
   std::string svg = slurp(out / "plot_tiny.svg");
   EXPECT_NE(svg.find("<svg"), std::string::npos);

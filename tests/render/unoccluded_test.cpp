@@ -127,53 +127,83 @@ INSTANTIATE_TEST_SUITE_P(LightsAndAngles, ShadedIrradiance,
 namespace penumbra::test {
 
 // The shader's disk irradiance against the double-precision quadrature over the true disk
-// (tests/scene/disk_integral.h), not against the CPU's code: at 8 and 90 degrees the disk is
-// entirely above the floor's horizon (the closed form, shaders/common.glsl diskIrradiance):
-// pi R within 1e-4 relative of the integral; at 4 degrees it straddles the horizon at every
-// floor point (the clipped 32-gon, Lambert's sum in float, which cancels at grazing incidence:
-// the light is 4 degrees above the floor): within 1e-4 relative plus 1e-4 of the whole disk's
-// |V|, the most it can give there (measured: 4.1e-5 of |V|, up to 8e-4 of E itself).
-class ShadedDiskIrradiance : public ::testing::TestWithParam<float> {};
+// (tests/scene/disk_integral.h), not against the CPU's code: pi R within 1e-4 relative of the
+// integral at every sampled floor pixel. At 8 and 90 degrees the disk (radius 0.4 m, 3 m from
+// the origin) is entirely above the floor's horizon (the closed form, shaders/common.glsl
+// diskIrradiance); at 4 degrees it straddles the horizon at every floor point (the exact
+// segment, diskSegmentIrradiance), at 0.8 to 5.2 m (2 R to 13 R) from the disk's plane, and,
+// with the disk moved to 1.2 m from the origin (its plane then crosses the floor in view),
+// from 0 to 3.4 m (the nearest sampled pixel 0.017 R), at scales 1e-3, 1 and 1e4 (measured:
+// 3.9e-5 of E at worst, 1.7e-6 of the whole disk's |V|; the clipped 32-gon it replaces was
+// 1.6e-3 of E off; the segment with GLSL's own atan, Mesa's polynomial 2e-5 off near 0, 1.1e-3).
+struct DiskShadingCase {
+  float elevationDeg, distance, scale;
+};
+
+class ShadedDiskIrradiance : public ::testing::TestWithParam<DiskShadingCase> {};
 
 TEST_P(ShadedDiskIrradiance, MatchesAnIntegralOverTheTrueDisk) {
-  const float elevation = GetParam();
-  scene::Scene sc = planeUnderTiltedLight(elevation, 1.0f);
+  const DiskShadingCase c = GetParam();
+  scene::Scene sc = planeUnderTiltedLight(c.elevationDeg, c.scale);
   scene::Light& l = sc.lights[0];
   l.type = scene::LightType::kDisk;
-  l.radius = 0.4f;
+  l.radius = 0.4f * c.scale;
+  const float e = radians(c.elevationDeg);
+  l.position = c.scale * glm::vec3(c.distance * std::cos(e), c.distance * std::sin(e), 0.5f);
+  l.direction = glm::normalize(-l.position);
+  l.up = glm::vec3(0.0f, 1.0f, 0.0f);
+  ASSERT_TRUE(l.orthonormalize());
   shadow::ShadowSettings st;
   st.method = shadow::Method::kNone;
   RenderResult r = renderMethod(sc, st, 96, 96);
   const glm::dvec3 n(0.0, 1.0, 0.0);
-  int tested = 0, straddling = 0;
-  double worst = 0.0, worstOfV = 0.0;
+  int tested = 0, straddling = 0, near = 0;
+  double worst = 0.0, worstOfV = 0.0, hMin = 1e300;
   for (int y = 1; y < 96; y += 3)
     for (int x = 1; x < 96; x += 3) {
       if (r.positions.at(x, y, 3) == 0.0f) continue;
       const glm::dvec3 p(r.positions.at(x, y, 0), r.positions.at(x, y, 1), r.positions.at(x, y, 2));
-      if (glm::dot(glm::vec3(p) - l.position, l.direction) <= 1e-3f) continue;  // behind the light
+      const double h = glm::dot(p - glm::dvec3(l.position), glm::dvec3(l.direction));
+      if (!(h > 0.0)) continue;  // behind the light: no light
       const double ref = diskIrradianceIntegral(l, p, n);
+      if (!(ref > 0.0)) continue;
       const double gpu = kPi * r.color.at(x, y, 0);
       const bool straddles = scene::diskHorizon(l, p, n) == scene::DiskHorizon::kStraddles;
       const double v = glm::length(scene::diskIrradianceVector(l, p));
-      const double allowed = 1e-4 * ref + (straddles ? 1e-4 * v : 0.0);
-      EXPECT_NEAR(gpu, ref, allowed) << "pixel " << x << " " << y;
+      EXPECT_NEAR(gpu, ref, 1e-4 * ref) << "pixel " << x << " " << y << ", " << h / l.radius << " R off the disk's plane";
       worst = std::max(worst, std::abs(gpu - ref) / ref);
       worstOfV = std::max(worstOfV, std::abs(gpu - ref) / v);
+      hMin = std::min(hMin, h / l.radius);
       straddling += straddles;
+      near += h < 0.1 * l.radius;
       ++tested;
     }
   EXPECT_GT(tested, 300);
-  if (elevation < 5.0f) EXPECT_EQ(straddling, tested);  // the fallback, everywhere
-  else EXPECT_EQ(straddling, 0);                        // the closed form, everywhere
-  std::printf("[shading] disk at %g degrees: worst difference from the integral %g of E, %g of |V| (%d pixels, %d "
-              "straddling)\n",
-              elevation, worst, worstOfV, tested, straddling);
+  if (c.elevationDeg < 5.0f) {
+    EXPECT_EQ(straddling, tested);  // the segment, everywhere
+  } else {
+    EXPECT_EQ(straddling, 0);  // the closed form, everywhere
+  }
+  if (c.distance < 2.0f) {
+    EXPECT_GT(near, 5);  // some within 0.1 R of the disk's plane
+  }
+  std::printf("[shading] disk at %g degrees, %g m, scale %g: worst difference from the integral %.3g of E, %.3g of "
+              "|V| (%d pixels, %d straddling, %d within 0.1 R of its plane, nearest %.3g R)\n",
+              c.elevationDeg, c.distance, c.scale, worst, worstOfV, tested, straddling, near, hMin);
 }
 
-INSTANTIATE_TEST_SUITE_P(Elevations, ShadedDiskIrradiance, ::testing::Values(4.0f, 8.0f, 90.0f),
-                         [](const ::testing::TestParamInfo<float>& i) {
-                           return "Disk" + std::to_string(static_cast<int>(i.param)) + "Deg";
+INSTANTIATE_TEST_SUITE_P(Elevations, ShadedDiskIrradiance,
+                         ::testing::Values(DiskShadingCase{4.0f, 3.0f, 1.0f}, DiskShadingCase{8.0f, 3.0f, 1.0f},
+                                           DiskShadingCase{90.0f, 3.0f, 1.0f}, DiskShadingCase{4.0f, 1.2f, 1e-3f},
+                                           DiskShadingCase{4.0f, 1.2f, 1.0f}, DiskShadingCase{4.0f, 1.2f, 1e4f}),
+                         [](const ::testing::TestParamInfo<DiskShadingCase>& i) {
+                           char buf[64];
+                           std::snprintf(buf, sizeof buf, "Disk%dDeg_%dcm_scale%g", static_cast<int>(i.param.elevationDeg),
+                                         static_cast<int>(std::lround(100.0f * i.param.distance)), i.param.scale);
+                           std::string name(buf);
+                           for (char& ch : name)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return name;
                          });
 
 }  // namespace penumbra::test

@@ -183,11 +183,11 @@ TEST(UnoccludedIrradiance, PointLightIsInverseSquareCosine) {
 namespace penumbra::scene {
 namespace {
 
-// The disk's outline (the regular 32-gon of its area, what irradiance uses where the disk
-// straddles the receiver's horizon) against the disk itself: its Lambert
-// irradiance within 1e-4 relative of a double-precision midpoint integral over the true disk
-// (polar grid, 600 x 600), at points from which the whole disk is above the horizon, near and
-// far, head-on and oblique; and on the axis against the closed form pi R^2 / (h^2 + R^2).
+// The disk's outline (the regular 32-gon of its area; a disk's irradiance no longer uses it)
+// against the disk itself: its Lambert irradiance within 1e-4 relative of a double-precision
+// midpoint integral over the true disk (polar grid, 600 x 600), at points from which the whole
+// disk is above the horizon, near and far, head-on and oblique; and on the axis against the
+// closed form pi R^2 / (h^2 + R^2).
 TEST(Light, DiskOutlineIrradianceMatchesTheTrueDisk) {
   Light l;
   l.type = LightType::kDisk;
@@ -320,36 +320,48 @@ TEST(DiskIrradiance, OnAndNearTheAxis) {
   }
 }
 
-// Where the disk straddles the horizon, the clipped 32-gon, against the same quadrature over
-// the part of the true disk above the horizon: within 1e-5 of the whole disk's |V| (the most
-// it can give at p) from 0.5 R above its plane; closer, the outline's edges show (measured:
-// 5.6e-5 from 0.25 R, 1.3e-3 from 0.1 R, 2.5e-2 from 0.03 R). Entirely below: 0.
-TEST(DiskIrradiance, StraddlingTheHorizonIsTheClippedOutline) {
-  int tested = 0, below = 0;
-  double worst = 0.0;
-  for (float radius : {0.05f, 0.4f, 2.0f}) {
-    const Light l = tiltedDisk(radius, 1.0f);
-    for (const Receiver& k : receivers(l, 800, 5)) {
-      const glm::dvec3 p(k.p), n(k.n);
-      const double h = glm::dot(p - glm::dvec3(l.position), glm::dvec3(l.direction));
-      if (!(h > 0.0)) continue;
-      const DiskHorizon side = diskHorizon(l, p, n);
-      if (side == DiskHorizon::kBelow) {
-        EXPECT_EQ(unoccludedIrradianceFactor(l, k.p, k.n), 0.0f);
-        ++below;
+// Where the disk straddles the horizon, the exact segment integral (diskSegmentIrradiance;
+// unoccludedIrradianceFactor in float) against the same quadrature over the part of the true
+// disk above the horizon, for radii 0.01 to 3 m at scales 1e-3 to 1e4, from 0.003 R to 30 R
+// off the disk's plane (1080 points, 420 of them within 0.03 R): within 1e-9 relative in
+// double and 1e-6 in the float function's result (the bound is 1e-4; measured 2.9e-10
+// and 5.7e-8, the rounding to float; the clipped 32-gon this replaces was 1.3e-3 of |V| off
+// from 0.1 R, 2.5e-2 from 0.03 R). Entirely below: 0.
+TEST(DiskIrradiance, StraddlingTheHorizonIsTheExactSegment) {
+  int tested = 0, below = 0, near = 0;
+  double worstDouble = 0.0, worstFloat = 0.0, worstFloatOfV = 0.0;
+  for (float scale : {1e-3f, 1.0f, 1e4f})
+    for (float radius : {0.01f, 0.05f, 0.4f, 3.0f}) {
+      const Light l = tiltedDisk(radius, scale);
+      for (const Receiver& k : receivers(l, 400, 5)) {
+        const glm::dvec3 p(k.p), n(k.n);
+        const double h = glm::dot(p - glm::dvec3(l.position), glm::dvec3(l.direction));
+        if (!(h > 0.0)) continue;
+        const DiskHorizon side = diskHorizon(l, p, n);
+        if (side == DiskHorizon::kBelow) {
+          EXPECT_EQ(unoccludedIrradianceFactor(l, k.p, k.n), 0.0f);
+          ++below;
+        }
+        if (side != DiskHorizon::kStraddles) continue;
+        const double ref = test::diskIrradianceIntegral(l, p, n);
+        const double scaleV = glm::length(diskIrradianceVector(l, p));
+        const double got = diskSegmentIrradiance(l, p, n);
+        const double gotF = unoccludedIrradianceFactor(l, k.p, k.n);
+        const double eD = std::abs(got - ref) / ref, eF = std::abs(gotF - ref) / ref;
+        worstDouble = std::max(worstDouble, eD);
+        worstFloat = std::max(worstFloat, eF);
+        worstFloatOfV = std::max(worstFloatOfV, std::abs(gotF - ref) / scaleV);
+        EXPECT_NEAR(got, ref, 1e-9 * ref) << "scale " << scale << " R " << radius << " h " << h / l.radius;
+        EXPECT_NEAR(gotF, ref, 1e-6 * ref) << "scale " << scale << " R " << radius << " h " << h / l.radius;
+        near += h < 0.03 * l.radius;
+        ++tested;
       }
-      if (side != DiskHorizon::kStraddles || h < 0.5 * l.radius) continue;
-      const double ref = test::diskIrradianceIntegral(l, p, n);
-      const double scaleV = glm::length(diskIrradianceVector(l, p));
-      const double got = unoccludedIrradianceFactor(l, k.p, k.n);
-      worst = std::max(worst, std::abs(got - ref) / scaleV);
-      EXPECT_NEAR(got, ref, 1e-5 * scaleV) << "R " << radius << " h " << h;
-      ++tested;
     }
-  }
-  EXPECT_GT(tested, 100);
-  EXPECT_GT(below, 20);
-  std::printf("[disk] straddling: %d points, worst |E - ref| / |V| %.3g\n", tested, worst);
+  EXPECT_GT(tested, 1000);
+  EXPECT_GT(near, 100);
+  EXPECT_GT(below, 100);
+  std::printf("[disk] straddling: %d points (%d within 0.03 R), worst relative %.3g (double), %.3g (float), %.3g of |V| (float)\n",
+              tested, near, worstDouble, worstFloat, worstFloatOfV);
 }
 
 }  // namespace
