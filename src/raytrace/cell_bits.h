@@ -22,6 +22,16 @@ inline CellRow boundaryRow(const CellRow* rows, int cells, int y) {
   return out & mask;
 }
 
+// Cells of row y having an 8-neighbour set in `rows` (C rows of C cells); the cells themselves
+// are included only where a neighbour of theirs is set.
+inline CellRow neighbourRow8(const CellRow* rows, int cells, int y) {
+  CellRow column = 0;  // bit x: cell x of row y - 1, y or y + 1 set
+  if (y > 0) column |= rows[y - 1];
+  if (y + 1 < cells) column |= rows[y + 1];
+  const CellRow beside = rows[y];
+  return ((column | beside) << 1 | (column | beside) >> 1 | column) & rowMask(cells);
+}
+
 // Calls f(x) for every set bit x of r, lowest first.
 template <typename F>
 inline void forEachBit(CellRow r, const F& f) {

@@ -13,7 +13,7 @@ class PixelSampler {
  public:
   PixelSampler(const ShadowTracer& tracer, const LightCells& cells, const CoherenceSettings& settings)
       : tracer_(tracer), cells_(cells), c_(cells.cells()), n_(cells.count()), vis_(c_), pred_(c_), traced_(c_),
-        occ_(n_) {
+        above_(c_), wave_(c_), seen_(c_), contradicted_(c_), occ_(n_), targets_(n_) {
     // The border ring in walking order (bottom row, right column, top row reversed, left column
     // reversed), so that a strided subset is spread evenly around the light; one mask per phase.
     std::vector<int> ring;
@@ -36,7 +36,6 @@ class PixelSampler {
       for (int y = 0; y < c_; ++y)
         for (int x = 0; x < c_; ++x)
           if ((x + y + phase) % bs == 0) boundaryMasks_[phase][y] |= CellRow(1) << x;
-    queue_.reserve(8 * n_);
   }
 
   // The receiver the next full() or coherent() samples: its surface point and seen-side normal
@@ -44,101 +43,96 @@ class PixelSampler {
   // the shadow rays' offset origin.
   void setReceiver(const glm::vec3& p, const glm::vec3& n, const glm::vec3& origin) {
     origin_ = origin;
-    above_.assign(c_, 0);
-    const std::vector<glm::vec3>& pts = cells_.points();
-    for (int c = 0; c < n_; ++c)
-      if (!belowSurface(p, n, pts[c])) above_[c / c_] |= CellRow(1) << (c % c_);
+    cells_.aboveRows(p, n, above_.data());
   }
 
   // Every cell above the receiver's plane; returns the rays traced.
-  int full() {
-    const std::vector<glm::vec3>& pts = cells_.points();
-    targets_.clear();
-    targetCells_.clear();
-    for (int y = 0; y < c_; ++y)
-      forEachBit(above_[y], [&](int x) {
-        targets_.push_back(pts[x + c_ * y]);
-        targetCells_.push_back(x + c_ * y);
-      });
-    tracer_.occludedMany(origin_, targets_, occ_);
-    std::fill(vis_.begin(), vis_.end(), 0);
-    for (size_t i = 0; i < targetCells_.size(); ++i)
-      if (!occ_[i]) vis_[targetCells_[i] / c_] |= CellRow(1) << (targetCells_[i] % c_);
-    return static_cast<int>(targets_.size());
-  }
+  int full() { return traceCells(above_.data(), vis_.data()); }
 
   // Predicts from visibility image a (required), b (optional second neighbour) and d (the
   // pixel diagonally between them, optional); returns the rays traced. `step` rotates the
   // strided subsets from pixel to pixel.
   int coherent(int step, const CellRow* a, const CellRow* b, const CellRow* d) {
-    rays_ = 0;
-    queue_.clear();
-    std::vector<CellRow>& candidates = occRows_;
-    candidates.assign(c_, 0);
+    CellRow* wave = wave_.data();
     // 1. Prediction: a; with b, where they disagree the one differing from d (the change one
     // step made is assumed to carry over), or a without d; disagreeing cells are traced.
     for (int y = 0; y < c_; ++y) {
       CellRow p = a[y];
+      wave[y] = 0;
       if (b) {
         if (d) {
           CellRow changedA = a[y] ^ d[y];
           p = (changedA & a[y]) | (~changedA & b[y]);
         }
-        candidates[y] = a[y] ^ b[y];
+        wave[y] = a[y] ^ b[y];
       }
       pred_[y] = p;
     }
     vis_ = pred_;
     std::fill(traced_.begin(), traced_.end(), 0);
-    // 2. Border cells by rule, boundary cells by stride.
+    // 2. Candidates: the disagreeing cells, border cells by rule, boundary cells by stride.
     const std::vector<CellRow>& border = borderMasks_[step % borderMasks_.size()];
     const std::vector<CellRow>& subset = boundaryMasks_[step % boundaryMasks_.size()];
-    for (int y = 0; y < c_; ++y) candidates[y] |= border[y] | (boundaryRow(pred_.data(), c_, y) & subset[y]);
-    for (int y = 0; y < c_; ++y) forEachBit(candidates[y], [&](int x) { trace(x, y); });
-    // 3. Propagate contradictions.
-    while (!queue_.empty()) {
-      int c = queue_.back();
-      queue_.pop_back();
-      trace(c % c_, c / c_);
+    for (int y = 0; y < c_; ++y) wave[y] |= border[y] | (boundaryRow(pred_.data(), c_, y) & subset[y]);
+    // 3. Trace the candidates as one batch, then propagate contradictions in waves: the
+    // untraced 8-neighbours of a wave's contradicted cells are the next wave, until one is
+    // empty. A cell is traced iff it is a candidate or an 8-neighbour of a traced cell
+    // contradicting the prediction, whatever the order: the one-cell-at-a-time flood fill's
+    // set, in batches the tracer can take as packets (one origin, nearby directions).
+    int rays = 0;
+    while (anyCell(wave)) {
+      for (int y = 0; y < c_; ++y) traced_[y] |= wave[y];
+      rays += traceCells(wave, seen_.data());
+      for (int y = 0; y < c_; ++y) {
+        const CellRow contradicted = (seen_[y] ^ pred_[y]) & wave[y];
+        contradicted_[y] = contradicted;
+        vis_[y] ^= contradicted;
+      }
+      // All 8 neighbours: a thin occluder's shadow is a broken line of single blocked cells
+      // that moves diagonally as often as not; 4-neighbour propagation loses it.
+      for (int y = 0; y < c_; ++y) wave[y] = neighbourRow8(contradicted_.data(), c_, y) & ~traced_[y];
     }
-    return rays_;
+    return rays;
   }
 
   const CellRow* visibility() const { return vis_.data(); }
 
  private:
-  void trace(int x, int y) {
-    const CellRow bit = CellRow(1) << x;
-    if (traced_[y] & bit) return;
-    traced_[y] |= bit;
-    bool visible = false;  // below the receiver's plane: blocked by the receiver, no ray
-    if (above_[y] & bit) {
-      ++rays_;
-      visible = !tracer_.occluded(origin_, cells_.points()[x + c_ * y]);
+  bool anyCell(const CellRow* rows) const {
+    CellRow any = 0;
+    for (int y = 0; y < c_; ++y) any |= rows[y];
+    return any != 0;
+  }
+
+  // Traces the cells set in `cells` as one batch and writes which are visible into `visible`
+  // (cells on or below the receiver's plane are blocked by the receiver: no ray, not visible);
+  // returns the rays traced.
+  int traceCells(const CellRow* cells, CellRow* visible) {
+    const glm::vec3* pts = cells_.points().data();
+    size_t count = 0;
+    for (int y = 0; y < c_; ++y)
+      forEachBit(cells[y] & above_[y], [&](int x) { targets_[count++] = pts[x + c_ * y]; });
+    tracer_.occludedMany(origin_, std::span(targets_.data(), count), occ_);
+    // The results in the same order: cell by cell of the same rows.
+    size_t i = 0;
+    for (int y = 0; y < c_; ++y) {
+      CellRow row = 0;
+      forEachBit(cells[y] & above_[y], [&](int x) { row |= CellRow(occ_[i++] == 0) << x; });
+      visible[y] = row;
     }
-    if (visible == ((pred_[y] & bit) != 0)) return;
-    vis_[y] ^= bit;
-    // All 8 neighbours: a thin occluder's shadow is a broken line of single blocked cells
-    // that moves diagonally as often as not; 4-neighbour propagation loses it.
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        int xx = x + dx, yy = y + dy;
-        if ((dx == 0 && dy == 0) || xx < 0 || yy < 0 || xx >= c_ || yy >= c_) continue;
-        if (!(traced_[yy] & (CellRow(1) << xx))) queue_.push_back(xx + c_ * yy);
-      }
+    return static_cast<int>(count);
   }
 
   const ShadowTracer& tracer_;
   const LightCells& cells_;
   const int c_, n_;
-  std::vector<CellRow> vis_, pred_, traced_, occRows_, above_;
+  // Rows of cell bits: visibility, prediction, cells traced so far, the cells above the
+  // receiver's plane, the current wave, what it saw and which of its cells were contradicted.
+  std::vector<CellRow> vis_, pred_, traced_, above_, wave_, seen_, contradicted_;
   std::vector<uint8_t> occ_;
-  std::vector<glm::vec3> targets_;
-  std::vector<int> targetCells_;
+  std::vector<glm::vec3> targets_;  // one batch's light points
   glm::vec3 origin_{0.0f};
   std::vector<std::vector<CellRow>> borderMasks_, boundaryMasks_;
-  std::vector<int> queue_;
-  int rays_ = 0;
 };
 
 }  // namespace

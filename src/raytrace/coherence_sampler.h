@@ -52,9 +52,11 @@ struct CoherenceSettings {
 //     value that differs from the pixel diagonally between them, which extrapolates a moving
 //     boundary, and are traced); trace the low-confidence cells: the border cells the rule
 //     picks, the boundary cells (a 4-neighbour predicted the other way) the stride picks, and
-//     the disagreeing cells.
+//     the disagreeing cells, all as one batch (tracer.occludedMany: packets on Embree).
 //  3. Where a traced cell contradicts the prediction, trace its 8 neighbours too, and so on
-//     until no new contradiction appears (a flood fill of the moved region).
+//     until no new contradiction appears (a flood fill of the moved region), in waves: the
+//     untraced neighbours of one wave's contradicted cells are the next batch. The cells
+//     traced are those of a cell-by-cell flood fill in any order.
 // A neighbour serves as a predictor only if coherent with the pixel (no position jump, normal
 // within maxNormalAngle, both covered and lit); with none, the pixel is traced in full.
 // Each tile depends only on its pixels, so output is identical for any thread count.

@@ -3,6 +3,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <algorithm>
 #include <string>
 
 #include "core/error.h"
@@ -152,28 +153,42 @@ bool EmbreeScene::occluded(const glm::vec3& o, const glm::vec3& target) const {
 
 void EmbreeScene::occluded(const glm::vec3& o, std::span<const glm::vec3> targets, std::span<uint8_t> out) const {
   PENUMBRA_CHECK(out.size() >= targets.size(), "occluded: output too small");
+  // Packets of 8 while at least kMinPacketRays rays are left, the last 1 or 2 rays one by one:
+  // a packet with 1 to 3 lanes in use costs 2-2.5 single rays (measured on raytrace_bench's
+  // scene, 38 and 622k triangles). Embree's default (incoherent) packet traversal beat
+  // RTC_INTERSECT_CONTEXT_FLAG_COHERENT there by 15-35%, even for 8 rays from one origin to
+  // neighbouring cells.
+  constexpr size_t kMinPacketRays = 3;
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // one origin, nearby directions
+  // What every ray of every packet shares is set once; per packet only the directions, the
+  // lanes in use and tfar (which Embree sets to -inf on a hit) change.
   alignas(64) RTCRay8 packet;
   alignas(32) int valid[8];
-  for (size_t base = 0; base < targets.size(); base += 8) {
+  for (int k = 0; k < 8; ++k) {
+    packet.org_x[k] = o.x; packet.org_y[k] = o.y; packet.org_z[k] = o.z;
+    packet.dir_x[k] = 0.0f; packet.dir_y[k] = 1.0f; packet.dir_z[k] = 0.0f;
+    packet.tnear[k] = 0.0f;
+    packet.time[k] = 0.0f;
+    packet.mask[k] = 0xffffffffu;
+    packet.id[k] = 0;
+    packet.flags[k] = 0;
+  }
+  size_t base = 0;
+  for (; base + kMinPacketRays <= targets.size(); base += 8) {
+    const int lanes = static_cast<int>(std::min<size_t>(8, targets.size() - base));
     for (int k = 0; k < 8; ++k) {
-      size_t i = base + k;
-      valid[k] = i < targets.size() ? -1 : 0;
-      glm::vec3 d = i < targets.size() ? targets[i] - o : glm::vec3(0.0f, 1.0f, 0.0f);
-      packet.org_x[k] = o.x; packet.org_y[k] = o.y; packet.org_z[k] = o.z;
+      valid[k] = k < lanes ? -1 : 0;
+      packet.tfar[k] = kSegmentEnd;  // the direction spans the whole segment: t = 1 at the target
+    }
+    for (int k = 0; k < lanes; ++k) {
+      const glm::vec3 d = targets[base + k] - o;
       packet.dir_x[k] = d.x; packet.dir_y[k] = d.y; packet.dir_z[k] = d.z;
-      packet.tnear[k] = 0.0f;
-      packet.tfar[k] = kSegmentEnd;
-      packet.time[k] = 0.0f;
-      packet.mask[k] = 0xffffffffu;
-      packet.id[k] = 0;
-      packet.flags[k] = 0;
     }
     rtcOccluded8(valid, impl_->scene, &context, &packet);
-    for (int k = 0; k < 8 && base + k < targets.size(); ++k) out[base + k] = packet.tfar[k] < 0.0f ? 1 : 0;
+    for (int k = 0; k < lanes; ++k) out[base + k] = packet.tfar[k] < 0.0f ? 1 : 0;
   }
+  for (; base < targets.size(); ++base) out[base] = occluded(o, targets[base]) ? 1 : 0;
 }
 
 }  // namespace penumbra::raytrace

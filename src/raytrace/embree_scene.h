@@ -49,7 +49,9 @@ class EmbreeScene {
   // the target (at (1 - 1e-4) of the distance) so geometry at the target itself, such as a
   // light's own quad, does not count. The caller offsets the origin (core/ray_offset.h).
   bool occluded(const glm::vec3& origin, const glm::vec3& target) const;
-  // occluded(origin, targets[i]) for every i into out[i] (1 = occluded), traced as packets.
+  // occluded(origin, targets[i]) for every i into out[i] (1 = occluded), traced as 8-wide
+  // packets (a last 1 or 2 rays one by one). On every ray of the raytrace tests' scenes the
+  // packets answer as occluded() does (coherence_sampler_test).
   void occluded(const glm::vec3& origin, std::span<const glm::vec3> targets, std::span<uint8_t> out) const;
 
   // Fraction of the segment kept by occluded().

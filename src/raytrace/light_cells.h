@@ -24,6 +24,11 @@ class LightCells {
   const std::vector<glm::vec3>& points() const { return points_; }  // world space, metres
   const scene::Light& light() const { return light_; }
 
+  // The cells a shadow ray from p can reach: those whose sample lies strictly above the plane
+  // through p with unit normal n (not belowSurface, shadow_tracer.h, with its very float
+  // operations, so the two agree bit for bit), as cells() rows of cell bits into `above`.
+  void aboveRows(const glm::vec3& p, const glm::vec3& n, CellRow* above) const;
+
   // Attenuation and irradiance ratio of a pixel from its visibility image (cells() rows of
   // cell bits, 1 = visible).
   struct Summary {
@@ -36,10 +41,13 @@ class LightCells {
   Summary summarize(const glm::vec3& p, const glm::vec3& n, const CellRow* visible) const;
 
  private:
+  // Row y's weights max(n.d, 0) / r^4 into w[0..cells()) (see summarize).
+  void rowWeights(const glm::vec3& p, const glm::vec3& n, int y, float* w) const;
+
   scene::Light light_;
   int cells_ = 0;
   std::vector<glm::vec3> points_;
-  std::vector<float> xs_, ys_, zs_;  // points_ as separate arrays, for the weight loop
+  std::vector<float> xs_, ys_, zs_;  // points_ as separate arrays, for the per-cell loops
 };
 
 // True when p can receive light: strictly in front of the light's (one-sided) plane.

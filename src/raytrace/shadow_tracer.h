@@ -19,7 +19,7 @@ class ShadowTracer {
                             std::span<uint8_t> out) const;
 };
 
-// Exact (to float) visibility through Embree; full recomputes use 8-wide packets.
+// Exact (to float) visibility through Embree; batches (occludedMany) go as 8-wide packets.
 class EmbreeTracer final : public ShadowTracer {
  public:
   explicit EmbreeTracer(const EmbreeScene& scene) : scene_(scene) {}

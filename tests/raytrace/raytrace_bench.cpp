@@ -1,8 +1,10 @@
 // raytrace_bench: rays per pixel and times of CBRT against brute force, side by side.
-// Not a test: run by hand (build-rt/tests/raytrace/raytrace_bench [resolution [subdivisions]]).
+// Not a test: run by hand (build/tests/raytrace/raytrace_bench [resolution [subdivisions [embree]]];
+// a third argument "embree" skips the image tracer, whose brute force takes most of the run).
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <string>
 
 #include "core/timer.h"
 #include "raytrace/cbrt.h"
@@ -66,7 +68,7 @@ void subdivide(scene::Scene& s, int n) {
     }
 }
 
-void bench(const testing::TestScene& t, bool allRules) {
+void bench(const testing::TestScene& t, bool allRules, bool imageTracer) {
   EmbreeScene embree(t.scene);
   std::printf("\nscene %s: %d x %d receivers, %zu triangles, 2 x 2 m light, 16 x 16 cells, 4 depth images of 1024^2\n",
               t.name.c_str(), t.receivers.width, t.receivers.height, embree.triangleCount());
@@ -74,8 +76,11 @@ void bench(const testing::TestScene& t, bool allRules) {
   s.coherence.enabled = false;
   s.tracer = TracerKind::kEmbree;
   Run bruteEmbree = run(embree, t, s);
-  s.tracer = TracerKind::kImage;
-  Run bruteImage = run(embree, t, s);
+  Run bruteImage;
+  if (imageTracer) {
+    s.tracer = TracerKind::kImage;
+    bruteImage = run(embree, t, s);
+  }
 
   struct Rule {
     const char* name;
@@ -87,7 +92,7 @@ void bench(const testing::TestScene& t, bool allRules) {
                         {"strided border, prev. pixel", BorderRule::kStrided, false},
                         {"strided border, two nb. (default)", BorderRule::kStrided, true}};
   Run cbrt[2];
-  for (int k = 0; k < 2; ++k) {
+  for (int k = 0; k < (imageTracer ? 2 : 1); ++k) {
     const TracerKind tracer = k == 0 ? TracerKind::kEmbree : TracerKind::kImage;
     const Run& brute = k == 0 ? bruteEmbree : bruteImage;
     std::printf(" %s tracer\n", k == 0 ? "Embree" : "image-based");
@@ -106,6 +111,13 @@ void bench(const testing::TestScene& t, bool allRules) {
   const Run &cbrtEmbree = cbrt[0], &cbrtImage = cbrt[1];
   auto perRayUs = [](const Run& r) { return 1e3 * r.result.stats.tracingMs / r.result.stats.raysTotal; };
   std::printf(" summary (default CBRT settings)\n");
+  if (!imageTracer) {
+    std::printf("  CBRT-on-Embree vs brute-force Embree: rays x%.3f, tracing %.0f vs %.0f ms (x%.2f faster)\n",
+                cbrtEmbree.result.stats.raysPerPixelMean / bruteEmbree.result.stats.raysPerPixelMean,
+                cbrtEmbree.result.stats.tracingMs, bruteEmbree.result.stats.tracingMs,
+                bruteEmbree.result.stats.tracingMs / cbrtEmbree.result.stats.tracingMs);
+    return;
+  }
   std::printf("  CBRT / brute force, same tracer: Embree rays x%.3f tracing time x%.3f | image rays x%.3f tracing time x%.3f"
               " (wall incl. depth images x%.3f)\n",
               cbrtEmbree.result.stats.raysPerPixelMean / bruteEmbree.result.stats.raysPerPixelMean,
@@ -130,12 +142,13 @@ void bench(const testing::TestScene& t, bool allRules) {
 int main(int argc, char** argv) {
   const int res = argc > 1 ? std::atoi(argv[1]) : 256;
   const int subdivisions = argc > 2 ? std::atoi(argv[2]) : 7;
+  const bool imageTracer = !(argc > 3 && std::string(argv[3]) == "embree");
   testing::TestScene t = testing::widePenumbraScene(res);
-  bench(t, true);
+  bench(t, true, imageTracer);
   // The same surfaces, finely tessellated: Embree's cost grows with the triangle count, the
   // image tracer's does not (only the depth images' rendering does).
   subdivide(t.scene, subdivisions);
   t.name += " tessellated";
-  bench(t, false);
+  bench(t, false, imageTracer);
   return 0;
 }

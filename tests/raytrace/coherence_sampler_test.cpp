@@ -1,0 +1,152 @@
+// sampleLight's batched rays (candidates as one batch, contradictions propagated in waves)
+// against the one-ray-at-a-time sampler they replaced (queue_sampler.h): identical outputs.
+#include "raytrace/coherence_sampler.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdio>
+
+#include "queue_sampler.h"
+#include "raytrace/embree_scene.h"
+#include "raytrace/image_tracer.h"
+#include "test_scenes.h"
+
+namespace penumbra::raytrace {
+namespace {
+
+using testing::TestScene;
+
+// Counts the pixels whose channel c differs in any bit between a and b (same size).
+int differingPixels(const Image& a, const Image& b, int c) {
+  int n = 0;
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x) n += a.at(x, y, c) != b.at(x, y, c);
+  return n;
+}
+
+// Both samplers on the same tracer, cells and settings; every output must be the same.
+void expectSameAsQueueSampler(const ShadowTracer& tracer, const TestScene& t, int cellsPerSide,
+                              const CoherenceSettings& settings, const std::string& what) {
+  LightCells cells(t.light, cellsPerSide, 1);
+  VisibilityResult batched, queued;
+  sampleLight(tracer, cells, t.receivers, 1.0f, settings, batched, {});
+  testing::queueSampleLight(tracer, cells, t.receivers, 1.0f, settings, queued, {});
+  std::printf("[%s %s, %d^2 cells] rays/pixel %.2f (queue sampler %.2f)\n", t.name.c_str(), what.c_str(), cellsPerSide,
+              batched.stats.raysPerPixelMean, queued.stats.raysPerPixelMean);
+  EXPECT_EQ(batched.stats.raysTotal, queued.stats.raysTotal) << t.name << " " << what;
+  EXPECT_EQ(batched.stats.raysPerPixelMax, queued.stats.raysPerPixelMax) << t.name << " " << what;
+  EXPECT_EQ(batched.stats.shadedPixels, queued.stats.shadedPixels) << t.name << " " << what;
+  for (int c = 0; c < 2; ++c) {
+    EXPECT_EQ(differingPixels(batched.attenuation, queued.attenuation, c), 0) << t.name << " " << what << " ATT " << c;
+    EXPECT_EQ(differingPixels(batched.irradianceRatio, queued.irradianceRatio, c), 0)
+        << t.name << " " << what << " ratio " << c;
+  }
+  EXPECT_EQ(differingPixels(batched.raysPerPixel, queued.raysPerPixel, 0), 0) << t.name << " " << what << " rays";
+}
+
+// The sampler's variants: the default, the paper's rule, a boundary stride, small tiles (many
+// restarts), brute force.
+std::vector<std::pair<std::string, CoherenceSettings>> variants() {
+  std::vector<std::pair<std::string, CoherenceSettings>> v;
+  v.push_back({"default", CoherenceSettings{}});
+  CoherenceSettings paper;
+  paper.borderRule = BorderRule::kAll;
+  paper.twoNeighbourPrediction = false;
+  v.push_back({"paper rule", paper});
+  CoherenceSettings boundary;
+  boundary.boundaryStride = 3;
+  v.push_back({"boundary stride 3", boundary});
+  CoherenceSettings tiles;
+  tiles.tileSize = 5;
+  v.push_back({"5 x 5 tiles", tiles});
+  CoherenceSettings brute;
+  brute.enabled = false;
+  v.push_back({"brute force", brute});
+  return v;
+}
+
+struct Case {
+  const char* name;
+  TestScene (*make)(int);
+};
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
+class BatchedSampler : public ::testing::TestWithParam<Case> {};
+
+// Through Embree: the batched sampler's rays go as packets (occludedMany), the queue sampler's
+// one by one (occluded), so this also holds Embree's packets to its single rays.
+TEST_P(BatchedSampler, MatchesTheQueueSamplerOnEmbree) {
+  TestScene t = GetParam().make(48);
+  EmbreeScene embree(t.scene);
+  EmbreeTracer tracer(embree);
+  for (const auto& [name, settings] : variants())
+    for (int cellsPerSide : {16, 7}) expectSameAsQueueSampler(tracer, t, cellsPerSide, settings, name);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, BatchedSampler,
+                         ::testing::Values(Case{"square", testing::squareOccluderScene}, Case{"wire", testing::wireScene},
+                                           Case{"leaf", testing::leafScene},
+                                           Case{"box_on_plane", testing::boxOnPlaneScene},
+                                           Case{"wide_penumbra", testing::widePenumbraScene},
+                                           Case{"disk_light", testing::diskLightScene}),
+                         [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
+
+// The widest visibility images (64 cells per row: every bit of a CellRow) and a single cell.
+TEST(BatchedSampler, MatchesTheQueueSamplerAtTheCellLimits) {
+  TestScene t = testing::widePenumbraScene(24);
+  EmbreeScene embree(t.scene);
+  EmbreeTracer tracer(embree);
+  for (int cellsPerSide : {64, 1}) expectSameAsQueueSampler(tracer, t, cellsPerSide, CoherenceSettings{}, "default");
+}
+
+// The image tracer has no packets (ShadowTracer's default occludedMany, one by one): the
+// batched sampler takes its batches through it to the same result.
+TEST(BatchedSampler, MatchesTheQueueSamplerOnTheImageTracer) {
+  TestScene t = testing::widePenumbraScene(48);
+  EmbreeScene embree(t.scene);
+  DepthImageSettings ds;
+  ds.resolution = 256;
+  ImageTracer tracer(buildDepthImages(embree, t.scene, t.light, t.receivers, ds, {}));
+  expectSameAsQueueSampler(tracer, t, 16, CoherenceSettings{}, "image tracer");
+}
+
+// A tracer that counts its calls: the candidates and every wave are one occludedMany each, so
+// the coherent sampler makes no single-ray calls.
+class CountingTracer final : public ShadowTracer {
+ public:
+  explicit CountingTracer(const EmbreeScene& scene) : exact_(scene) {}
+  bool occluded(const glm::vec3& origin, const glm::vec3& lightPoint) const override {
+    ++singles;
+    return exact_.occluded(origin, lightPoint);
+  }
+  void occludedMany(const glm::vec3& origin, std::span<const glm::vec3> lightPoints,
+                    std::span<uint8_t> out) const override {
+    ++batches;
+    rays += lightPoints.size();
+    exact_.occludedMany(origin, lightPoints, out);
+  }
+  mutable std::atomic<long> singles{0}, batches{0}, rays{0};
+
+ private:
+  EmbreeTracer exact_;
+};
+
+TEST(BatchedSampler, TracesInBatches) {
+  TestScene t = testing::widePenumbraScene(48);
+  EmbreeScene embree(t.scene);
+  CountingTracer tracer(embree);
+  LightCells cells(t.light, 16, 1);
+  VisibilityResult out;
+  sampleLight(tracer, cells, t.receivers, 1.0f, CoherenceSettings{}, out, {});
+  std::printf("%ld rays in %ld batches (%.1f per batch, %.2f batches per pixel), %ld single rays\n", tracer.rays.load(),
+              tracer.batches.load(), static_cast<double>(tracer.rays) / tracer.batches,
+              static_cast<double>(tracer.batches) / out.stats.shadedPixels, tracer.singles.load());
+  EXPECT_EQ(tracer.singles, 0);
+  EXPECT_EQ(static_cast<uint64_t>(tracer.rays), out.stats.raysTotal);
+  EXPECT_LT(tracer.rays, 40 * out.stats.shadedPixels);  // coherent: far below 256 rays per pixel
+}
+
+}  // namespace
+}  // namespace penumbra::raytrace
