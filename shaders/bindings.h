@@ -22,8 +22,7 @@
 
 // Shader storage buffers (std430; layouts in src/render/gpu_layouts.h and shaders/common.glsl).
 #define BIND_SSBO_VIEWS 0       // LightViewGpu[]: the sample views being voted
-#define BIND_SSBO_LIGHTS 1      // LightGpu[]
-#define BIND_SSBO_OUTLINES 2    // vec4[]: lights' outline vertices
+#define BIND_SSBO_LIGHTS 1      // LightGpu[]: the layout probe's (the shade pass reads BIND_UBO_LIGHTS)
 #define BIND_SSBO_HARD_VIEWS 3  // LightViewGpu[]: the hard shadow maps' views (a light's faces in a row)
 #define BIND_SSBO_LAM_FALLBACK 4  // LightViewGpu[]: the LAM's resident sample views, face by face
 #define BIND_SSBO_FACE_VIEWS 5  // LightViewGpu[]: the centre views of a light's faces (accumulation)
@@ -31,6 +30,14 @@
 
 // Uniform buffers (std140).
 #define BIND_UBO_SAMPLE_VIEWS 1  // vec4[1024]: the sample views' shears (sample_views.glsl)
+// The shade pass's lights and rect outlines: uniform blocks, because llvmpipe reads a uniform
+// block at a uniform index once per 8 pixels and a storage buffer per pixel (a gather): with
+// storage buffers a rect scene's shadowless frame took 1.2x as long.
+#define BIND_UBO_LIGHTS 2        // LightGpu[MAX_LIGHTS]
+#define BIND_UBO_OUTLINES 3      // vec4[4 * MAX_LIGHTS]: each rect light's four corners
+// Most lights a scene may have (scene::kMaxLights): the blocks above then take 15 KB and 12 KB,
+// within the 16 KB every OpenGL 4.5 implementation gives a uniform block.
+#define MAX_LIGHTS 192
 
 // Most faces a light's views are split into (shadow/light_view.h: a hemicube's five).
 #define MAX_LIGHT_FACES 5

@@ -16,8 +16,8 @@ layout(binding = BIND_TEX_GBUFFER_POSITION) uniform sampler2D gPosition;  // xyz
 layout(binding = BIND_TEX_GBUFFER_NORMAL) uniform sampler2D gNormal;
 layout(binding = BIND_TEX_GBUFFER_ALBEDO) uniform sampler2D gAlbedo;
 
-layout(std430, binding = BIND_SSBO_LIGHTS) readonly buffer Lights { LightGpu lights[]; };
-layout(std430, binding = BIND_SSBO_OUTLINES) readonly buffer Outlines { vec4 outlineVertices[]; };
+layout(std140, binding = BIND_UBO_LIGHTS) uniform Lights { LightGpu lights[MAX_LIGHTS]; };
+layout(std140, binding = BIND_UBO_OUTLINES) uniform Outlines { vec4 outlineVertices[4 * MAX_LIGHTS]; };
 uniform int uLightCount;
 uniform vec3 uAmbient;    // zero in passes after the first
 uniform int uPass;        // this pass: it adds the lights whose shade.x is uPass
@@ -28,28 +28,37 @@ layout(location = 1) out vec4 outShadow;  // R = light uShadowLight's shadow fac
 
 const float kPi = 3.14159265358979;
 
-// Streaming Lambert sum over the clipped polygon's vertices (no local arrays: llvmpipe
-// spills those to memory).
-struct LambertState {
-  float sum;
-  vec3 first;
-  vec3 last;
-  bool any;
-};
-
-void lambertEmit(inout LambertState st, vec3 v, vec3 n) {
-  v = normalize(v);
-  if (st.any) st.sum += lambertEdge(st.last, v, n);
-  else st.first = v;
-  st.last = v;
-  st.any = true;
+// Lambert's formula over a convex outline (vertices first .. first + count - 1) clipped to the
+// horizon dot(n, v) >= 0 of p, edge by edge with no branches (llvmpipe runs both sides of every
+// branch under a mask): each edge contributes its part above the horizon (nothing when wholly
+// below), and the clipped polygon's one horizon edge runs from where the outline leaves the
+// upper half-space to where it comes back. The clip points are taken between the unit
+// directions: the chord between two of them meets the horizon along the same ray as the edge
+// between the vertices, and lambertEdge depends only on directions.
+float lambertClipped(int first, int count, vec3 p, vec3 n) {
+  float sum = 0.0;
+  vec3 exitPoint = vec3(0.0), entryPoint = vec3(0.0);
+  vec3 prev = normalize(outlineVertices[first + count - 1].xyz - p);
+  float sPrev = dot(n, prev);
+  for (int i = 0; i < count; ++i) {
+    vec3 cur = normalize(outlineVertices[first + i].xyz - p);
+    float sCur = dot(n, cur);
+    bool prevUp = sPrev >= 0.0, curUp = sCur >= 0.0;
+    vec3 cut = prev + (cur - prev) * (sPrev / (sPrev - sCur));  // used only where the edge crosses
+    if (prevUp && !curUp) exitPoint = cut;
+    if (!prevUp && curUp) entryPoint = cut;
+    if (prevUp || curUp) sum += lambertEdge(prevUp ? prev : cut, curUp ? cur : cut, n);
+    prev = cur;
+    sPrev = sCur;
+  }
+  sum += lambertEdge(exitPoint, entryPoint, n);  // 0 without a crossing: both are zero
+  return abs(0.5 * sum);
 }
 
 // Integral of cos_i cos_l / r^2 over the part of light l above p's horizon
 // (scene::unoccludedIrradianceFactor): a disk in closed form (entirely above it: the whole
 // disk's; straddling it: the segment above it), a rect by Lambert's formula on its outline.
-float irradianceFactor(int l, vec3 p, vec3 n) {
-  LightGpu L = lights[l];
+float irradianceFactor(LightGpu L, vec3 p, vec3 n) {
   vec3 toLight = L.position.xyz - p;
 #ifdef LIGHT_POINT
   if (L.position.w == 0.0) {
@@ -70,22 +79,7 @@ float irradianceFactor(int l, vec3 p, vec3 n) {
   }
 #endif
 #ifdef LIGHT_RECT
-  int first = L.outline.x, count = L.outline.y;
-  // Stream the outline through a horizon clip (Sutherland-Hodgman against dot(n, v) >= 0),
-  // summing Lambert's edge terms over the clipped polygon's consecutive vertices.
-  LambertState st = LambertState(0.0, vec3(0.0), vec3(0.0), false);
-  vec3 prev = outlineVertices[first + count - 1].xyz - p;
-  float sPrev = dot(n, prev);
-  for (int i = 0; i < count; ++i) {
-    vec3 cur = outlineVertices[first + i].xyz - p;
-    float sCur = dot(n, cur);
-    if ((sPrev >= 0.0) != (sCur >= 0.0)) lambertEmit(st, prev + (cur - prev) * (sPrev / (sPrev - sCur)), n);
-    if (sCur >= 0.0) lambertEmit(st, cur, n);
-    prev = cur;
-    sPrev = sCur;
-  }
-  if (st.any) st.sum += lambertEdge(st.last, st.first, n);
-  return abs(0.5 * st.sum);
+  return lambertClipped(L.outline.x, L.outline.y, p, n);
 #else
   return 0.0;
 #endif
@@ -108,11 +102,12 @@ void main() {
   vec3 color = albedo * uAmbient;
   float shadowOut = 0.0;
   for (int l = 0; l < uLightCount; ++l) {
-    if (int(lights[l].shade.x) != uPass) continue;
-    float s = shadowFactor(l, p, ng, lights[l], px);
+    LightGpu L = lights[l];
+    if (int(L.shade.x) != uPass) continue;
+    float s = shadowFactor(l, p, ng, L, px);
     if (l == uShadowLight) shadowOut = s;
     if (s <= 0.0) continue;
-    color += albedo / kPi * lights[l].radiance.rgb * irradianceFactor(l, p, n) * s;
+    color += albedo / kPi * L.radiance.rgb * irradianceFactor(L, p, n) * s;
   }
   float coverage = uPass == 0 ? 1.0 : 0.0;
   outColor = vec4(color, coverage);

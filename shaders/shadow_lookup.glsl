@@ -1,8 +1,9 @@
 // Light shadow factors for shade.frag. The light uSoftLight gets the soft input a define
 // binds (SHADOW_LAM: its LAM; SHADOW_TEXTURE: its per-pixel factor); SHADOW_PCSS filters
-// the lights whose shade.y is a width; the others use hard shadow maps: lights[l].outline.z
-// is the first slot (-1 for none) and outline.w the light's face count, one map per face
-// (shadow/light_view.h).
+// the lights whose shade.y is a width; SHADOW_HARD, where the pass shades a light with hard
+// shadow maps, compiles their lookup: lights[l].outline.z is the first slot (-1 for none) and
+// outline.w the light's face count, one map per face (shadow/light_view.h). A pass compiles
+// only the lookups its lights use: llvmpipe runs every branch under a mask, taken or not.
 #include "light_views.glsl"
 
 layout(binding = BIND_TEX_VIEW_MAPS) uniform sampler2DArray uHardMaps;
@@ -59,5 +60,9 @@ float shadowFactor(int l, vec3 p, vec3 n, LightGpu L, ivec2 px) {
     return lamShadow(p, n);
 #endif
   }
+#if defined(SHADOW_HARD)
   return slot >= 0 ? hardShadow(slot, faces, p, n, L.position.xyz, L.shade.z) : 1.0;
+#else
+  return 1.0;
+#endif
 }

@@ -25,6 +25,7 @@ int faceResolution(const shadow::LightPlan& lp, size_t f) {
 using shadow::Method;
 
 constexpr int kAccumBatch = 32;
+static_assert(scene::kMaxLights == MAX_LIGHTS, "one limit: scene/scene.h and shaders/bindings.h");
 
 // Appends a define to a space-separated list, once.
 void addDefine(std::string& defines, const std::string& d) {
@@ -298,10 +299,16 @@ void Renderer::replan(bool rebuild) {
     }
   }
   if (anyPcss) addDefine(shadePasses_[0].defines, "SHADOW_PCSS");
-  // Each pass compiles the irradiance code of the light types it shades, and no other.
+  // Each pass compiles the irradiance code of the light types it shades and the hard shadow
+  // lookup where it shades a light with hard maps, and nothing else.
   std::vector<size_t> passOf(lights_.size(), 0);
   for (size_t k = 1; k < shadePasses_.size(); ++k) passOf[shadePasses_[k].softLight] = k;
-  for (size_t l = 0; l < lights_.size(); ++l) addDefine(shadePasses_[passOf[l]].defines, lightTypeDefine(lights_[l].type));
+  for (size_t l = 0; l < lights_.size(); ++l) {
+    addDefine(shadePasses_[passOf[l]].defines, lightTypeDefine(lights_[l].type));
+    const shadow::ShadowPass pass = plan_.lights[l].pass;
+    if (pass == shadow::ShadowPass::kHardMap || pass == shadow::ShadowPass::kPcss)  // PCSS's width-0 lights fall back
+      addDefine(shadePasses_[passOf[l]].defines, "SHADOW_HARD");
+  }
   buildHardMaps();
   uploadLights();  // after the hard-map slots and shade passes are known
 }
@@ -465,9 +472,12 @@ void Renderer::uploadLights() {
                         L.type == scene::LightType::kDisk ? L.radius : 0.0f);
     gl.push_back(g);
   }
-  lightsSsbo_ = gpu::createBuffer(static_cast<GLsizeiptr>(gl.size() * sizeof(LightGpu)), gl.data(), 0);
-  outlinesSsbo_ = gpu::createBuffer(static_cast<GLsizeiptr>(std::max<size_t>(outline.size(), 1) * 16),
-                                    outline.empty() ? nullptr : outline.data(), 0);
+  // The uniform blocks' full declared sizes (shaders/bindings.h), zero past the scene's lights.
+  PENUMBRA_CHECK(gl.size() <= MAX_LIGHTS && outline.size() <= 4 * MAX_LIGHTS, "more lights than MAX_LIGHTS");
+  gl.resize(MAX_LIGHTS, LightGpu{});
+  outline.resize(4 * MAX_LIGHTS, glm::vec4(0.0f));
+  lightsUbo_ = gpu::createBuffer(static_cast<GLsizeiptr>(gl.size() * sizeof(LightGpu)), gl.data(), 0);
+  outlinesUbo_ = gpu::createBuffer(static_cast<GLsizeiptr>(outline.size() * sizeof(glm::vec4)), outline.data(), 0);
 }
 
 void Renderer::renderFrame(const scene::Camera& camera, int width, int height) {
@@ -516,8 +526,8 @@ void Renderer::renderFrame(const scene::Camera& camera, int width, int height) {
       if (plan_.lights[sp.softLight].pass == shadow::ShadowPass::kLam) st.lam->bindForDisplay(shade);
       else glBindTextureUnit(BIND_TEX_SHADOW_INPUT, shadowInputOf(st.shadowInput, width_, height_).id());
     }
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BIND_SSBO_LIGHTS, lightsSsbo_.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BIND_SSBO_OUTLINES, outlinesSsbo_.id());
+    glBindBufferBase(GL_UNIFORM_BUFFER, BIND_UBO_LIGHTS, lightsUbo_.id());
+    glBindBufferBase(GL_UNIFORM_BUFFER, BIND_UBO_OUTLINES, outlinesUbo_.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BIND_SSBO_HARD_VIEWS, hardViewsSsbo_.id());
     if (k == 1) {
       glEnable(GL_BLEND);

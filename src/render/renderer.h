@@ -196,7 +196,7 @@ class Renderer {
   gpu::Program gbufferProgram_, gbufferTexturedProgram_;
   gpu::Program floorGbufferProgram_, floorShadeProgram_;  // renderFloorFrame
   std::vector<std::pair<std::string, gpu::Program>> shadePrograms_;  // by defines
-  gpu::Buffer lightsSsbo_, outlinesSsbo_;
+  gpu::Buffer lightsUbo_, outlinesUbo_;  // the shade pass's uniform blocks (shaders/bindings.h)
   gpu::Buffer lamCounters_;  // uint: the fallback pixel count of the last frame
   gpu::VertexArray emptyVao_;
   std::vector<std::string> passLog_;

@@ -63,6 +63,9 @@ void validateScene(const Scene& s) {
     std::string name = "mesh " + std::to_string(i) + (m.name.empty() ? "" : " \"" + m.name + "\"");
     for (size_t v = 0; v < m.positions.size(); ++v) check.position(m.positions[v], name + ": vertex " + std::to_string(v));
   }
+  if (s.lights.size() > kMaxLights)
+    throw InputError(s.path + ": " + std::to_string(s.lights.size()) + " lights: at most " +
+                     std::to_string(kMaxLights) + " are supported");
   for (size_t i = 0; i < s.lights.size(); ++i) {
     const Light& l = s.lights[i];
     std::string at = "lights[" + std::to_string(i) + "]";

@@ -83,9 +83,11 @@ struct Scene {
 // Limits past which a value is hostile or broken rather than big (docs/scene-format.md).
 constexpr double kMaxCoordinate = 1e12;  // metres: |x| of every position, light size and radius
 constexpr double kMaxRadiance = 1e30;    // colour * intensity of a light, and ambient
+constexpr size_t kMaxLights = 192;        // the shade pass's uniform blocks (shaders/bindings.h MAX_LIGHTS)
 
 // Throws InputError "<path>: <what>: <problem>" when a position, light size, light emission or
-// the ambient term is beyond the limits above (so every later product stays finite).
+// the ambient term is beyond the limits above (so every later product stays finite), or the
+// scene has more than kMaxLights lights.
 void validateScene(const Scene& s);
 
 }  // namespace penumbra::scene

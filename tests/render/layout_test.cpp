@@ -52,7 +52,8 @@ TEST(GpuLayouts, Std430StructsMatchTheShaders) {
 TEST(GpuLayouts, ShadersBindWhereTheHeaderSays) {
   // The shade pass's samplers and buffers, read back from the linked program.
   test::ensureContext();
-  gpu::Program shade = gpu::Program::graphics("fullscreen.vert", "shade.frag", {"SHADOW_LAM"});
+  gpu::Program shade = gpu::Program::graphics("fullscreen.vert", "shade.frag",
+                                              {"SHADOW_LAM", "SHADOW_HARD", "LIGHT_POINT", "LIGHT_RECT", "LIGHT_DISK"});
   const GLuint p = shade.id();
   auto unit = [&](const char* name) {
     GLint loc = glGetUniformLocation(p, name);
@@ -65,8 +66,18 @@ TEST(GpuLayouts, ShadersBindWhereTheHeaderSays) {
   EXPECT_EQ(unit("gNormal"), BIND_TEX_GBUFFER_NORMAL);
   EXPECT_EQ(unit("gAlbedo"), BIND_TEX_GBUFFER_ALBEDO);
   EXPECT_EQ(unit("uLam"), BIND_TEX_LAM);
-  EXPECT_EQ(resourceProperty(p, GL_SHADER_STORAGE_BLOCK, "Lights", GL_BUFFER_BINDING), BIND_SSBO_LIGHTS);
-  EXPECT_EQ(resourceProperty(p, GL_SHADER_STORAGE_BLOCK, "Outlines", GL_BUFFER_BINDING), BIND_SSBO_OUTLINES);
+  EXPECT_EQ(resourceProperty(p, GL_UNIFORM_BLOCK, "Lights", GL_BUFFER_BINDING), BIND_UBO_LIGHTS);
+  EXPECT_EQ(resourceProperty(p, GL_UNIFORM_BLOCK, "Outlines", GL_BUFFER_BINDING), BIND_UBO_OUTLINES);
+  // The blocks' std140 layout is the std430 one above (a struct of vec4s), at the declared sizes
+  // the renderer uploads.
+  auto uniformOffset = [&](const char* name) { return resourceProperty(p, GL_UNIFORM, name, GL_OFFSET); };
+  EXPECT_EQ(uniformOffset("lights[0].shade"), static_cast<GLint>(offsetof(LightGpu, shade)));
+  EXPECT_EQ(uniformOffset("lights[1].position") - uniformOffset("lights[0].position"),
+            static_cast<GLint>(sizeof(LightGpu)));
+  EXPECT_EQ(resourceProperty(p, GL_UNIFORM_BLOCK, "Lights", GL_BUFFER_DATA_SIZE),
+            static_cast<GLint>(MAX_LIGHTS * sizeof(LightGpu)));
+  EXPECT_EQ(resourceProperty(p, GL_UNIFORM_BLOCK, "Outlines", GL_BUFFER_DATA_SIZE),
+            static_cast<GLint>(4 * MAX_LIGHTS * sizeof(glm::vec4)));
 }
 
 }  // namespace

@@ -49,6 +49,19 @@ TEST(SceneFileBad, MissingOrEmptyLights) {
   EXPECT_EQ(errorOf(std::string("{\"models\": [") + kBox + "]}"), kPath + ": missing required key \"lights\"");
   EXPECT_EQ(errorOf(sceneText(std::string("[") + kBox + "]", "[]")), kPath + ": lights: must have at least one entry");
 }
+// The shade pass holds every light in a uniform block (shaders/bindings.h MAX_LIGHTS): one more
+// is refused when the scene loads, with the count; the limit itself loads.
+TEST(SceneFileBad, MoreLightsThanTheShadePassHolds) {
+  auto lights = [](size_t n) {
+    std::string a = "[";
+    for (size_t i = 0; i < n; ++i) a += (i ? ", " : "") + std::string(kLight);
+    return a + "]";
+  };
+  EXPECT_EQ(errorOf(sceneText(std::string("[") + kBox + "]", lights(kMaxLights + 1))),
+            kPath + ": " + std::to_string(kMaxLights + 1) + " lights: at most " + std::to_string(kMaxLights) +
+                " are supported");
+  EXPECT_EQ(parseSceneFile(sceneText(std::string("[") + kBox + "]", lights(kMaxLights)), kPath).lights.size(), kMaxLights);
+}
 TEST(SceneFileBad, MisspelledKey) {
   EXPECT_EQ(errorOf(sceneText(R"([{"shape": "box", "size": [1, 1, 1], "tranlsation": [0, 1, 0]}])")),
             kPath + ": models[0]: unknown key \"tranlsation\"");
