@@ -2,7 +2,7 @@
 add_executable(penumbra main.cpp options.cpp render_command.cpp view_command.cpp
   stats_json.cpp cpu_shadow.cpp plan_command.cpp progress_bar.cpp
   bench_command.cpp output_paths.cpp compare_command.cpp
-  init_test_command.cpp)
+  init_test_command.cpp merge_command.cpp tiles.cpp)
 # The previewer (penumbra view): app/viewer.h and its parts.
 target_sources(penumbra PRIVATE viewer.cpp viewer_controls.cpp viewer_render.cpp
   view_files.cpp)

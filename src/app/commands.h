@@ -23,6 +23,13 @@ CLI::App* addBenchCommand(CLI::App& cli);
 int runBench();
 int runView(ViewOptions& o);
 
+struct MergeOptions {
+  std::vector<std::string> tiles;
+  std::string out;
+};
+CLI::App* addMergeCommand(CLI::App& cli, MergeOptions& o);
+int runMerge(MergeOptions& o);
+
 struct CompareCommandOptions {
   std::string expected, actual;
   CompareFlags flags;

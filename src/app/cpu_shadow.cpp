@@ -14,7 +14,8 @@ namespace penumbra::app {
 
 CpuShadowResult computeCpuShadow(const scene::Scene& scene, render::Renderer& renderer,
                                  const shadow::ShadowSettings& s, const scene::Camera& camera, int width,
-                                 int height, bool irradianceRatio, bool compareBruteForce, int lightIndex) {
+                                 int height, bool irradianceRatio, bool compareBruteForce, int lightIndex,
+                                 int traceBegin, int traceEnd) {
   renderer.setSettings(s);
   CpuShadowResult out;
   Stopwatch bvh;
@@ -29,7 +30,7 @@ CpuShadowResult computeCpuShadow(const scene::Scene& scene, render::Renderer& re
       bars.push_back(std::make_unique<ProgressBar>(name + (scene.lights.size() > 1 ? " light " + std::to_string(l) : "")));
       ProgressBar* bar = bars.back().get();
       return raytrace::ProgressCallback([bar](float f) { return bar->update(f); });
-    });
+    }, traceBegin, traceEnd);
   } catch (const raytrace::Cancelled&) {
     if (!bars.empty()) bars.back()->finish();
     throw Interrupted("interrupted: no file written");

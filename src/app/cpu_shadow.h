@@ -23,10 +23,11 @@ struct CpuShadowResult {
 CpuShadowResult computeCpuShadow(const scene::Scene& scene, render::Renderer& renderer,
                                  const shadow::ShadowSettings& settings, const scene::Camera& camera,
                                  int width, int height, bool irradianceRatio, bool compareBruteForce = false,
-                                 int light = 0);
+                                 int light = 0, int traceBegin = 0, int traceEnd = 1 << 30);
 // Traces every light whose plan pass is the CPU trace and sets its factor on the renderer
 // (Renderer::setShadowImage), so the next renderFrame shades with them. compareBruteForce
 // (cbrt with coherence on): also trace every cell of light `light` with the same tracer and
-// report the measured speed-up in stats["brute_force"].
+// report the measured speed-up in stats["brute_force"]. Only rows [traceBegin, traceEnd) are
+// traced (render --tile).
 
 }  // namespace penumbra::app

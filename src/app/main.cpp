@@ -46,6 +46,8 @@ int main(int argc, char** argv) {
   CLI::App* benchCmd = app::addBenchCommand(cli);
   app::CompareCommandOptions compare;
   CLI::App* compareCmd = app::addCompareCommand(cli, compare);
+  app::MergeOptions merge;
+  CLI::App* mergeCmd = app::addMergeCommand(cli, merge);
   app::InitTestOptions initTest;
   CLI::App* initTestCmd = app::addInitTestCommand(cli, initTest);
   CLI::App* flagsCmd = cli.add_subcommand("flags", "print the shadow flags as a Markdown table (the README's)");
@@ -84,6 +86,7 @@ int main(int argc, char** argv) {
     if (planCmd->parsed()) return finished(app::runPlan(plan));
     if (benchCmd->parsed()) return finished(app::runBench());
     if (compareCmd->parsed()) return finished(app::runCompare(compare));
+    if (mergeCmd->parsed()) return finished(app::runMerge(merge));
     if (initTestCmd->parsed()) return finished(app::runInitTest(initTest));
     if (flagsCmd->parsed()) return std::printf("%s", shadow::settingsMarkdown().c_str()) < 0 ? 1 : 0;
     if (!bareScene.empty()) {

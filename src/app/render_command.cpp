@@ -6,6 +6,7 @@
 #include "app/cpu_shadow.h"
 #include "app/output_paths.h"
 #include "app/stats_json.h"
+#include "app/tiles.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image_io.h"
@@ -14,6 +15,7 @@
 #include "gpu/debug.h"
 #include "gpu/timing.h"
 #include "platform/context.h"
+#include "raytrace/coherence_sampler.h"
 #include "render/renderer.h"
 #include "scene/load.h"
 
@@ -35,6 +37,9 @@ CLI::App* addRenderCommand(CLI::App& cli, RenderOptions& o) {
   c->add_flag("--compare-brute-force", o.compareBruteForce,
               "cbrt: also trace every cell with the same tracer and put the measured speed-up in --stats "
               "(brute_force); doubles the work or more");
+  c->add_option("--tile", o.tile,
+                 "I/N: write only tile I (1..N) of N, a band of whole rows, as an EXR that `penumbra merge` joins "
+                 "with the others; the same pixels as the whole image");
   addShadowOptions(*c, o);
   c->add_option("--background", o.background,
                  "R,G,B (linear): composite the colour output over it, opaque (default: black, A = coverage)")
@@ -54,14 +59,30 @@ void writeImage(const std::string& path, const Image& img, OutputKind kind) {
   }
 }
 
+// Rows [begin, end) of `img`.
+Image rowsOf(const Image& img, int begin, int end) {
+  Image out(img.width(), end - begin, img.channels());
+  for (int y = begin; y < end; ++y)
+    for (int x = 0; x < img.width(); ++x)
+      for (int c = 0; c < img.channelCount(); ++c) out.at(x, y - begin, c) = img.at(x, y, c);
+  return out;
+}
+
 }  // namespace
 
 int runRender(RenderOptions& o) {
   finishShadowOptions(o);
   std::string ext = std::filesystem::path(o.out).extension().string();
   if (ext != ".exr" && ext != ".png") throw InputError(o.out + ": --out must end in .exr or .png");
-  // Offline stills in EXR get a PNG preview beside them.
-  const bool preview = shadow::isCpuMethod(o.shadow.method) && ext == ".exr";
+  const TileSpec tile = o.tile.empty() ? TileSpec{} : parseTile(o.tile);
+  if (tile.count > 0 && ext != ".exr") throw InputError(o.out + ": --tile writes an EXR (penumbra merge joins them)");
+  if (tile.count > 0 && !o.expectPath.empty()) throw InputError("--tile: --expect compares whole images (merge first)");
+  // A tile's rows: bands of the coherent tracer's scan tiles, so each pixel is traced as in the
+  // whole image.
+  const RowRange rows = tile.count > 0 ? tileRows(o.height, tile, raytrace::CoherenceSettings{}.tileSize)
+                                       : RowRange{0, o.height};
+  // Offline stills in EXR get a PNG preview beside them (not a tile: merge the tiles first).
+  const bool preview = shadow::isCpuMethod(o.shadow.method) && ext == ".exr" && tile.count == 0;
   const std::string previewPath = std::filesystem::path(o.out).replace_extension(".preview.png").string();
   std::vector<OutputFile> outputs = {{"--out", o.out}};
   if (preview) outputs.push_back({"the preview beside --out", previewPath});
@@ -98,7 +119,8 @@ int runRender(RenderOptions& o) {
   std::vector<Image> lightFactors;  // CPU methods: per light
   if (shadow::isCpuMethod(o.shadow.method)) {
     CpuShadowResult cpu = computeCpuShadow(scene, renderer, o.shadow, scene.camera, o.width, o.height,
-                                           kind == OutputKind::kIrradianceRatio, o.compareBruteForce, o.light);
+                                           kind == OutputKind::kIrradianceRatio, o.compareBruteForce, o.light,
+                                           rows.begin, rows.end);
     stats.precomputeMs = cpu.precomputeMs;
     stats.frameMs.push_back(cpu.traceMs);
     stats.extra = cpu.stats;
@@ -170,7 +192,10 @@ int runRender(RenderOptions& o) {
     out = withChannel(full, raysImage, "rays");
   }
   if (!out.allFinite()) throw InternalError("the rendered image holds a non-finite value");
-  std::vector<FileWrite> files = {{o.out, [&](const std::string& tmp) { writeImage(tmp, out, kind); }}};
+  std::vector<FileWrite> files = {{o.out, [&](const std::string& tmp) {
+                                     if (tile.count > 0) writeExrBand(tmp, rowsOf(out, rows.begin, rows.end), o.height, rows.begin);
+                                     else writeImage(tmp, out, kind);
+                                   }}};
   Image previewImage;
   if (preview) {
     previewImage = kind == OutputKind::kColor ? renderer.readColor() : out;

@@ -18,14 +18,21 @@
 
 namespace penumbra {
 
-void writeExr(const std::string& path, const Image& image) {
+void writeExr(const std::string& path, const Image& image) { writeExrBand(path, image, image.height(), 0); }
+
+void writeExrBand(const std::string& path, const Image& image, int fullHeight, int firstRow) {
+  PENUMBRA_CHECK(firstRow >= 0 && firstRow + image.height() <= fullHeight, "writeExrBand: the band lies outside the image");
   writeAtomically(path, [&](const std::string& tmp) {
     try {
-      Imf::Header header(image.width(), image.height());
+      const Imath::Box2i display(Imath::V2i(0, 0), Imath::V2i(image.width() - 1, fullHeight - 1));
+      const Imath::Box2i data(Imath::V2i(0, firstRow), Imath::V2i(image.width() - 1, firstRow + image.height() - 1));
+      Imf::Header header(display, data);
       Imf::FrameBuffer fb;
       const size_t xStride = sizeof(float) * image.channelCount();
       const size_t yStride = xStride * image.width();
-      char* base = reinterpret_cast<char*>(const_cast<float*>(image.data().data()));
+      // The frame buffer is addressed by absolute row: base points at row 0 of the whole image.
+      char* base = reinterpret_cast<char*>(const_cast<float*>(image.data().data())) -
+                   static_cast<ptrdiff_t>(firstRow) * static_cast<ptrdiff_t>(yStride);
       for (int c = 0; c < image.channelCount(); ++c) {
         header.channels().insert(image.channels()[c], Imf::Channel(Imf::FLOAT));
         fb.insert(image.channels()[c],
@@ -40,10 +47,18 @@ void writeExr(const std::string& path, const Image& image) {
   });
 }
 
-Image readExr(const std::string& path) {
+Image readExr(const std::string& path, ExrBand* band) {
   try {
     Imf::InputFile file(path.c_str());
     Imath::Box2i dw = file.header().dataWindow();
+    if (band) {
+      const Imath::Box2i disp = file.header().displayWindow();
+      band->width = disp.max.x - disp.min.x + 1;
+      band->height = disp.max.y - disp.min.y + 1;
+      band->firstRow = dw.min.y - disp.min.y;
+      if (dw.min.x != disp.min.x || dw.max.x != disp.max.x)
+        throw InputError(path + ": its data window is not the full width of its display window");
+    }
     int w = dw.max.x - dw.min.x + 1, h = dw.max.y - dw.min.y + 1;
     std::vector<std::string> names;
     for (auto it = file.header().channels().begin(); it != file.header().channels().end(); ++it)
@@ -58,6 +73,8 @@ Image readExr(const std::string& path) {
     file.setFrameBuffer(fb);
     file.readPixels(dw.min.y, dw.max.y);
     return image;
+  } catch (const InputError&) {
+    throw;
   } catch (const std::exception& e) {
     throw InputError(path + ": cannot read EXR: " + e.what());
   }

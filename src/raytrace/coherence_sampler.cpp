@@ -172,6 +172,7 @@ void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Rece
   if (!settings.enabled) {
     // Brute force: every cell, parallel over rows.
     parallelForWithProgress(h, [&](int y) {
+      if (!receivers.traced(y)) return;
       PixelSampler sampler(tracer, cells, settings);
       for (int x = 0; x < w; ++x) {
         if (!covered(x, y)) continue;
@@ -184,6 +185,8 @@ void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Rece
     }, progress);
   } else {
     const int t = settings.tileSize;
+    PENUMBRA_CHECK(receivers.traceBegin % t == 0 && (receivers.traceEnd % t == 0 || receivers.traceEnd >= h),
+                   "a traced row band must start and end on the scan tiles' rows");
     const int tilesX = (w + t - 1) / t, tilesY = (h + t - 1) / t;
     const float cosMax = std::cos(settings.maxNormalAngle);
     // Is the receiver at (x, y) valid (covered, lit side) and where is it?
@@ -205,6 +208,7 @@ void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Rece
     };
     parallelForWithProgress(tilesX * tilesY, [&](int tile) {
       const int x0 = (tile % tilesX) * t, y0 = (tile / tilesX) * t;
+      if (!receivers.traced(y0)) return;  // the band holds whole tiles
       const int x1 = std::min(x0 + t, w), y1 = std::min(y0 + t, h);
       const int tw = x1 - x0;
       const size_t n = static_cast<size_t>(cells.cells());  // words per visibility image

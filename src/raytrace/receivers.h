@@ -26,6 +26,12 @@ struct Receivers {
   std::vector<glm::vec3> normal;
   std::vector<uint8_t> covered;
   std::vector<glm::vec3> error;  // empty or one per pixel
+  // The rows the integrators trace, [traceBegin, traceEnd): a band of a still split into tiles
+  // (render --tile). Rows outside it come out as if uncovered. A coherent trace needs both ends
+  // on its scan tiles' rows (multiples of CoherenceSettings::tileSize, or traceEnd >= height),
+  // so that a band traces each of its pixels exactly as the whole image does. Default: all.
+  int traceBegin = 0;
+  int traceEnd = 1 << 30;
 
   size_t pixelCount() const { return static_cast<size_t>(width) * static_cast<size_t>(height); }
   size_t index(int x, int y) const { return static_cast<size_t>(y) * width + x; }
@@ -34,6 +40,7 @@ struct Receivers {
   void validate() const;
   // The error bound of pixel k's position (error[k], or conservativeError(position[k])).
   glm::vec3 errorAt(size_t k) const { return error.empty() ? conservativeError(position[k]) : error[k]; }
+  bool traced(int y) const { return y >= traceBegin && y < traceEnd; }
 };
 
 // Receivers from G-buffer images (row 0 at the top): `positions` with channels X, Y, Z, A

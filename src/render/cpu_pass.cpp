@@ -33,13 +33,16 @@ std::vector<CpuPassResult::Light> traceCpuLights(const raytrace::EmbreeScene& em
 }
 
 CpuPassResult runCpuPasses(Renderer& renderer, const raytrace::EmbreeScene& embree, const scene::Camera& camera,
-                           int width, int height, const std::function<raytrace::ProgressCallback(int)>& progress) {
+                           int width, int height, const std::function<raytrace::ProgressCallback(int)>& progress,
+                           int traceBegin, int traceEnd) {
   PENUMBRA_CHECK(shadow::isCpuMethod(renderer.settings().method), "runCpuPasses needs raytrace or cbrt");
   // Primary visibility from the rasterized G-buffer, so every method sees the same points.
   renderer.renderFrame(camera, width, height);
   CpuPassResult out;
   out.receivers = raytrace::receiversFromImages(renderer.readPositions(), renderer.readNormals());
   raytrace::refineReceivers(embree, camera, out.receivers);  // exact points and their error bounds
+  out.receivers.traceBegin = traceBegin;
+  out.receivers.traceEnd = traceEnd;
   out.lights = traceCpuLights(embree, renderer.scene(), renderer.lights(), cpuTracedLights(renderer.plan()),
                               out.receivers, renderer.settings(), progress);
   for (size_t l = 0; l < out.lights.size(); ++l)

@@ -39,10 +39,12 @@ std::vector<bool> cpuTracedLights(const shadow::RenderPlan& plan);
 // method), traces every light whose plan pass is kCpu through `embree` (built from the
 // renderer's scene), and sets each light's attenuation on the renderer (setShadowImage).
 // `progress(light)` gives the callback for that light's trace (may be empty); a callback
-// returning false throws raytrace::Cancelled.
+// returning false throws raytrace::Cancelled. Only rows [traceBegin, traceEnd) are traced
+// (raytrace::Receivers::traceBegin: a tile of a still).
 CpuPassResult runCpuPasses(Renderer& renderer, const raytrace::EmbreeScene& embree, const scene::Camera& camera,
                            int width, int height,
-                           const std::function<raytrace::ProgressCallback(int light)>& progress = {});
+                           const std::function<raytrace::ProgressCallback(int light)>& progress = {},
+                           int traceBegin = 0, int traceEnd = 1 << 30);
 
 // runCpuPasses' results gathered per light and over all lights (what `penumbra render` and
 // the bench report).

@@ -15,3 +15,6 @@ add_dependencies(compare_cli_test penumbra)
 # The EGL device of headless runs: `penumbra devices`, PENUMBRA_GPU_DEVICE / --gpu-device.
 penumbra_add_test(device_test SOURCES device_test.cpp cli_run.cpp LIBS penumbra_core LABELS app)
 add_dependencies(device_test penumbra)
+# `render --tile I/N` and `penumbra merge`: tiles joined are the whole still, bit for bit.
+penumbra_add_test(tile_test SOURCES tile_test.cpp cli_run.cpp LIBS penumbra_core nlohmann_json::nlohmann_json LABELS app)
+add_dependencies(tile_test penumbra)
