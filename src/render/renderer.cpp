@@ -301,8 +301,7 @@ void Renderer::replan(bool rebuild) {
   if (anyPcss) addDefine(shadePasses_[0].defines, "SHADOW_PCSS");
   // Each pass compiles the irradiance code of the light types it shades and the hard shadow
   // lookup where it shades a light with hard maps, and nothing else.
-  std::vector<size_t> passOf(lights_.size(), 0);
-  for (size_t k = 1; k < shadePasses_.size(); ++k) passOf[shadePasses_[k].softLight] = k;
+  const std::vector<int> passOf = shadePassOfLights();
   for (size_t l = 0; l < lights_.size(); ++l) {
     addDefine(shadePasses_[passOf[l]].defines, lightTypeDefine(lights_[l].type));
     const shadow::ShadowPass pass = plan_.lights[l].pass;
@@ -449,9 +448,14 @@ const gpu::Program& Renderer::shadeProgram(const std::string& defines) {
   return shadePrograms_.back().second;
 }
 
+std::vector<int> Renderer::shadePassOfLights() const {
+  std::vector<int> pass(lights_.size(), 0);  // pass 0 unless a later pass adds its soft input
+  for (size_t k = 1; k < shadePasses_.size(); ++k) pass[shadePasses_[k].softLight] = static_cast<int>(k);
+  return pass;
+}
+
 void Renderer::uploadLights() {
-  std::vector<int> shadePass(lights_.size(), 0);
-  for (size_t k = 1; k < shadePasses_.size(); ++k) shadePass[shadePasses_[k].softLight] = static_cast<int>(k);
+  const std::vector<int> shadePass = shadePassOfLights();
   std::vector<LightGpu> gl;
   std::vector<glm::vec4> outline;
   for (size_t l = 0; l < lights_.size(); ++l) {

@@ -138,6 +138,8 @@ class Renderer {
   void runAccumulation(int light);
   const gpu::Program& shadeProgram(const std::string& defines);
   void uploadLights();
+  // Per light, the shade pass that adds it (shadePasses_' index).
+  std::vector<int> shadePassOfLights() const;
   void bindGbufferTargets(int width, int height);
 
   // Accumulation (per frame): per face of a light, its N sample views.

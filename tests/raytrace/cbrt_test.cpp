@@ -15,14 +15,8 @@ using testing::TestScene;
 
 const char* tracerName(TracerKind k) { return k == TracerKind::kImage ? "image" : "embree"; }
 
-struct Case {
-  const char* name;
-  TestScene (*make)(int);
-};
 
-void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
-
-class CbrtScenes : public ::testing::TestWithParam<Case> {};
+class CbrtScenes : public ::testing::TestWithParam<testing::SceneCase> {};
 
 TEST_P(CbrtScenes, CoherenceMatchesBruteForceOnBothTracers) {
   TestScene t = GetParam().make(64);
@@ -70,12 +64,8 @@ TEST_P(CbrtScenes, ImageTracerMatchesEmbree) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, CbrtScenes,
-                         ::testing::Values(Case{"square", testing::squareOccluderScene}, Case{"wire", testing::wireScene},
-                                           Case{"leaf", testing::leafScene},
-                                           Case{"box_on_plane", testing::boxOnPlaneScene},
-                                           Case{"wide_penumbra", testing::widePenumbraScene},
-                                           Case{"disk_light", testing::diskLightScene}),
-                         [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
+                         ::testing::ValuesIn(testing::kSceneCases),
+                         [](const ::testing::TestParamInfo<testing::SceneCase>& i) { return std::string(i.param.name); });
 
 }  // namespace
 }  // namespace penumbra::raytrace

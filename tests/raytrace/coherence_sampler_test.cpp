@@ -66,14 +66,8 @@ std::vector<std::pair<std::string, CoherenceSettings>> variants() {
   return v;
 }
 
-struct Case {
-  const char* name;
-  TestScene (*make)(int);
-};
 
-void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
-
-class BatchedSampler : public ::testing::TestWithParam<Case> {};
+class BatchedSampler : public ::testing::TestWithParam<testing::SceneCase> {};
 
 // Through Embree: the batched sampler's rays go as packets (occludedMany), the queue sampler's
 // one by one (occluded), so this also holds Embree's packets to its single rays.
@@ -86,12 +80,8 @@ TEST_P(BatchedSampler, MatchesTheQueueSamplerOnEmbree) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, BatchedSampler,
-                         ::testing::Values(Case{"square", testing::squareOccluderScene}, Case{"wire", testing::wireScene},
-                                           Case{"leaf", testing::leafScene},
-                                           Case{"box_on_plane", testing::boxOnPlaneScene},
-                                           Case{"wide_penumbra", testing::widePenumbraScene},
-                                           Case{"disk_light", testing::diskLightScene}),
-                         [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
+                         ::testing::ValuesIn(testing::kSceneCases),
+                         [](const ::testing::TestParamInfo<testing::SceneCase>& i) { return std::string(i.param.name); });
 
 // The widest visibility images (64 cells per row: every bit of a CellRow) and a single cell.
 TEST(BatchedSampler, MatchesTheQueueSamplerAtTheCellLimits) {

@@ -1,5 +1,6 @@
 // Scenes, receivers and image comparisons shared by the raytrace tests and the bench.
 #pragma once
+#include <ostream>
 #include <string>
 
 #include "core/image.h"
@@ -40,6 +41,17 @@ TestScene boxOnPlaneScene(int res);
 TestScene widePenumbraScene(int res);
 // widePenumbraScene under a disk light of radius 1 m (concentric cell mapping).
 TestScene diskLightScene(int res);
+
+// The scenes above by name, as test parameters (the tracer tests run over all of them).
+struct SceneCase {
+  const char* name;
+  TestScene (*make)(int res);
+};
+inline void PrintTo(const SceneCase& c, std::ostream* os) { *os << c.name; }
+inline const SceneCase kSceneCases[] = {
+    {"square", squareOccluderScene},       {"wire", wireScene},
+    {"leaf", leafScene},                   {"box_on_plane", boxOnPlaneScene},
+    {"wide_penumbra", widePenumbraScene}, {"disk_light", diskLightScene}};
 
 // Scene-file text (format v1): a 1 m cube resting on a square ground of side `ground` (metres),
 // lit by a 0.6 m rect light 3 m up and to one side, the camera framing the cube and its
