@@ -7,7 +7,9 @@
 // and the first soft light; pass k > 0 one more soft light. SHADOW_* defines pick the soft
 // input the pass binds (shadow_lookup.glsl); LIGHT_POINT, LIGHT_RECT and LIGHT_DISK the light
 // types the pass shades: only their code is compiled (with the disk's closed forms compiled
-// in, a rect light's frame was 14% slower on llvmpipe).
+// in, a rect light's frame was 14% slower on llvmpipe). ATT_HORIZON, where the pass shades a
+// light whose shadow factor is a sampled ATT (LightGpu radiance.w = 1), compiles the division
+// of ATT by the light's area above the horizon.
 #include "common.glsl"
 #include "shadow_lookup.glsl"
 
@@ -85,6 +87,50 @@ float irradianceFactor(LightGpu L, vec3 p, vec3 n) {
 #endif
 }
 
+#ifdef ATT_HORIZON
+// The fraction of light L's area above the plane through p with unit normal n
+// (scene::areaFractionAboveHorizon): a disk's circular segment in closed form; a rect's
+// outline clipped to the plane, its area over the rect's, the clip branch-free as in
+// lambertClipped (about the light's centre, the clipped polygon's area vector summed edge by
+// edge, then its one edge in the plane).
+float areaAboveHorizon(LightGpu L, vec3 p, vec3 n) {
+  vec3 c = L.position.xyz;
+  float centre = dot(n, c - p);
+#ifdef LIGHT_DISK
+  if (L.position.w == 2.0) {
+    float nd = dot(n, L.direction.xyz);
+    float spread = L.shade.w * sqrt(max(1.0 - nd * nd, 0.0));
+    if (!(spread > 0.0)) return centre > 0.0 ? 1.0 : 0.0;  // the disk parallel to the plane
+    float t = clamp(centre / spread, -1.0, 1.0);
+    return (acos(-t) + t * sqrt(max(1.0 - t * t, 0.0))) / kPi;
+  }
+#endif
+#ifdef LIGHT_RECT
+  int first = L.outline.x, count = L.outline.y;
+  vec3 whole = vec3(0.0), above = vec3(0.0), exitPoint = vec3(0.0), entryPoint = vec3(0.0);
+  vec3 prev = outlineVertices[first + count - 1].xyz - c;
+  float sPrev = dot(n, prev) + centre;  // height over the plane
+  for (int i = 0; i < count; ++i) {
+    vec3 cur = outlineVertices[first + i].xyz - c;
+    float sCur = dot(n, cur) + centre;
+    bool prevUp = sPrev > 0.0, curUp = sCur > 0.0;
+    vec3 cut = prev + (cur - prev) * (sPrev / (sPrev - sCur));  // used only where the edge crosses
+    if (prevUp && !curUp) exitPoint = cut;
+    if (!prevUp && curUp) entryPoint = cut;
+    if (prevUp || curUp) above += cross(prevUp ? prev : cut, curUp ? cur : cut);
+    whole += cross(prev, cur);
+    prev = cur;
+    sPrev = sCur;
+  }
+  above += cross(exitPoint, entryPoint);  // 0 without a crossing: both are zero
+  float w = length(whole);
+  return w > 0.0 ? min(length(above) / w, 1.0) : (centre > 0.0 ? 1.0 : 0.0);
+#else
+  return centre > 0.0 ? 1.0 : 0.0;
+#endif
+}
+#endif
+
 void main() {
   ivec2 px = ivec2(gl_FragCoord.xy);
   vec4 pos = texelFetch(gPosition, px, 0);
@@ -107,6 +153,11 @@ void main() {
     float s = shadowFactor(l, p, ng, L, px);
     if (l == uShadowLight) shadowOut = s;
     if (s <= 0.0) continue;
+#ifdef ATT_HORIZON
+    // A sampled ATT counts the light's part below p's horizon as blocked, and the irradiance
+    // already leaves that part out: the light's term divides ATT by the part above it.
+    if (L.radiance.w != 0.0) s = min(s / max(areaAboveHorizon(L, p, ng), 1e-6), 1.0);
+#endif
     color += albedo / kPi * L.radiance.rgb * irradianceFactor(L, p, n) * s;
   }
   float coverage = uPass == 0 ? 1.0 : 0.0;

@@ -50,6 +50,16 @@ const char* softDefine(shadow::ShadowPass p) {
   return p == shadow::ShadowPass::kLam ? "SHADOW_LAM" : "SHADOW_TEXTURE";  // accum, CPU: a factor per pixel
 }
 
+// True when light's shadow factor is a sampled ATT (the fraction of its samples or cells a
+// ray reaches, those below the receiver's horizon counted as blocked): the LAM's and
+// accumulation's unweighted votes, and the CPU tracers' attenuation, which setShadowImage
+// uploads. The irradiance-weighted votes (weight 0 below the horizon) and the hard and PCSS
+// tests (the light's centre) are not.
+bool attCountsBelowHorizon(shadow::ShadowPass p, const shadow::ShadowSettings& s) {
+  if (p == shadow::ShadowPass::kCpu) return true;
+  return (p == shadow::ShadowPass::kLam || p == shadow::ShadowPass::kAccum) && s.weighting == shadow::LamWeighting::kUniform;
+}
+
 bool isSoftPass(shadow::ShadowPass p) {
   return p == shadow::ShadowPass::kLam || p == shadow::ShadowPass::kAccum || p == shadow::ShadowPass::kCpu;
 }
@@ -307,6 +317,7 @@ void Renderer::replan(bool rebuild) {
     const shadow::ShadowPass pass = plan_.lights[l].pass;
     if (pass == shadow::ShadowPass::kHardMap || pass == shadow::ShadowPass::kPcss)  // PCSS's width-0 lights fall back
       addDefine(shadePasses_[passOf[l]].defines, "SHADOW_HARD");
+    if (attCountsBelowHorizon(pass, settings_)) addDefine(shadePasses_[passOf[l]].defines, "ATT_HORIZON");
   }
   buildHardMaps();
   uploadLights();  // after the hard-map slots and shade passes are known
@@ -465,7 +476,7 @@ void Renderer::uploadLights() {
     float type = L.type == scene::LightType::kPoint ? 0.0f : L.type == scene::LightType::kRect ? 1.0f : 2.0f;
     g.position = glm::vec4(L.position, type);
     g.direction = glm::vec4(L.direction, pass != shadow::ShadowPass::kNone ? 1.0f : 0.0f);
-    g.radiance = glm::vec4(L.color * L.intensity, 0.0f);
+    g.radiance = glm::vec4(L.color * L.intensity, attCountsBelowHorizon(pass, settings_) ? 1.0f : 0.0f);
     g.outline = glm::ivec4(static_cast<int>(outline.size()), 0, hardSlot_[l], hardFaces_[l]);
     if (L.type == scene::LightType::kRect)  // a disk is shaded in closed form, without one
       for (const glm::vec3& v : L.outline()) outline.emplace_back(v, 1.0f);

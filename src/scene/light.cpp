@@ -1,6 +1,8 @@
 // Light geometry, sampling and Lambert's polygon formula for unoccluded irradiance.
 #include "scene/light.h"
 
+#include <algorithm>
+
 #include "core/polygon.h"
 #include "core/sampling.h"
 
@@ -130,6 +132,39 @@ DiskHorizon diskHorizon(const Light& disk, const glm::dvec3& p, const glm::dvec3
   if (centre - half >= 0.0) return DiskHorizon::kAbove;
   if (centre + half <= 0.0) return DiskHorizon::kBelow;
   return DiskHorizon::kStraddles;
+}
+
+double areaFractionAboveHorizon(const Light& light, const glm::dvec3& p, const glm::dvec3& n) {
+  const glm::dvec3 c(light.position);
+  const double centre = glm::dot(n, c - p);
+  switch (light.type) {
+    case LightType::kPoint:
+      return centre > 0.0 ? 1.0 : 0.0;
+    case LightType::kDisk: {
+      const double nd = glm::dot(n, glm::normalize(glm::dvec3(light.direction)));
+      const double spread = light.radius * std::sqrt(std::max(0.0, 1.0 - nd * nd));
+      if (!(spread > 0.0)) return centre > 0.0 ? 1.0 : 0.0;  // the disk parallel to the plane
+      const double t = std::clamp(centre / spread, -1.0, 1.0);
+      return (std::acos(-t) + t * std::sqrt(std::max(0.0, 1.0 - t * t))) / M_PI;
+    }
+    case LightType::kRect: {
+      // Shoelace in 3-D about the centre: the clipped polygon's area vector over the whole's.
+      const std::vector<glm::vec3> outline = light.outline();
+      glm::dvec3 all(0.0), above(0.0);
+      for (size_t i = 0; i < outline.size(); ++i) {
+        const glm::dvec3 a = glm::dvec3(outline[i]) - c, b = glm::dvec3(outline[(i + 1) % outline.size()]) - c;
+        all += glm::cross(a, b);
+      }
+      Polygon3 poly;
+      for (const glm::vec3& v : outline) poly.push_back(glm::vec3(glm::dvec3(v) - c));
+      poly = clipToHalfSpace(poly, glm::vec3(n), static_cast<float>(glm::dot(n, p - c)));
+      for (size_t i = 0; poly.size() >= 3 && i < poly.size(); ++i)
+        above += glm::cross(glm::dvec3(poly[i]), glm::dvec3(poly[(i + 1) % poly.size()]));
+      const double whole = glm::length(all);
+      return whole > 0.0 ? std::min(glm::length(above) / whole, 1.0) : (centre > 0.0 ? 1.0 : 0.0);
+    }
+  }
+  return 0.0;
 }
 
 glm::dvec3 diskIrradianceVector(const Light& disk, const glm::dvec3& p) {

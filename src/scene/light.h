@@ -75,6 +75,15 @@ float unoccludedIrradianceFactor(const Light& light, const glm::vec3& p, const g
 // p's tangent plane: 1/2 |sum_i theta_i (n . gamma_i)|, summed in double.
 float polygonIrradianceFactor(const std::vector<glm::vec3>& outline, const glm::vec3& p, const glm::vec3& n);
 
+// The fraction of the light's area above the tangent plane of a receiver at p with unit normal
+// n (n . (q - p) > 0), exactly: a rect's outline clipped to the plane, its area over the
+// rect's; a disk's circular segment, (acos(-t) + t sqrt(1 - t^2)) / pi with t the centre's
+// height over the largest height offset of a rim point (clamped to [-1, 1]). A point light: 1
+// above the plane, else 0. The shade pass divides a sampled ATT by it (shaders/shade.frag
+// areaAboveHorizon), since ATT counts the part below as blocked and the irradiance already
+// leaves it out.
+double areaFractionAboveHorizon(const Light& light, const glm::dvec3& p, const glm::dvec3& n);
+
 // Where a disk light lies against the tangent plane of a receiver at p with unit normal n.
 enum class DiskHorizon { kAbove, kStraddles, kBelow };
 DiskHorizon diskHorizon(const Light& disk, const glm::dvec3& p, const glm::dvec3& n);

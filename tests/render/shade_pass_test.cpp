@@ -43,8 +43,9 @@ scene::Scene planeUnderThreeLightTypes(float diskElevationDeg) {
 // each channel is that light's unoccluded irradiance factor on the CPU
 // (scene::unoccludedIrradianceFactor), within 1e-4 relative: a light type whose code a pass
 // left out would read 0. Under lam the disk is 20 degrees up, wholly above the floor's horizon:
-// where a light straddles it, ATT counts the samples below it as blocked while the irradiance
-// already leaves that part out (README, "How penumbra renders"), so the colour is not E there.
+// where a light straddles it, the colour is E times ATT over the light's area above the
+// horizon, which equals E only within the 16 samples' stratification (horizon_test.cpp holds
+// that with 256).
 class ShadePassLightTypes : public ::testing::TestWithParam<shadow::Method> {};
 
 TEST_P(ShadePassLightTypes, EachLightAddsItsOwnIrradiance) {

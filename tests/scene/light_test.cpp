@@ -366,3 +366,46 @@ TEST(DiskIrradiance, StraddlingTheHorizonIsTheExactSegment) {
 
 }  // namespace
 }  // namespace penumbra::scene
+
+namespace penumbra::scene {
+
+// The area above a receiver's horizon against a count over the light's own area: pointAt maps
+// [0, 1)^2 onto the light preserving area (the rect affinely, the disk by the concentric map),
+// so the fraction of a 1000 x 1000 grid of its cell centres above the plane converges to the
+// area fraction (error about one grid row along the cut: < 2e-3). Random tilts of the light
+// and of the receiver's plane, through the light and wholly above or below it.
+TEST(AreaAboveHorizon, MatchesACountOverTheLightsArea) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  constexpr int kGrid = 1000;
+  int straddling = 0;
+  for (int trial = 0; trial < 24; ++trial) {
+    Light l = trial % 2 == 0 ? rectLight({1.2f, 0.5f}) : diskLight(0.6f);
+    l.direction = glm::normalize(glm::vec3(u(rng), -1.0f, u(rng)));
+    l.up = glm::vec3(u(rng), 0.3f, u(rng));
+    ASSERT_TRUE(l.orthonormalize());
+    const glm::vec3 n = glm::normalize(glm::vec3(u(rng), u(rng), u(rng)));
+    // The plane through a point of the light offset along n: cuts it for |offset| small.
+    const float offset = 0.7f * u(rng);
+    const glm::vec3 p = l.position - offset * n;
+    long above = 0;
+    for (int y = 0; y < kGrid; ++y)
+      for (int x = 0; x < kGrid; ++x) {
+        const glm::vec3 q = l.pointAt({(x + 0.5f) / kGrid, (y + 0.5f) / kGrid});
+        above += glm::dot(n, q - p) > 0.0f;
+      }
+    const double counted = static_cast<double>(above) / (double(kGrid) * kGrid);
+    const double exact = areaFractionAboveHorizon(l, glm::dvec3(p), glm::dvec3(n));
+    EXPECT_NEAR(exact, counted, 2e-3) << "trial " << trial << (l.type == LightType::kRect ? " rect" : " disk");
+    straddling += counted > 0.01 && counted < 0.99;
+  }
+  EXPECT_GE(straddling, 12);
+  // A point light: above or below.
+  Light point;
+  point.type = LightType::kPoint;
+  point.position = {0.0f, 1.0f, 0.0f};
+  EXPECT_EQ(areaFractionAboveHorizon(point, {0, 0, 0}, {0, 1, 0}), 1.0);
+  EXPECT_EQ(areaFractionAboveHorizon(point, {0, 2, 0}, {0, 1, 0}), 0.0);
+}
+
+}  // namespace penumbra::scene

@@ -1,0 +1,79 @@
+// A light straddling the receiver's horizon: every method shades an unoccluded floor with the
+// light's exact irradiance, where ATT alone (which counts the part below the horizon as
+// blocked, while the irradiance already leaves it out) would shade it with E times that part.
+#include <gtest/gtest.h>
+
+#include "hard_cases_common.h"
+#include "scene/light.h"
+
+namespace penumbra::test {
+
+namespace {
+
+// A 4 m floor under one light 4 degrees up, 3 m away, tilted to face the origin: a 0.8 m rect
+// or a 0.4 m-radius disk, either cutting every floor point's horizon (y = 0), with about 82%
+// of its area above it (scene::areaFractionAboveHorizon). No ambient; a caster hidden below
+// the floor.
+scene::Scene floorUnderStraddlingLight(scene::LightType type) {
+  scene::Scene sc;
+  sc.meshes.push_back(groundPlane(4.0f));
+  scene::Light l = downRectLight(0.8f, 0.0f);
+  l.type = type;
+  l.radius = 0.4f;
+  const float e = radians(4.0f);
+  l.position = glm::vec3(3.0f * std::cos(e), 3.0f * std::sin(e), 0.3f);
+  l.direction = glm::normalize(-l.position);
+  l.up = glm::vec3(0.0f, 1.0f, 0.0f);
+  EXPECT_TRUE(l.orthonormalize());
+  sc.lights.push_back(l);
+  sc.ambient = glm::vec3(0.0f);
+  sc.camera = topDownCamera(6.0f, 2.0f);
+  addCasterBelow(sc);  // so every method runs its shadow pass (no "nothing to shadow" shortcut)
+  return sc;
+}
+
+}  // namespace
+
+// Per method and light type, the floor's colour over method none's (which is the exact
+// irradiance times albedo / pi: ShadePassLightTypes), over the floor pixels the light reaches.
+// The sampled methods' ATT there is the fraction of their 256 samples (or 16 x 16 cells) above
+// the horizon, the same for every floor point; divided by the exact area above it, the ratio
+// is 1 within that count's stratification error (2%). The irradiance-weighted LAM estimates
+// the ratio to E itself, and hard and PCSS test the light's centre, which is above the
+// horizon: 1 without the division.
+TEST(StraddlingLight, EveryMethodShadesAnUnoccludedFloorWithItsIrradiance) {
+  for (scene::LightType type : {scene::LightType::kRect, scene::LightType::kDisk}) {
+    const scene::Scene sc = floorUnderStraddlingLight(type);
+    const double above = scene::areaFractionAboveHorizon(sc.lights[0], glm::dvec3(0.0), glm::dvec3(0, 1, 0));
+    ASSERT_GT(above, 0.7);
+    ASSERT_LT(above, 0.9);
+    const hc::Frame none = hc::renderAny(sc, hc::settingsFor(shadow::Method::kNone), 64, 64);
+    std::vector<std::pair<std::string, shadow::ShadowSettings>> runs;
+    for (shadow::Method m : hc::allMethods()) runs.emplace_back(hc::name(m), hc::accurateSettings(m, 16));
+    runs.emplace_back("lam weighted", hc::accurateSettings(shadow::Method::kLam, 16));
+    runs.back().second.weighting = shadow::LamWeighting::kIrradiance;  // its ratio leaves the horizon out already
+    for (const auto& [method, settings] : runs) {
+      const hc::Frame f = hc::renderAny(sc, settings, 64, 64);
+      double sum = 0.0, worst = 0.0;
+      int n = 0;
+      for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) {
+          const float ref = none.color.at(x, y, 0);
+          if (none.positions.at(x, y, 3) == 0.0f || !(ref > 1e-4f)) continue;
+          const double ratio = f.color.at(x, y, 0) / ref;
+          sum += ratio;
+          worst = std::max(worst, std::abs(ratio - 1.0));
+          ++n;
+        }
+      const char* lightName = type == scene::LightType::kRect ? "rect" : "disk";
+      ASSERT_GT(n, 2000) << method << " " << lightName;
+      std::printf("[horizon] %s %s: mean colour / E %.4f, worst %.4f (area above %.3f)\n", method.c_str(), lightName,
+                  sum / n, worst, above);
+      EXPECT_NEAR(sum / n, 1.0, 0.02) << method << " " << lightName
+                                      << writeDiagnostic("straddling_" + method + "_" + lightName, f.color);
+      EXPECT_LE(worst, 0.03) << method << " " << lightName;
+    }
+  }
+}
+
+}  // namespace penumbra::test
