@@ -32,6 +32,18 @@ inline CellRow neighbourRow8(const CellRow* rows, int cells, int y) {
   return ((column | beside) << 1 | (column | beside) >> 1 | column) & rowMask(cells);
 }
 
+// The number of set bits (std::popcount without a library call on builds lacking POPCNT).
+inline int cellCount(CellRow r) {
+#if defined(__POPCNT__)
+  return std::popcount(r);
+#else
+  r = r - ((r >> 1) & 0x5555555555555555ull);
+  r = (r & 0x3333333333333333ull) + ((r >> 2) & 0x3333333333333333ull);
+  r = (r + (r >> 4)) & 0x0f0f0f0f0f0f0f0full;
+  return static_cast<int>((r * 0x0101010101010101ull) >> 56);
+#endif
+}
+
 // Calls f(x) for every set bit x of r, lowest first.
 template <typename F>
 inline void forEachBit(CellRow r, const F& f) {

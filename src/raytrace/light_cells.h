@@ -37,17 +37,37 @@ class LightCells {
   };
   // p: receiver point (in front of the light), n: its unit normal. ratio = sum w_c V_c /
   // sum w_c with w_c = max(cos_i, 0) max(cos_l, 0) / r^2 for cell c's sample; 0 when every
-  // w_c is 0 (the light below p's horizon).
+  // w_c is 0 (the light below p's horizon). Both sums are taken in kSumLanes partial sums, cell
+  // (x, y) going to lane x % kSumLanes (each lane in row-major order), then reduced in a fixed
+  // tree (sumLanes): no chain of C * C dependent additions, and the same bits on every build.
   Summary summarize(const glm::vec3& p, const glm::vec3& n, const CellRow* visible) const;
 
+  static constexpr int kSumLanes = 16;
+  // summarize's sums go eight cells at a time where the CPU has AVX2, else four (SSE2): the
+  // same bits either way. false forces the four-wide loop (tests hold both to one formula).
+  static void useWideVectors(bool enable);
+  // The fixed reduction of summarize's partial sums: lane k of four groups of four is
+  // (s[k] + s[k + 8]) + (s[k + 4] + s[k + 12]), then (l0 + l2) + (l1 + l3).
+  static float sumLanes(const float* s) {
+    float l[4];
+    for (int k = 0; k < 4; ++k) l[k] = (s[k] + s[k + 8]) + (s[k + 4] + s[k + 12]);
+    return (l[0] + l[2]) + (l[1] + l[3]);
+  }
+
  private:
-  // Row y's weights max(n.d, 0) / r^4 into w[0..cells()) (see summarize).
-  void rowWeights(const glm::vec3& p, const glm::vec3& n, int y, float* w) const;
+  // summarize's kSumLanes partial sums of w and w V into sumW, sumWV (zeroed by the caller),
+  // four cells at a time; with `uniform` it may stop after the first row with a positive w.
+  void partialSums(const glm::vec3& p, const glm::vec3& n, const CellRow* visible, bool uniform, float* sumW,
+                   float* sumWV) const;
 
   scene::Light light_;
   int cells_ = 0;
   std::vector<glm::vec3> points_;
-  std::vector<float> xs_, ys_, zs_;  // points_ as separate arrays, for the per-cell loops
+  // points_ as separate arrays, for the per-cell loops: rows of stride_ (cells_ rounded up to
+  // a multiple of 8) floats, padded with copies of the row's last point.
+  int stride_ = 0;
+  glm::vec3 lo_{0.0f}, hi_{0.0f};  // bounds of points_ (see aboveRows)
+  std::vector<float> xs_, ys_, zs_;
 };
 
 // True when p can receive light: strictly in front of the light's (one-sided) plane.

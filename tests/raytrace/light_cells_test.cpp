@@ -12,18 +12,21 @@
 namespace penumbra::raytrace {
 namespace {
 
-// summarize()'s irradiance ratio written out cell by cell: the formula its loops vectorize.
+// summarize()'s irradiance ratio written out cell by cell: the formula its loops vectorize
+// (cell (x, y) into partial sum x % kSumLanes, in row-major order, then sumLanes).
 float plainIrradianceRatio(const LightCells& cells, const glm::vec3& p, const glm::vec3& n, const CellRow* visible) {
   int visibleCount = 0;
   for (int c = 0; c < cells.count(); ++c) visibleCount += cellBit(visible, cells.cells(), c);
-  float sumW = 0.0f, sumWV = 0.0f;
+  float lanesW[LightCells::kSumLanes] = {}, lanesWV[LightCells::kSumLanes] = {};
   for (int c = 0; c < cells.count(); ++c) {
     const glm::vec3 d = cells.points()[c] - p;
     const float r2 = d.x * d.x + d.y * d.y + d.z * d.z;
     const float w = std::max(n.x * d.x + n.y * d.y + n.z * d.z, 0.0f) / std::max(r2 * r2, std::numeric_limits<float>::min());
-    sumW += w;
-    sumWV += cellBit(visible, cells.cells(), c) ? w : 0.0f;
+    const int lane = (c % cells.cells()) % LightCells::kSumLanes;
+    lanesW[lane] += w;
+    lanesWV[lane] += cellBit(visible, cells.cells(), c) ? w : 0.0f;
   }
+  const float sumW = LightCells::sumLanes(lanesW), sumWV = LightCells::sumLanes(lanesWV);
   if (!(sumW > 0.0f) || visibleCount == 0) return 0.0f;
   if (visibleCount == cells.count()) return 1.0f;
   const float ratio = sumWV / sumW;
@@ -42,6 +45,8 @@ TEST(LightCells, VectorizedLoopsMatchThePlainFormulas) {
       const glm::vec3 p(2.0f * u(rng), 1.25f + 1.25f * u(rng), 2.0f * u(rng));
       glm::vec3 n = glm::normalize(glm::vec3(u(rng), u(rng), u(rng)) + glm::vec3(0.0f, 0.2f, 0.0f));
       if (trial % 5 == 0) n = {0.0f, 0.0f, 1.0f};  // a wall: half the light on each side
+      if (trial % 11 == 3) n = {0.0f, 1.0f, 0.0f};  // a floor: the whole light above (one bound)
+      if (trial % 11 == 4) n = {0.0f, -1.0f, 0.0f};  // a ceiling: the whole light below
       std::vector<CellRow> above(c), visible(c);
       cells.aboveRows(p, n, above.data());
       for (int k = 0; k < cells.count(); ++k)
@@ -50,8 +55,12 @@ TEST(LightCells, VectorizedLoopsMatchThePlainFormulas) {
       for (int y = 0; y < c; ++y) visible[y] = (CellRow(rng()) << 32 | rng()) & rowMask(c);
       if (trial % 7 == 1) std::fill(visible.begin(), visible.end(), rowMask(c));
       if (trial % 7 == 2) std::fill(visible.begin(), visible.end(), 0);
-      const LightCells::Summary s = cells.summarize(p, n, visible.data());
-      mismatchedRatio += s.irradianceRatio != plainIrradianceRatio(cells, p, n, visible.data());
+      const float plain = plainIrradianceRatio(cells, p, n, visible.data());
+      for (bool wide : {true, false}) {  // eight-wide (AVX2, where the CPU has it) and four-wide
+        LightCells::useWideVectors(wide);
+        mismatchedRatio += cells.summarize(p, n, visible.data()).irradianceRatio != plain;
+      }
+      LightCells::useWideVectors(true);
     }
     EXPECT_EQ(mismatchedAbove, 0) << c << " cells per side";
     EXPECT_EQ(mismatchedRatio, 0) << c << " cells per side";
