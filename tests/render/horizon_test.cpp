@@ -52,6 +52,7 @@ TEST(StraddlingLight, EveryMethodShadesAnUnoccludedFloorWithItsIrradiance) {
     for (shadow::Method m : hc::allMethods()) runs.emplace_back(hc::name(m), hc::accurateSettings(m, 16));
     runs.emplace_back("lam weighted", hc::accurateSettings(shadow::Method::kLam, 16));
     runs.back().second.weighting = shadow::LamWeighting::kIrradiance;  // its ratio leaves the horizon out already
+    for (auto& run : runs) run.second.lamSize = 256;  // an unoccluded floor: the views' resolution does not matter
     for (const auto& [method, settings] : runs) {
       const hc::Frame f = hc::renderAny(sc, settings, 64, 64);
       double sum = 0.0, worst = 0.0;
