@@ -89,13 +89,16 @@ float irradianceFactor(LightGpu L, vec3 p, vec3 n) {
 
 #ifdef ATT_HORIZON
 // The fraction of light L's area above the plane through p with unit normal n
-// (scene::areaFractionAboveHorizon): a disk's circular segment in closed form; a rect's
-// outline clipped to the plane, its area over the rect's, the clip branch-free as in
-// lambertClipped (about the light's centre, the clipped polygon's area vector summed edge by
-// edge, then its one edge in the plane).
+// (scene::areaFractionAboveHorizon, which clips the polygon), in closed form and branch-free:
+//  - a disk: its circular segment;
+//  - a rect: its points are c0 + u e1 + v e3 for u, v uniform in [0, 1], so their height over
+//    the plane is lo + A U + B V (U, V uniform, A >= B >= 0, lo the lowest corner's), and the
+//    fraction below the plane is P(A U + B V <= t), t = -lo clamped to [0, A + B]: the
+//    convolution of two uniforms, (R(t) - R(t - A) - R(t - B) + R(t - A - B)) / (2 A B) with
+//    R(x) = max(x, 0)^2. Where B < 1e-3 A (an edge parallel to the plane) that cancels, and
+//    P(A U <= t - B / 2) is used instead (exact to O(B / A)^2).
 float areaAboveHorizon(LightGpu L, vec3 p, vec3 n) {
-  vec3 c = L.position.xyz;
-  float centre = dot(n, c - p);
+  float centre = dot(n, L.position.xyz - p);
 #ifdef LIGHT_DISK
   if (L.position.w == 2.0) {
     float nd = dot(n, L.direction.xyz);
@@ -106,25 +109,15 @@ float areaAboveHorizon(LightGpu L, vec3 p, vec3 n) {
   }
 #endif
 #ifdef LIGHT_RECT
-  int first = L.outline.x, count = L.outline.y;
-  vec3 whole = vec3(0.0), above = vec3(0.0), exitPoint = vec3(0.0), entryPoint = vec3(0.0);
-  vec3 prev = outlineVertices[first + count - 1].xyz - c;
-  float sPrev = dot(n, prev) + centre;  // height over the plane
-  for (int i = 0; i < count; ++i) {
-    vec3 cur = outlineVertices[first + i].xyz - c;
-    float sCur = dot(n, cur) + centre;
-    bool prevUp = sPrev > 0.0, curUp = sCur > 0.0;
-    vec3 cut = prev + (cur - prev) * (sPrev / (sPrev - sCur));  // used only where the edge crosses
-    if (prevUp && !curUp) exitPoint = cut;
-    if (!prevUp && curUp) entryPoint = cut;
-    if (prevUp || curUp) above += cross(prevUp ? prev : cut, curUp ? cur : cut);
-    whole += cross(prev, cur);
-    prev = cur;
-    sPrev = sCur;
-  }
-  above += cross(exitPoint, entryPoint);  // 0 without a crossing: both are zero
-  float w = length(whole);
-  return w > 0.0 ? min(length(above) / w, 1.0) : (centre > 0.0 ? 1.0 : 0.0);
+  vec3 c0 = outlineVertices[L.outline.x].xyz;
+  float a = dot(n, outlineVertices[L.outline.x + 1].xyz - c0), b = dot(n, outlineVertices[L.outline.x + 3].xyz - c0);
+  float lo = dot(n, c0 - p) + min(a, 0.0) + min(b, 0.0);
+  float A = max(abs(a), abs(b)), B = min(abs(a), abs(b));
+  float t = clamp(-lo, 0.0, A + B);
+  float r0 = t, rA = max(t - A, 0.0), rB = max(t - B, 0.0), rAB = max(t - A - B, 0.0);
+  float two = (r0 * r0 - rA * rA - rB * rB + rAB * rAB) / (2.0 * A * B);
+  float one = A > 0.0 ? clamp((t - 0.5 * B) / A, 0.0, 1.0) : (lo < 0.0 ? 1.0 : 0.0);
+  return 1.0 - clamp(B > 1e-3 * A ? two : one, 0.0, 1.0);
 #else
   return centre > 0.0 ? 1.0 : 0.0;
 #endif

@@ -10,11 +10,11 @@ namespace penumbra::test {
 
 namespace {
 
-// A 4 m floor under one light 4 degrees up, 3 m away, tilted to face the origin: a 0.8 m rect
-// or a 0.4 m-radius disk, either cutting every floor point's horizon (y = 0), with about 82%
+// A 4 m floor under one light 4 degrees up, 3 m away, tilted to face the origin and rolled
+// about its axis by `rollDeg`: a 0.8 m rect or a 0.4 m-radius disk, either cutting every floor point's horizon (y = 0), with about 82%
 // of its area above it (scene::areaFractionAboveHorizon). No ambient; a caster hidden below
 // the floor.
-scene::Scene floorUnderStraddlingLight(scene::LightType type) {
+scene::Scene floorUnderStraddlingLight(scene::LightType type, float rollDeg = 0.0f) {
   scene::Scene sc;
   sc.meshes.push_back(groundPlane(4.0f));
   scene::Light l = downRectLight(0.8f, 0.0f);
@@ -24,6 +24,11 @@ scene::Scene floorUnderStraddlingLight(scene::LightType type) {
   l.position = glm::vec3(3.0f * std::cos(e), 3.0f * std::sin(e), 0.3f);
   l.direction = glm::normalize(-l.position);
   l.up = glm::vec3(0.0f, 1.0f, 0.0f);
+  EXPECT_TRUE(l.orthonormalize());
+  // Rolled about its axis: no edge parallel to the floor (shade.frag's two-uniform form);
+  // unrolled, one edge is (its one-uniform form).
+  const float roll = radians(rollDeg);
+  l.up = std::cos(roll) * l.upOrtho() + std::sin(roll) * l.right();
   EXPECT_TRUE(l.orthonormalize());
   sc.lights.push_back(l);
   sc.ambient = glm::vec3(0.0f);
@@ -42,8 +47,14 @@ scene::Scene floorUnderStraddlingLight(scene::LightType type) {
 // the ratio to E itself, and hard and PCSS test the light's centre, which is above the
 // horizon: 1 without the division.
 TEST(StraddlingLight, EveryMethodShadesAnUnoccludedFloorWithItsIrradiance) {
-  for (scene::LightType type : {scene::LightType::kRect, scene::LightType::kDisk}) {
-    const scene::Scene sc = floorUnderStraddlingLight(type);
+  const struct {
+    scene::LightType type;
+    float rollDeg;
+    const char* name;
+  } lights[] = {{scene::LightType::kRect, 0.0f, "rect"}, {scene::LightType::kRect, 35.0f, "rect rolled 35 deg"},
+                {scene::LightType::kDisk, 0.0f, "disk"}};
+  for (const auto& light : lights) {
+    const scene::Scene sc = floorUnderStraddlingLight(light.type, light.rollDeg);
     const double above = scene::areaFractionAboveHorizon(sc.lights[0], glm::dvec3(0.0), glm::dvec3(0, 1, 0));
     ASSERT_GT(above, 0.7);
     ASSERT_LT(above, 0.9);
@@ -66,9 +77,9 @@ TEST(StraddlingLight, EveryMethodShadesAnUnoccludedFloorWithItsIrradiance) {
           worst = std::max(worst, std::abs(ratio - 1.0));
           ++n;
         }
-      const char* lightName = type == scene::LightType::kRect ? "rect" : "disk";
+      const std::string lightName = light.name;
       ASSERT_GT(n, 2000) << method << " " << lightName;
-      std::printf("[horizon] %s %s: mean colour / E %.4f, worst %.4f (area above %.3f)\n", method.c_str(), lightName,
+      std::printf("[horizon] %s %s: mean colour / E %.4f, worst %.4f (area above %.3f)\n", method.c_str(), lightName.c_str(),
                   sum / n, worst, above);
       EXPECT_NEAR(sum / n, 1.0, 0.02) << method << " " << lightName
                                       << writeDiagnostic("straddling_" + method + "_" + lightName, f.color);
