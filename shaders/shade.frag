@@ -57,6 +57,15 @@ float lambertClipped(int first, int count, vec3 p, vec3 n) {
   return abs(0.5 * sum);
 }
 
+#ifdef LIGHT_DISK
+// A disk light's heights over the plane through p with unit normal n (scene::diskHorizon):
+// n . (q - p) over its points q spans n . (c - p) +- this spread.
+float diskSpread(LightGpu L, vec3 n) {
+  float nd = dot(n, L.direction.xyz);
+  return L.shade.w * sqrt(max(1.0 - nd * nd, 0.0));
+}
+#endif
+
 // Integral of cos_i cos_l / r^2 over the part of light l above p's horizon
 // (scene::unoccludedIrradianceFactor): a disk in closed form (entirely above it: the whole
 // disk's; straddling it: the segment above it), a rect by Lambert's formula on its outline.
@@ -71,10 +80,8 @@ float irradianceFactor(LightGpu L, vec3 p, vec3 n) {
   if (dot(p - L.position.xyz, L.direction.xyz) <= 0.0) return 0.0;  // behind a one-sided light
 #ifdef LIGHT_DISK
   if (L.position.w == 2.0) {
-    // A disk (scene::diskHorizon): n . (q - p) over its points q spans centre +- spread.
     float R = L.shade.w;
-    float centre = dot(n, toLight), nd = dot(n, L.direction.xyz);
-    float spread = R * sqrt(max(1.0 - nd * nd, 0.0));
+    float centre = dot(n, toLight), spread = diskSpread(L, n);
     if (centre + spread <= 0.0) return 0.0;  // entirely below the horizon
     if (centre - spread >= 0.0) return diskIrradiance(L.position.xyz, L.direction.xyz, R, p, n);
     return diskSegmentIrradiance(L.position.xyz, L.direction.xyz, R, p, n);  // straddling it
@@ -101,8 +108,7 @@ float areaAboveHorizon(LightGpu L, vec3 p, vec3 n) {
   float centre = dot(n, L.position.xyz - p);
 #ifdef LIGHT_DISK
   if (L.position.w == 2.0) {
-    float nd = dot(n, L.direction.xyz);
-    float spread = L.shade.w * sqrt(max(1.0 - nd * nd, 0.0));
+    float spread = diskSpread(L, n);
     if (!(spread > 0.0)) return centre > 0.0 ? 1.0 : 0.0;  // the disk parallel to the plane
     float t = clamp(centre / spread, -1.0, 1.0);
     return (acos(-t) + t * sqrt(max(1.0 - t * t, 0.0))) / kPi;

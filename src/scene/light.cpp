@@ -124,11 +124,20 @@ float polygonIrradianceFactor(const std::vector<glm::vec3>& outline, const glm::
   return static_cast<float>(std::abs(0.5 * sum));
 }
 
-DiskHorizon diskHorizon(const Light& disk, const glm::dvec3& p, const glm::dvec3& n) {
-  // n . (q - p) over the disk's points q ranges over n . (c - p) +- R |n - (n . d) d|.
-  const double centre = glm::dot(n, glm::dvec3(disk.position) - p);
+namespace {
+// A disk's heights over the plane through p with unit normal n: n . (q - p) over its points q
+// ranges over centre +- spread, centre = n . (c - p), spread = R |n - (n . d) d|.
+struct DiskHeights {
+  double centre, spread;
+};
+DiskHeights diskHeights(const Light& disk, const glm::dvec3& p, const glm::dvec3& n) {
   const double nd = glm::dot(n, glm::normalize(glm::dvec3(disk.direction)));
-  const double half = disk.radius * std::sqrt(std::max(0.0, 1.0 - nd * nd));
+  return {glm::dot(n, glm::dvec3(disk.position) - p), disk.radius * std::sqrt(std::max(0.0, 1.0 - nd * nd))};
+}
+}  // namespace
+
+DiskHorizon diskHorizon(const Light& disk, const glm::dvec3& p, const glm::dvec3& n) {
+  const auto [centre, half] = diskHeights(disk, p, n);
   if (centre - half >= 0.0) return DiskHorizon::kAbove;
   if (centre + half <= 0.0) return DiskHorizon::kBelow;
   return DiskHorizon::kStraddles;
@@ -141,27 +150,23 @@ double areaFractionAboveHorizon(const Light& light, const glm::dvec3& p, const g
     case LightType::kPoint:
       return centre > 0.0 ? 1.0 : 0.0;
     case LightType::kDisk: {
-      const double nd = glm::dot(n, glm::normalize(glm::dvec3(light.direction)));
-      const double spread = light.radius * std::sqrt(std::max(0.0, 1.0 - nd * nd));
+      const double spread = diskHeights(light, p, n).spread;
       if (!(spread > 0.0)) return centre > 0.0 ? 1.0 : 0.0;  // the disk parallel to the plane
       const double t = std::clamp(centre / spread, -1.0, 1.0);
       return (std::acos(-t) + t * std::sqrt(std::max(0.0, 1.0 - t * t))) / M_PI;
     }
     case LightType::kRect: {
-      // Shoelace in 3-D about the centre: the clipped polygon's area vector over the whole's.
-      const std::vector<glm::vec3> outline = light.outline();
-      glm::dvec3 all(0.0), above(0.0);
-      for (size_t i = 0; i < outline.size(); ++i) {
-        const glm::dvec3 a = glm::dvec3(outline[i]) - c, b = glm::dvec3(outline[(i + 1) % outline.size()]) - c;
-        all += glm::cross(a, b);
-      }
+      // The outline clipped to the plane (about the centre), its area by the 3-D shoelace sum,
+      // over the rect's.
+      const double whole = light.area();
+      if (!(whole > 0.0)) return centre > 0.0 ? 1.0 : 0.0;
       Polygon3 poly;
-      for (const glm::vec3& v : outline) poly.push_back(glm::vec3(glm::dvec3(v) - c));
+      for (const glm::vec3& v : light.outline()) poly.push_back(glm::vec3(glm::dvec3(v) - c));
       poly = clipToHalfSpace(poly, glm::vec3(n), static_cast<float>(glm::dot(n, p - c)));
+      glm::dvec3 above(0.0);
       for (size_t i = 0; poly.size() >= 3 && i < poly.size(); ++i)
         above += glm::cross(glm::dvec3(poly[i]), glm::dvec3(poly[(i + 1) % poly.size()]));
-      const double whole = glm::length(all);
-      return whole > 0.0 ? std::min(glm::length(above) / whole, 1.0) : (centre > 0.0 ? 1.0 : 0.0);
+      return std::min(0.5 * glm::length(above) / whole, 1.0);
     }
   }
   return 0.0;
