@@ -60,7 +60,7 @@ CLI::App* addBenchCommand(CLI::App& cli) {
                     ->check(integerIn(1, 16384))->capture_default_str();
   c->add_option("--frames", o.frames,
                 "timed frames per GPU repetition (after one warm-up); every run is repeated " +
-                    std::to_string(bench::kRepetitions) + " times, interleaved, and the medians and quartiles reported")
+                    std::to_string(bench::kRepetitions) + " times, interleaved, and the medians, quartiles and extremes reported")
       ->check(integerIn(1, 1000))->capture_default_str();
   c->add_flag("--quick", o.quick, "a small subset of runs at 160x90 and a K=16 reference, for smoke tests");
   return c;

@@ -36,6 +36,12 @@ std::string fmtRange(double q1, double q3) {
   return fmtMs(q1) + "-" + fmtMs(q3);
 }
 
+// "11.0-14.0 (10.2-15.1)": quartiles, then extremes where measured.
+std::string fmtSpread(double q1, double q3, double lo, double hi) {
+  const std::string quartiles = fmtRange(q1, q3);
+  return std::isfinite(lo) && std::isfinite(hi) ? quartiles + " (" + fmtRange(lo, hi) + ")" : quartiles;
+}
+
 // "12.3x", or "n/a" when the denominator was not measured.
 std::string fmtRatio(double num, double den, const char* suffix = "x") {
   if (!(den > 0.0) || !std::isfinite(num / den)) return "n/a";
@@ -74,17 +80,35 @@ const char* scoreAgainst(const BenchRow& r) {
 }
 
 std::string describeRun(const BenchRow& r) {
-  return runName(r) + ": " + fmtMs(r.frameMs) + " ms (q1-q3 " + fmtRange(r.frameMsQ1, r.frameMsQ3) + "), " +
+  return runName(r) + ": " + fmtMs(r.frameMs) + " ms (q1-q3 " + fmtRange(r.frameMsQ1, r.frameMsQ3) + ", min-max " +
+         fmtRange(r.frameMsMin, r.frameMsMax) + "), " +
          scoreErrorName(r) + " " + fmtErr(scoreError(r)) + " against " + scoreAgainst(r);
 }
 
 std::string csvNumber(double v) { return printf1("%.6g", v); }
 double asPrinted(double v) { return std::strtod(csvNumber(v).c_str(), nullptr); }
 
+namespace {
+
+// The range of a median: [lo, hi] where both are measured, else [q1, q3], else the median alone.
+MsRange rangeOf(double median, double lo, double hi, double q1, double q3) {
+  const double m = asPrinted(median);
+  if (std::isfinite(lo) && std::isfinite(hi)) return {std::min(asPrinted(lo), m), std::max(asPrinted(hi), m)};
+  if (std::isfinite(q1) && std::isfinite(q3)) return {std::min(asPrinted(q1), m), std::max(asPrinted(q3), m)};
+  return {m, m};
+}
+
+}  // namespace
+
 MsRange frameRange(const BenchRow& r) {
-  const double m = asPrinted(r.frameMs);
-  if (!std::isfinite(r.frameMsQ1) || !std::isfinite(r.frameMsQ3)) return {m, m};
-  return {std::min(asPrinted(r.frameMsQ1), m), std::max(asPrinted(r.frameMsQ3), m)};
+  return rangeOf(r.frameMs, r.frameMsMin, r.frameMsMax, r.frameMsQ1, r.frameMsQ3);
+}
+MsRange precomputeRange(const BenchRow& r) {
+  return rangeOf(r.precomputeMs, r.precomputeMsMin, r.precomputeMsMax, r.precomputeMsQ1, r.precomputeMsQ3);
+}
+bool hasFrameSpread(const BenchRow& r) {
+  return (std::isfinite(r.frameMsMin) && std::isfinite(r.frameMsMax)) ||
+         (std::isfinite(r.frameMsQ1) && std::isfinite(r.frameMsQ3));
 }
 
 bool clearlyFaster(const BenchRow& a, const BenchRow& b) { return frameRange(a).hi < frameRange(b).lo; }
@@ -143,7 +167,8 @@ std::string formatCsv(const std::vector<BenchRow>& rows) {
   std::ostringstream o;
   o << "scene,method,params,samples,width,height,frames,repetitions,precompute_ms,precompute_ms_q1,"
        "precompute_ms_q3,frame_ms,frame_ms_q1,frame_ms_q3,total_ms,mae,rmse,p99,"
-       "penumbra_mae,irr_mae,pixels,penumbra_pixels,layers_mean,ref_mae,resolved,device,clock,diff,series,estimates\n";
+       "penumbra_mae,irr_mae,pixels,penumbra_pixels,layers_mean,ref_mae,resolved,device,clock,diff,series,estimates,"
+       "frame_ms_min,frame_ms_max,precompute_ms_min,precompute_ms_max\n";
   for (const BenchRow& r : rows) {
     o << csvField(r.scene) << ',' << csvField(r.method) << ',' << csvField(r.params) << ',' << r.samples << ','
       << r.width << ',' << r.height << ',' << r.frames << ',' << r.repetitions << ',' << csvNumber(r.precomputeMs)
@@ -154,7 +179,9 @@ std::string formatCsv(const std::vector<BenchRow>& rows) {
       << csvNumber(r.err.irrMae) << ',' << r.err.pixels << ',' << r.err.penumbraPixels << ','
       << csvNumber(r.layersMean) << ',' << csvNumber(r.refMae) << ',' << (r.resolved ? 1 : 0) << ','
       << csvField(r.device) << ',' << csvField(r.clock) << ','
-      << csvField(r.diff) << ',' << csvField(r.series) << ',' << quantityName(r.estimates) << '\n';
+      << csvField(r.diff) << ',' << csvField(r.series) << ',' << quantityName(r.estimates) << ','
+      << csvNumber(r.frameMsMin) << ',' << csvNumber(r.frameMsMax) << ',' << csvNumber(r.precomputeMsMin) << ','
+      << csvNumber(r.precomputeMsMax) << '\n';
   }
   return o.str();
 }
@@ -191,6 +218,10 @@ std::vector<BenchRow> rowsFromCsv(const std::vector<std::string>& header,
     r.frameMs = number("frame_ms", 0.0);
     r.frameMsQ1 = number("frame_ms_q1", kNoQuartile);
     r.frameMsQ3 = number("frame_ms_q3", kNoQuartile);
+    r.frameMsMin = number("frame_ms_min", kNoQuartile);
+    r.frameMsMax = number("frame_ms_max", kNoQuartile);
+    r.precomputeMsMin = number("precompute_ms_min", kNoQuartile);
+    r.precomputeMsMax = number("precompute_ms_max", kNoQuartile);
     r.totalMs = number("total_ms", 0.0);
     r.err.mae = number("mae", 0.0);
     r.err.rmse = number("rmse", 0.0);
@@ -254,10 +285,11 @@ std::string formatMarkdown(const std::vector<BenchRow>& rows, const std::vector<
   o << "# penumbra bench\n\n"
     << "Device: " << info.device << "; clock: " << info.clock << ". Images " << info.width << "x"
     << info.height << "; every run timed in " << info.repetitions << " repetitions, interleaved (repetition 1 of "
-    << "every run, then 2, ...): times are the medians over them, with their quartiles (q1-q3, the spread); a "
-    << "GPU repetition's frame is the median of " << info.frames << " frames after a warm-up, a CPU method's the "
-    << "tracing time. A run is called faster than another only when its frame q1-q3 lies wholly below the "
-    << "other's; overlapping ranges are a tie within noise. Errors in ATT units over covered pixels against the "
+    << "every run, then 2, ...): times are the medians over them, with their quartiles (q1-q3) and extremes "
+    << "(min-max, the fastest and slowest repetition); a GPU repetition's frame is the median of " << info.frames
+    << " frames after a warm-up, a CPU method's the tracing time. A run is called faster than another only when "
+    << "every one of its repetitions is faster than every one of the other's (its frame min-max lies wholly "
+    << "below the other's); overlapping ranges are a tie within noise. Errors in ATT units over covered pixels against the "
     << "reference, " << info.reference
     << "; irr mae against its irradiance ratio. Penumbra: reference ATT in (" << kPenumbraLow << ", "
     << kPenumbraHigh << "). Runs are ranked (Pareto front, best per budget) by the error against what they "
@@ -276,7 +308,7 @@ std::string formatMarkdown(const std::vector<BenchRow>& rows, const std::vector<
           << "and not ranked against each other.";
     o << "\n\n";
     o
-      << "| method | params | frame ms | frame q1-q3 | precompute ms | precompute q1-q3 | total ms | mae | rmse | "
+      << "| method | params | frame ms | frame q1-q3 (min-max) | precompute ms | precompute q1-q3 (min-max) | total ms | mae | rmse | "
          "p99 | penumbra mae | irr mae |\n"
       << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
     for (const BenchRow& r : sr) {
@@ -284,13 +316,14 @@ std::string formatMarkdown(const std::vector<BenchRow>& rows, const std::vector<
       const char* unresolved = r.resolved ? "" : " (within reference error)";
       const bool irr = r.estimates == Quantity::kIrradianceRatio;
       o << "| " << r.method << " | " << r.params << " | " << fmtMs(r.frameMs) << " | "
-        << fmtRange(r.frameMsQ1, r.frameMsQ3) << " | " << fmtMs(r.precomputeMs) << " | "
-        << fmtRange(r.precomputeMsQ1, r.precomputeMsQ3) << " | " << fmtMs(r.totalMs) << " | " << fmtErr(r.err.mae)
+        << fmtSpread(r.frameMsQ1, r.frameMsQ3, r.frameMsMin, r.frameMsMax) << " | " << fmtMs(r.precomputeMs) << " | "
+        << fmtSpread(r.precomputeMsQ1, r.precomputeMsQ3, r.precomputeMsMin, r.precomputeMsMax) << " | "
+        << fmtMs(r.totalMs) << " | " << fmtErr(r.err.mae)
         << (irr ? "" : unresolved) << " | " << fmtErr(r.err.rmse) << " | " << fmtErr(r.err.p99) << " | "
         << fmtErr(r.err.penumbraMae) << " | " << fmtErr(r.err.irrMae) << (irr ? unresolved : "") << " |\n";
     }
     o << "\nBest method per frame budget (lowest error against what it estimates whose median frame fits; runs "
-         "of equal error, or both within the reference error, whose frame q1-q3 overlap are a tie within "
+         "of equal error, or both within the reference error, whose frame min-max overlap are a tie within "
          "noise):\n\n";
     int previous = -1;
     double previousBudget = 0.0;
@@ -308,10 +341,10 @@ std::string formatMarkdown(const std::vector<BenchRow>& rows, const std::vector<
       if (!ties.empty()) {
         o << "; a tie within noise with";
         for (size_t k = 0; k < ties.size(); ++k) o << (k ? ", " : " ") << runName(sr[ties[k]]);
-        o << " (frame q1-q3 overlap)";
+        o << " (frame min-max overlap)";
       }
-      if (std::isfinite(r.frameMsQ3) && r.frameMsQ3 > budget)
-        o << "; fits within noise only: its q3 is " << fmtMs(r.frameMsQ3) << " ms";
+      if (hasFrameSpread(r) && frameRange(r).hi > budget)
+        o << "; fits within noise only: its frame range reaches " << fmtMs(frameRange(r).hi) << " ms";
       if (previous >= 0 && previous != b && !r.resolved && !sr[previous].resolved)
         o << "; as accurate as the reference can tell, like the " << fmtMs(previousBudget) << " ms pick";
       else if (previous >= 0 && previous != b)
@@ -360,7 +393,7 @@ std::vector<std::string> seriesOrder(const std::vector<BenchRow>& rows) {
 std::string formatSvgPlot(const std::string& scene, const std::vector<BenchRow>& rows) {
   const double W = 760, H = 500, left = 80, right = 200, top = 40, bottom = 60;
   const double pw = W - left - right, ph = H - top - bottom;
-  // Decades covering the positive values (the frame times' quartiles included); non-positive
+  // Decades covering the positive values (the frame ranges included); non-positive
   // ones sit on the lower edge.
   std::vector<double> times, errors;
   for (const BenchRow& r : rows) {
@@ -425,16 +458,22 @@ std::string formatSvgPlot(const std::string& scene, const std::vector<BenchRow>&
     std::snprintf(hex, sizeof hex, "#%06x", seriesColourRgb(std::find(series.begin(), series.end(), s) - series.begin()));
     return std::string(hex);
   };
-  // Error bars: the frame time's q1 to q3 over the repetitions, with end caps.
+  // Error bars: the frame range over the repetitions (fastest to slowest, what rankings go by)
+  // with end caps, and q1 to q3 drawn thick.
   size_t bars = 0;
   for (const BenchRow& r : rows) {
-    if (!std::isfinite(r.frameMsQ1) || !std::isfinite(r.frameMsQ3)) continue;
+    if (!hasFrameSpread(r)) continue;
     const MsRange range = frameRange(r);
     const double y = yOf(r), xa = px(range.lo), xb = px(range.hi);
-    o << "<path class=\"error-bar\" fill=\"none\" stroke=\"" << colour(r.series) << "\" stroke-width=\"1.2\" d=\"M"
-      << num(xa) << " " << num(y) << " H" << num(xb) << " M" << num(xa) << " " << num(y - 5) << " V" << num(y + 5)
-      << " M" << num(xb) << " " << num(y - 5) << " V" << num(y + 5) << "\"><title>" << xmlEscape(runName(r))
-      << ": frame q1-q3 " << fmtRange(r.frameMsQ1, r.frameMsQ3) << " ms</title></path>\n";
+    o << "<g class=\"error-bar\" fill=\"none\" stroke=\"" << colour(r.series) << "\"><title>" << xmlEscape(runName(r))
+      << ": frame min-max " << fmtMs(range.lo) << "-" << fmtMs(range.hi) << " ms, q1-q3 "
+      << fmtRange(r.frameMsQ1, r.frameMsQ3) << " ms</title><path stroke-width=\"1\" d=\"M" << num(xa) << " " << num(y)
+      << " H" << num(xb) << " M" << num(xa) << " " << num(y - 5) << " V" << num(y + 5) << " M" << num(xb) << " "
+      << num(y - 5) << " V" << num(y + 5) << "\"/>";
+    if (std::isfinite(r.frameMsQ1) && std::isfinite(r.frameMsQ3))
+      o << "<path stroke-width=\"3\" d=\"M" << num(px(std::max(asPrinted(r.frameMsQ1), range.lo))) << " " << num(y)
+        << " H" << num(px(std::min(asPrinted(r.frameMsQ3), range.hi))) << "\"/>";
+    o << "</g>\n";
     ++bars;
   }
   // Points: squares (circles mark the Pareto front only).
@@ -475,7 +514,7 @@ std::string formatSvgPlot(const std::string& scene, const std::vector<BenchRow>&
   if (bars > 0)
     o << "<path d=\"M" << left + pw + 16 << " " << ly + 23 << " h10 M" << left + pw + 16 << " " << ly + 19 << " v8 M"
       << left + pw + 26 << " " << ly + 19 << " v8\" stroke=\"black\"/><text x=\"" << left + pw + 32 << "\" y=\""
-      << ly + 27 << "\">frame time q1-q3</text>\n";
+      << ly + 27 << "\">frame time min-max, q1-q3 thick</text>\n";
   o << "</svg>\n";
   return o.str();
 }

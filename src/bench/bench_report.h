@@ -28,10 +28,13 @@ struct BenchRow {
   double precomputeMs = 0.0;  // GPU: renderer.precompute(); CPU: BVH and depth images
   double frameMs = 0.0;       // GPU: median frame; CPU: tracing
   double totalMs = 0.0;       // precompute + one frame (or the trace), per repetition
-  // The spread over the repetitions: first and third quartiles (core/percentile.h). NaN when
-  // not measured (a hand-made row): the median alone is then its range.
+  // The spread over the repetitions: first and third quartiles (core/percentile.h), and the
+  // fastest and slowest repetition (the range rankings go by: frameRange). NaN when not
+  // measured (a hand-made row, an older file): the median alone is then its range.
   double precomputeMsQ1 = kNoQuartile, precomputeMsQ3 = kNoQuartile;
   double frameMsQ1 = kNoQuartile, frameMsQ3 = kNoQuartile;
+  double precomputeMsMin = kNoQuartile, precomputeMsMax = kNoQuartile;
+  double frameMsMin = kNoQuartile, frameMsMax = kNoQuartile;
   double layersMean = 0.0;    // LAM layers per covered texel (lam), else 0
   ErrorMetrics err;
   // The reference's own error on this scene (BenchInfo::referenceError), and whether this
@@ -89,23 +92,30 @@ inline bool isResolved(const BenchRow& r, double referenceError) { return scoreE
 inline double referenceErrorEstimate(double maeBetweenReferences) { return maeBetweenReferences / std::sqrt(2.0); }
 
 // A run's one-line description, as the plots' tooltips give it: "lam N=64 size=512: 12.3 ms
-// (q1-q3 11.0-14.0), mae 0.0123 against ATT".
+// (q1-q3 11.0-14.0, min-max 10.2-15.1), mae 0.0123 against ATT".
 std::string describeRun(const BenchRow& r);
 
 // Numbers as the CSV writes them (6 significant digits), and the value read back from that.
 std::string csvNumber(double v);
 double asPrinted(double v);
 
-// Frame times within the noise: a row's frame_ms range is its interquartile range
-// [frame_ms_q1, frame_ms_q3] as printed (the median alone when the quartiles are NaN). One row
-// is faster than another only when its range lies wholly below the other's; rows whose ranges
-// overlap are a tie within noise and never ranked by time.
+// Frame times within the noise: a row's frame range is the range of its repetitions
+// [frame_ms_min, frame_ms_max] as printed; [frame_ms_q1, frame_ms_q3] for a file from before
+// the extremes were written; the median alone when neither was measured. One row is faster
+// than another only when its range lies wholly below the other's; rows whose ranges overlap
+// are a tie within noise and never ranked by time.
+// Why the extremes, not the quartiles: with 5 repetitions each, two runs of the same work have
+// disjoint q1-q3 ranges 1 time in 5, but disjoint ranges only when all 5 of one run's
+// repetitions are below all 5 of the other's, which happens 2 times in C(10, 5) = 252 (the
+// Mann-Whitney test at its strictest outcome; tests/bench/sweep_report_test.cpp measures both).
 struct MsRange {
   double lo = 0.0, hi = 0.0;
 };
 MsRange frameRange(const BenchRow& r);
-bool clearlyFaster(const BenchRow& a, const BenchRow& b);  // a's range wholly below b's
-bool tieWithinNoise(const BenchRow& a, const BenchRow& b);  // the ranges overlap
+MsRange precomputeRange(const BenchRow& r);  // the same for precompute_ms
+bool hasFrameSpread(const BenchRow& r);      // frameRange is more than the median alone
+bool clearlyFaster(const BenchRow& a, const BenchRow& b);  // a's frame range wholly below b's
+bool tieWithinNoise(const BenchRow& a, const BenchRow& b);  // the frame ranges overlap
 
 // Indices of the rows no other row dominates, ordered by frame_ms then score error. Row j
 // dominates row i when j's score error (as printed) is no worse, j is not clearly slower, and
@@ -137,8 +147,9 @@ uint32_t seriesColourRgb(size_t i);
 // The series of `rows` in order of first appearance.
 std::vector<std::string> seriesOrder(const std::vector<BenchRow>& rows);
 
-// results.csv: one line per row; its last columns, series and estimates (quantityName), came
-// after the others, which keep their order (readers go by column name).
+// results.csv: one line per row; its last columns, series and estimates (quantityName), then
+// frame_ms_min, frame_ms_max, precompute_ms_min and precompute_ms_max, came after the others,
+// which keep their order (readers go by column name).
 std::string formatCsv(const std::vector<BenchRow>& rows);
 // The rows of a results.csv split into fields (a header and rows), read by column name: what
 // formatCsv wrote, as printed. Columns it lacks keep BenchRow's defaults (an older file: series
@@ -149,8 +160,9 @@ std::string formatRatios(const std::vector<SpeedRatios>& ratios, const BenchInfo
 std::string formatMarkdown(const std::vector<BenchRow>& rows, const std::vector<SpeedRatios>& ratios,
                            const BenchInfo& info);
 // Log-log score error against frame_ms for the rows of one scene, with the Pareto front; each
-// point has a horizontal error bar from frame_ms_q1 to frame_ms_q3 (an SVG path of class
-// "error-bar"). A series that estimates the irradiance ratio says so in the legend.
+// point has a horizontal error bar (an SVG group of class "error-bar"): a thin line with end
+// caps over its frame range (the fastest to the slowest repetition), a thick one from q1 to q3.
+// A series that estimates the irradiance ratio says so in the legend.
 std::string formatSvgPlot(const std::string& scene, const std::vector<BenchRow>& rows);
 
 // Writes `text` to `path` under a temporary name, then renames it into place.

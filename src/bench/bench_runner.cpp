@@ -108,6 +108,10 @@ void setTimes(BenchRow& row, const std::vector<RepetitionTimes>& reps) {
   row.frameMs = f.median;
   row.frameMsQ1 = f.q1;
   row.frameMsQ3 = f.q3;
+  row.precomputeMsMin = p.min;
+  row.precomputeMsMax = p.max;
+  row.frameMsMin = f.min;
+  row.frameMsMax = f.max;
   row.totalMs = median(total);
 }
 

@@ -40,7 +40,7 @@ double median(std::vector<double> v) { return interpolatedQuantile(std::move(v),
 Quartiles quartiles(std::vector<double> v) {
   if (v.empty()) return {};
   std::sort(v.begin(), v.end());
-  return {sortedQuantile(v, 0.25), sortedQuantile(v, 0.5), sortedQuantile(v, 0.75)};
+  return {sortedQuantile(v, 0.25), sortedQuantile(v, 0.5), sortedQuantile(v, 0.75), v.front(), v.back()};
 }
 
 }  // namespace penumbra

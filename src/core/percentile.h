@@ -18,9 +18,11 @@ double interpolatedQuantile(std::vector<double> values, double q);
 double median(std::vector<double> values);
 
 // The first quartile, the median and the third quartile (interpolatedQuantile at 0.25, 0.5,
-// 0.75): q1 <= median <= q3, and q3 - q1 is the interquartile range. All 0 if empty.
+// 0.75), and the extremes: min <= q1 <= median <= q3 <= max, and q3 - q1 is the interquartile
+// range. All 0 if empty.
 struct Quartiles {
   double q1 = 0.0, median = 0.0, q3 = 0.0;
+  double min = 0.0, max = 0.0;
 };
 Quartiles quartiles(std::vector<double> values);
 

@@ -137,7 +137,7 @@ AccuracyPlot layoutAccuracyPlot(const std::vector<BenchRow>& rows, const PlotRec
     pt.row = i;
     pt.x = p.map.px(r.frameMs);
     pt.y = p.map.py(bench::scoreError(r));
-    pt.hasBar = std::isfinite(r.frameMsQ1) && std::isfinite(r.frameMsQ3);
+    pt.hasBar = bench::hasFrameSpread(r);
     const bench::MsRange range = bench::frameRange(r);
     pt.barLo = pt.hasBar ? p.map.px(range.lo) : pt.x;
     pt.barHi = pt.hasBar ? p.map.px(range.hi) : pt.x;

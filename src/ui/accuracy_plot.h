@@ -1,7 +1,7 @@
 // The accuracy panel's plot as geometry, GL-free: bench rows -> log-log points, bars, front, marker.
 //
 // The previewer's "Accuracy vs time" panel draws `penumbra bench --quick`'s results.csv as the
-// bench's SVG does (score error against frame time, log-log, each run's frame q1-q3 bar, the
+// bench's SVG does (score error against frame time, log-log, each run's frame min-max bar, the
 // Pareto front), plus a marker where the current settings sit: their live frame time across,
 // their error up (the bench's row for the same method and params, or an estimate from the
 // same series). Everything here is plain numbers in pixels; bench_panel.cpp draws it.
@@ -38,8 +38,9 @@ struct PlotTick {
   std::string label;
 };
 
-// One bench row drawn: its point at (median frame_ms, score error) and its frame time's q1-q3
-// bar (barLo..barHi across, at y; hasBar false without quartiles).
+// One bench row drawn: its point at (median frame_ms, score error) and its frame range's bar
+// (bench::frameRange: fastest to slowest repetition; barLo..barHi across, at y; hasBar false
+// without a measured spread).
 struct PlotPoint {
   size_t row = 0;  // index into AccuracyPlot::rows
   float x = 0.0f, y = 0.0f;

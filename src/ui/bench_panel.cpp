@@ -59,7 +59,7 @@ void drawPlot(const FrameInfo& info) {
   dl->AddRect(lo, hi, kLabel);
   // "What does 10 more ms buy": a faint line that much to the right of the current settings.
   if (p.marker.shown) dl->AddLine(ImVec2(p.marker.moreX, lo.y), ImVec2(p.marker.moreX, hi.y), IM_COL32(255, 220, 60, 90));
-  // Frame q1-q3 bars with end caps, then the points, the front, the marker.
+  // Frame range bars (fastest to slowest repetition) with end caps, then the points, the front, the marker.
   for (const PlotPoint& pt : p.points) {
     if (!pt.hasBar) continue;
     const ImU32 c = colourOf(pt.rgb, 200);
@@ -119,7 +119,7 @@ void drawPlot(const FrameInfo& info) {
     ImGui::TextUnformatted(label.c_str());
   }
   ImGui::PushTextWrapPos(0.0f);
-  ImGui::TextDisabled("ringed, joined: Pareto front; bars: frame q1-q3; yellow cross: now, ringed: the nearest "
+  ImGui::TextDisabled("ringed, joined: Pareto front; bars: frame min-max over the repetitions; yellow cross: now, ringed: the nearest "
                       "run, line: %.0f ms more", kMoreMs);
   ImGui::TextUnformatted(m.label.c_str());
   if (!p.rows.empty())

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -44,6 +45,31 @@ int runPenumbra(const std::string& args, std::string* err = nullptr) {
   int status = std::system(cmd.c_str());
   if (err) *err = slurp(dir / "stderr");
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Runs penumbra twice at the same time, with args[0] and args[1] (two processes, so both share
+// whatever load the machine has), from the temp dir; both exit codes and stderrs.
+struct TwoRuns {
+  int rc[2] = {-1, -1};
+  std::string err[2];
+};
+TwoRuns runPenumbraTwiceAtOnce(const std::string (&args)[2]) {
+  const fs::path dir = tempDir();
+  std::string cmd;
+  for (int i = 0; i < 2; ++i) {
+    const std::string k = std::to_string(i);
+    cmd += "(cd '" + dir.string() + "' && env -u DISPLAY '" PENUMBRA_BINARY_DIR "/penumbra' " + args[i] +
+           " >stdout" + k + " 2>stderr" + k + "; echo $? >rc" + k + ") & ";
+  }
+  cmd += "wait";
+  (void)std::system(cmd.c_str());
+  TwoRuns out;
+  for (int i = 0; i < 2; ++i) {
+    const std::string rc = slurp(dir / ("rc" + std::to_string(i)));
+    out.rc[i] = rc.empty() ? -1 : std::atoi(rc.c_str());
+    out.err[i] = slurp(dir / ("stderr" + std::to_string(i)));
+  }
+  return out;
 }
 
 // RFC 4180 lines: fields split at commas outside double quotes, "" inside quotes is one ".
@@ -91,17 +117,12 @@ const std::vector<std::pair<std::string, std::string>> kQuickRuns = {
 const std::vector<std::string> kNumberColumns = {"precompute_ms", "frame_ms", "total_ms", "mae",
                                                  "rmse", "p99", "penumbra_mae", "irr_mae",
                                                  "frame_ms_q1", "frame_ms_q3", "precompute_ms_q1",
-                                                 "precompute_ms_q3"};
+                                                 "precompute_ms_q3", "frame_ms_min", "frame_ms_max",
+                                                 "precompute_ms_min", "precompute_ms_max"};
 
-}  // namespace
-
-TEST(Bench, QuickRunWritesConsistentResults) {
-  fs::path scene = writeTinyScene();
-  fs::path out = tempDir() / "out";
-  fs::remove_all(out);
-  std::string err;
-  ASSERT_EQ(runPenumbra("bench --quick --out '" + out.string() + "' '" + scene.string() + "'", &err), 0) << err;
-
+// One quick run's folder, checked as a user reads it: every row there once, finite, inside its
+// spread; the markdown, ratios, plot and difference images consistent with the CSV.
+void checkQuickRun(const fs::path& out) {
   auto csv = parseCsv(slurp(out / "results.csv"));
   ASSERT_GE(csv.size(), 2u);
   std::map<std::string, size_t> col;
@@ -129,8 +150,13 @@ TEST(Bench, QuickRunWritesConsistentResults) {
     EXPECT_LE(v["p99"], 1.0);
     EXPECT_GE(v["rmse"], v["mae"] * (1.0 - 1e-5)) << key.first << " " << key.second;
     EXPECT_FALSE(r[col["device"]].empty());
-    // Every run timed in 5 interleaved repetitions: the medians sit inside their quartiles.
+    // Every run timed in 5 interleaved repetitions: the medians sit inside their quartiles, and
+    // those inside the extremes.
     EXPECT_EQ(r[col.at("repetitions")], "5") << key.first << " " << key.second;
+    EXPECT_LE(v["frame_ms_min"], v["frame_ms_q1"]) << key.first << " " << key.second;
+    EXPECT_LE(v["frame_ms_q3"], v["frame_ms_max"]) << key.first << " " << key.second;
+    EXPECT_LE(v["precompute_ms_min"], v["precompute_ms_q1"]) << key.first << " " << key.second;
+    EXPECT_LE(v["precompute_ms_q3"], v["precompute_ms_max"]) << key.first << " " << key.second;
     EXPECT_LE(v["frame_ms_q1"], v["frame_ms"]) << key.first << " " << key.second;
     EXPECT_LE(v["frame_ms"], v["frame_ms_q3"]) << key.first << " " << key.second;
     EXPECT_LE(v["precompute_ms_q1"], v["precompute_ms"]) << key.first << " " << key.second;
@@ -149,8 +175,8 @@ TEST(Bench, QuickRunWritesConsistentResults) {
     mae[key] = v["mae"];
     bench::BenchRow b;
     b.frameMs = v["frame_ms"];
-    b.frameMsQ1 = v["frame_ms_q1"];
-    b.frameMsQ3 = v["frame_ms_q3"];
+    b.frameMsMin = v["frame_ms_min"];
+    b.frameMsMax = v["frame_ms_max"];
     b.err.mae = score;  // the error it is ranked by
     parsed.push_back(b);
   }
@@ -177,17 +203,17 @@ TEST(Bench, QuickRunWritesConsistentResults) {
   EXPECT_NE(svg.find("<svg"), std::string::npos);
   EXPECT_NE(svg.find("</svg>"), std::string::npos);
   // The Pareto front recomputed here from the CSV, by its definition: j dominates i when its
-  // score error (mae for an ATT run) is no worse, its frame q1-q3 is not wholly above i's, and it
-  // is either wholly below (clearly faster) or has a lower score. Frame times within each
-  // other's noise never decide.
+  // score error (mae for an ATT run) is no worse, its frame range (fastest to slowest
+  // repetition) is not wholly above i's, and it is either wholly below (clearly faster) or has a
+  // lower score. Frame times within each other's noise never decide.
   size_t front = 0;
   for (size_t i = 0; i < parsed.size(); ++i) {
     bool dominated = false;
     for (size_t j = 0; j < parsed.size(); ++j) {
       const bench::BenchRow &a = parsed[i], &b = parsed[j];
       const double ei = a.err.mae, ej = b.err.mae;
-      const bool jFaster = std::max(b.frameMsQ3, b.frameMs) < std::min(a.frameMsQ1, a.frameMs);
-      const bool jSlower = std::max(a.frameMsQ3, a.frameMs) < std::min(b.frameMsQ1, b.frameMs);
+      const bool jFaster = b.frameMsMax < a.frameMsMin;
+      const bool jSlower = a.frameMsMax < b.frameMsMin;
       dominated |= j != i && ej <= ei && !jSlower && (jFaster || ej < ei);
     }
     front += !dominated;
@@ -202,7 +228,72 @@ TEST(Bench, QuickRunWritesConsistentResults) {
     std::string bytes = slurp(png);
     EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << png;
   }
-  if (!HasFailure()) fs::remove_all(out);  // kept for a look when something failed
+}
+
+// The rows of a results.csv by (method, params), each a column -> field map.
+std::map<std::pair<std::string, std::string>, std::map<std::string, std::string>> rowsByRun(const fs::path& csvPath) {
+  const auto csv = parseCsv(slurp(csvPath));
+  std::map<std::pair<std::string, std::string>, std::map<std::string, std::string>> out;
+  if (csv.empty()) return out;
+  for (size_t r = 1; r < csv.size(); ++r) {
+    std::map<std::string, std::string> fields;
+    for (size_t c = 0; c < csv[0].size() && c < csv[r].size(); ++c) fields[csv[0][c]] = csv[r][c];
+    out[{fields["method"], fields["params"]}] = fields;
+  }
+  return out;
+}
+
+}  // namespace
+
+// Two quick benches of the same scene, run at the same time: each writes consistent files, and
+// they agree per row. The errors are deterministic, so equal to the digit. A time agrees when
+// the two runs' ranges (fastest to slowest repetition, what the bench ranks by) overlap: the
+// bench's own rule does not call the run faster than itself. For independent repetitions that
+// rule parts the same work 2 times in 252 (sweep_report_test measures it), so of the 18 times
+// compared here (frame and precompute of 9 runs) 3 or more part by chance 4 times in 10,000;
+// that is the limit. A bench whose timings did not repeat (a warm-up counted in one
+// repetition, a cache kept between runs, times from another run's work) fails it.
+TEST(Bench, TwoQuickRunsAtOnceAreConsistentAndAgreePerRow) {
+  const fs::path scene = writeTinyScene(), dir = tempDir();
+  const fs::path out[2] = {dir / "out0", dir / "out1"};
+  for (const fs::path& o : out) fs::remove_all(o);
+  const TwoRuns runs = runPenumbraTwiceAtOnce({"bench --quick --out '" + out[0].string() + "' '" + scene.string() + "'",
+                                               "bench --quick --out '" + out[1].string() + "' '" + scene.string() + "'"});
+  for (int i = 0; i < 2; ++i) ASSERT_EQ(runs.rc[i], 0) << runs.err[i];
+  for (int i = 0; i < 2; ++i) {
+    SCOPED_TRACE(out[i].string());
+    ASSERT_NO_FATAL_FAILURE(checkQuickRun(out[i]));
+  }
+
+  const auto a = rowsByRun(out[0] / "results.csv"), b = rowsByRun(out[1] / "results.csv");
+  ASSERT_EQ(a.size(), kQuickRuns.size());
+  ASSERT_EQ(b.size(), kQuickRuns.size());
+  int parted = 0, compared = 0;
+  for (const auto& [run, ra] : a) {
+    const std::string name = run.first + " " + run.second;
+    ASSERT_TRUE(b.count(run)) << name;
+    const auto& rb = b.at(run);
+    for (const char* c : {"mae", "rmse", "p99", "penumbra_mae", "irr_mae", "ref_mae", "pixels", "resolved"})
+      EXPECT_EQ(ra.at(c), rb.at(c)) << c << " of " << name;
+    for (const std::string t : {"frame_ms", "precompute_ms"}) {
+      auto num = [&](const std::map<std::string, std::string>& r, const std::string& c) {
+        return std::strtod(r.at(c).c_str(), nullptr);
+      };
+      const double loA = num(ra, t + "_min"), hiA = num(ra, t + "_max"), loB = num(rb, t + "_min"),
+                   hiB = num(rb, t + "_max");
+      ASSERT_TRUE(std::isfinite(loA) && std::isfinite(hiA) && std::isfinite(loB) && std::isfinite(hiB)) << name;
+      EXPECT_LE(loA, num(ra, t + "_q1"));
+      EXPECT_GE(hiA, num(ra, t + "_q3"));
+      ++compared;
+      if (hiA < loB || hiB < loA) {
+        ++parted;
+        std::printf("parted: %s %s %g-%g against %g-%g ms\n", name.c_str(), t.c_str(), loA, hiA, loB, hiB);
+      }
+    }
+  }
+  EXPECT_EQ(compared, 18);
+  EXPECT_LE(parted, 2) << "of " << compared << " times, " << parted << " told the same work apart";
+  if (!HasFailure()) fs::remove_all(dir);  // kept for a look when something failed
 }
 
 TEST(Bench, MissingSceneIsExitTwoWithOneLine) {

@@ -84,6 +84,10 @@ TEST(BenchRunner, RepetitionsAreInterleavedAndSpreadIsOrdered) {
     EXPECT_LE(r.frameMs, r.frameMsQ3);
     EXPECT_LE(r.precomputeMsQ1, r.precomputeMs);
     EXPECT_LE(r.precomputeMs, r.precomputeMsQ3);
+    EXPECT_LE(r.frameMsMin, r.frameMsQ1);
+    EXPECT_LE(r.frameMsQ3, r.frameMsMax);
+    EXPECT_LE(r.precomputeMsMin, r.precomputeMsQ1);
+    EXPECT_LE(r.precomputeMsQ3, r.precomputeMsMax);
     EXPECT_GE(r.precomputeMsQ1, 0.0);
     EXPECT_GT(r.totalMs, 0.0);
     EXPECT_TRUE(std::isfinite(r.err.mae));

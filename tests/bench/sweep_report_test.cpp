@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <random>
 #include <set>
 #include <string>
 
@@ -39,6 +41,14 @@ BenchRow timed(const char* params, double ms, double q1, double q3, double mae) 
   r.frameMsQ1 = q1;
   r.frameMsQ3 = q3;
   r.err.mae = mae;
+  return r;
+}
+
+// The same with its fastest and slowest repetitions.
+BenchRow timed(const char* params, double ms, double q1, double q3, double lo, double hi, double mae) {
+  BenchRow r = timed(params, ms, q1, q3, mae);
+  r.frameMsMin = lo;
+  r.frameMsMax = hi;
   return r;
 }
 
@@ -113,6 +123,10 @@ TEST(BenchTimes, MediansAndQuartilesOverRepetitions) {
   EXPECT_EQ(r.precomputeMs, 3.0);
   EXPECT_EQ(r.precomputeMsQ3, 4.0);
   EXPECT_EQ(r.totalMs, 11.0);
+  EXPECT_EQ(r.frameMsMin, 6.0);
+  EXPECT_EQ(r.frameMsMax, 30.0);
+  EXPECT_EQ(r.precomputeMsMin, 1.0);
+  EXPECT_EQ(r.precomputeMsMax, 5.0);
 }
 
 TEST(BenchRanking, OverlappingRangesAreATie) {
@@ -127,6 +141,51 @@ TEST(BenchRanking, OverlappingRangesAreATie) {
   // Without quartiles the median is the range: the old comparison.
   BenchRow p = timed("p", 5, kNoQuartile, kNoQuartile, 0.1), q = timed("q", 6, kNoQuartile, kNoQuartile, 0.1);
   EXPECT_TRUE(clearlyFaster(p, q));
+  // With the extremes measured they are the range: quartiles 9-10 and 11-12 are disjoint, but
+  // a repetition of f (13) was slower than one of g (10.5), so it is a tie.
+  const BenchRow f = timed("f", 9.5, 9, 10, 8, 13, 0.1), g = timed("g", 11.5, 11, 12, 10.5, 14, 0.1);
+  EXPECT_TRUE(tieWithinNoise(f, g));
+  EXPECT_EQ(frameRange(f).lo, 8.0);
+  EXPECT_EQ(frameRange(f).hi, 13.0);
+  // Every repetition of h below every one of g: faster.
+  EXPECT_TRUE(clearlyFaster(timed("h", 7, 6.5, 7.5, 6, 8, 0.1), g));
+}
+
+// Two runs of the same work: how often does each rule call one faster than the other? Every
+// run is 5 repetitions drawn from one distribution (log-normal, 20% spread, one repetition in
+// 10 slowed 2x by a neighbour's burst), the rows built by setTimes as the bench builds them.
+// For independent repetitions the min-max rule's rate is exactly 2 / C(10, 5) = 2 / 252 for
+// any continuous distribution (the 5 lowest of the 10 all from one run); the q1-q3 rule the
+// bench used before called the same work faster about 1 time in 5.
+TEST(BenchRanking, IdenticalWorkIsCalledFasterAtTheRankTestsRateOnly) {
+  std::mt19937_64 rng(14);
+  std::normal_distribution<double> spread(0.0, 0.2);
+  std::uniform_real_distribution<double> burst(0.0, 1.0);
+  auto run = [&](double scale) {
+    std::vector<RepetitionTimes> reps(5);
+    for (RepetitionTimes& t : reps) t.frameMs = scale * std::exp(spread(rng)) * (burst(rng) < 0.1 ? 2.0 : 1.0);
+    BenchRow r = timed("x", 0, 0, 0, 0.1);
+    setTimes(r, reps);
+    return r;
+  };
+  const int pairs = 20000;
+  int byRange = 0, byQuartiles = 0, distinctCalled = 0;
+  for (int i = 0; i < pairs; ++i) {
+    BenchRow a = run(10.0), b = run(10.0);
+    byRange += !tieWithinNoise(a, b);
+    a.frameMsMin = a.frameMsMax = b.frameMsMin = b.frameMsMax = kNoQuartile;  // the quartiles alone
+    byQuartiles += !tieWithinNoise(a, b);
+    // Work 3x apart is told apart in most pairs: all but those where a burst slowed the faster
+    // run past the slower one's fastest repetition.
+    const BenchRow fast = run(10.0), slow = run(30.0);
+    distinctCalled += clearlyFaster(fast, slow);
+  }
+  const double p = 2.0 / 252.0, sd = std::sqrt(pairs * p * (1.0 - p));
+  EXPECT_NEAR(byRange, pairs * p, 5.0 * sd) << "min-max rule: " << byRange << " of " << pairs;
+  EXPECT_GT(byQuartiles, pairs / 10) << "q1-q3 rule: " << byQuartiles << " of " << pairs;
+  EXPECT_GT(distinctCalled, pairs * 80 / 100) << distinctCalled << " of " << pairs;
+  std::printf("same work called apart: min-max rule %d, q1-q3 rule %d of %d pairs; 3x apart told apart: %d\n", byRange,
+              byQuartiles, pairs, distinctCalled);
 }
 
 TEST(BenchRanking, ParetoFrontIgnoresTimeDifferencesWithinNoise) {
@@ -170,9 +229,10 @@ TEST(BenchRanking, BudgetPicksThatTieWithinNoiseSaySo) {
   std::vector<BenchRow> errors = {timed("N=16", 40, 35, 60, 0.02), timed("N=64", 50, 45, 70, 0.01)};
   EXPECT_EQ(bestWithinBudget(errors, 100.0), 1);
   EXPECT_TRUE(tiesWithinBudget(errors, 100.0, 1).empty());
-  // A pick whose median fits but whose q3 does not is flagged.
-  std::vector<BenchRow> edge = {timed("N=16", 9, 8, 12, 0.02)};
-  EXPECT_NE(formatMarkdown(edge, {}, BenchInfo{}).find("fits within noise only: its q3 is 12.0 ms"), std::string::npos);
+  // A pick whose median fits but whose range does not is flagged.
+  std::vector<BenchRow> edge = {timed("N=16", 9, 8, 9.5, 7, 12, 0.02)};
+  EXPECT_NE(formatMarkdown(edge, {}, BenchInfo{}).find("fits within noise only: its frame range reaches 12.0 ms"),
+            std::string::npos);
 }
 
 TEST(BenchReport, CsvHasTheSpreadColumnsBesideTheMedians) {
@@ -181,6 +241,10 @@ TEST(BenchReport, CsvHasTheSpreadColumnsBesideTheMedians) {
   r.precomputeMs = 100.0;
   r.precomputeMsQ1 = 90.0;
   r.precomputeMsQ3 = 120.0;
+  r.frameMsMin = 6.5;
+  r.frameMsMax = 11.0;
+  r.precomputeMsMin = 85.0;
+  r.precomputeMsMax = 150.0;
   const std::string csv = formatCsv({r});
   const std::string header = csv.substr(0, csv.find('\n'));
   EXPECT_NE(header.find(",repetitions,precompute_ms,precompute_ms_q1,precompute_ms_q3,frame_ms,frame_ms_q1,"
@@ -193,21 +257,36 @@ TEST(BenchReport, CsvHasTheSpreadColumnsBesideTheMedians) {
                         "device", "clock", "diff"})
     EXPECT_NE(("," + header + ",").find("," + std::string(c) + ","), std::string::npos) << c;
   EXPECT_NE(csv.find(",5,100,90,120,8,7,9.5,"), std::string::npos) << csv;
+  // The extremes close the line, after series and estimates.
+  EXPECT_NE(header.find(",series,estimates,frame_ms_min,frame_ms_max,precompute_ms_min,precompute_ms_max"),
+            std::string::npos)
+      << header;
+  EXPECT_NE(csv.find(",att,6.5,11,85,150\n"), std::string::npos) << csv;
 }
 
 TEST(BenchReport, SvgDrawsOneErrorBarPerTimedRow) {
-  std::vector<BenchRow> rows = {timed("a", 10, 9, 12, 0.05), timed("b", 100, 80, 130, 0.01),
+  std::vector<BenchRow> rows = {timed("a", 10, 9, 12, 0.05), timed("b", 100, 80, 130, 70, 200, 0.01),
                                 timed("c", 1, kNoQuartile, kNoQuartile, 0.2)};
   const std::string svg = formatSvgPlot("s", rows);
-  EXPECT_EQ(countOf(svg, "class=\"error-bar\""), 2u);  // c has no quartiles: no bar
-  EXPECT_NE(svg.find("frame q1-q3 80.0-130 ms"), std::string::npos);
-  EXPECT_NE(svg.find("frame time q1-q3"), std::string::npos);  // the legend
-  // Its ends: q1 and q3 on the log axis (decades 1 to 1000 over 480 px from x = 80).
-  const double px80 = 80 + (std::log10(80.0) - 0) / 3 * 480, px130 = 80 + std::log10(130.0) / 3 * 480;
-  char want[64];
-  std::snprintf(want, sizeof want, "M%.1f", px80);
-  EXPECT_NE(svg.find(want), std::string::npos) << want;
-  std::snprintf(want, sizeof want, "H%.1f", px130);
+  EXPECT_EQ(countOf(svg, "class=\"error-bar\""), 2u);  // c has no spread: no bar
+  EXPECT_NE(svg.find("frame min-max 70.0-200 ms, q1-q3 80.0-130 ms"), std::string::npos);
+  EXPECT_NE(svg.find("frame time min-max, q1-q3 thick"), std::string::npos);  // the legend
+  // b's thin bar spans min to max, its thick one q1 to q3, on the log axis (decades 1 to 1000
+  // over 480 px from x = 80).
+  auto px = [](double ms) { return 80 + std::log10(ms) / 3 * 480; };
+  char want[96];
+  std::snprintf(want, sizeof want, "M%.1f", px(70));
+  const size_t thinAt = svg.find(std::string("<path stroke-width=\"1\" d=\"") + want);
+  EXPECT_NE(thinAt, std::string::npos) << want;
+  std::snprintf(want, sizeof want, " H%.1f ", px(200));
+  EXPECT_NE(svg.find(want, thinAt), std::string::npos) << want;
+  std::snprintf(want, sizeof want, "<path stroke-width=\"3\" d=\"M%.1f", px(80));
+  const size_t thickAt = svg.find(want);
+  EXPECT_NE(thickAt, std::string::npos) << want;
+  std::snprintf(want, sizeof want, " H%.1f\"", px(130));
+  EXPECT_NE(svg.find(want, thickAt), std::string::npos) << want;
+  // a, from an older file (quartiles only): its range is q1-q3.
+  std::snprintf(want, sizeof want, "<path stroke-width=\"1\" d=\"M%.1f", px(9));
   EXPECT_NE(svg.find(want), std::string::npos) << want;
 }
 
@@ -322,7 +401,8 @@ TEST(BenchScore, SvgPlotsTheIrradianceRunAtItsIrradianceError) {
 }
 
 TEST(BenchReport, CsvNamesWhatEachRunEstimatesAndReadsBack) {
-  BenchRow a = timed("N=64 size=512", 8.0, 7.0, 9.5, 0.01);
+  BenchRow a = timed("N=64 size=512", 8.0, 7.0, 9.5, 6.25, 12.0, 0.01);
+  a.precomputeMsMin = 3.5;
   a.err.irrMae = 0.02;
   a.refMae = 0.004;
   a.resolved = true;
@@ -335,18 +415,24 @@ TEST(BenchReport, CsvNamesWhatEachRunEstimatesAndReadsBack) {
   // The new columns come last; the old ones keep their places (scene first, diff before them).
   ASSERT_GE(header.size(), 3u);
   EXPECT_EQ(header[0], "scene");
-  EXPECT_EQ(header[header.size() - 3], "diff");
-  EXPECT_EQ(header[header.size() - 2], "series");
-  EXPECT_EQ(header.back(), "estimates");
-  EXPECT_EQ(lines[1].back(), "att");
-  EXPECT_EQ(lines[2].back(), "irradiance_ratio");
-  EXPECT_EQ(lines[2][header.size() - 2], "lam (irradiance)");
+  EXPECT_EQ(header[header.size() - 7], "diff");
+  EXPECT_EQ(header[header.size() - 6], "series");
+  EXPECT_EQ(header[header.size() - 5], "estimates");
+  EXPECT_EQ(header.back(), "precompute_ms_max");
+  EXPECT_EQ(lines[1][header.size() - 5], "att");
+  EXPECT_EQ(lines[2][header.size() - 5], "irradiance_ratio");
+  EXPECT_EQ(lines[2][header.size() - 6], "lam (irradiance)");
   // Read back by column name: what was written, as printed.
   const std::vector<BenchRow> back = rowsFromCsv(header, {lines[1], lines[2]});
   ASSERT_EQ(back.size(), 2u);
   EXPECT_EQ(back[0].params, "N=64 size=512");
   EXPECT_EQ(back[0].estimates, Quantity::kAtt);
   EXPECT_EQ(back[0].frameMsQ3, 9.5);
+  EXPECT_EQ(back[0].frameMsMin, 6.25);
+  EXPECT_EQ(back[0].frameMsMax, 12.0);
+  EXPECT_EQ(back[0].precomputeMsMin, 3.5);
+  EXPECT_TRUE(std::isnan(back[0].precomputeMsMax));  // not measured: written "nan", read back NaN
+  EXPECT_TRUE(std::isnan(back[1].frameMsMin));
   EXPECT_EQ(back[0].err.irrMae, 0.02);
   EXPECT_EQ(back[0].refMae, 0.004);
   EXPECT_TRUE(back[0].resolved);

@@ -21,6 +21,8 @@ TEST(Percentile, QuartilesByHand) {
   EXPECT_EQ(a.q1, 2.0);
   EXPECT_EQ(a.median, 3.0);
   EXPECT_EQ(a.q3, 4.0);  // the outlier 100 moves neither quartile
+  EXPECT_EQ(a.min, 1.0);
+  EXPECT_EQ(a.max, 100.0);  // but it is the maximum
   // Four values 10 20 30 40: q1 at position 0.75 (10 + 0.75 * 10), q3 at 2.25 (30 + 0.25 * 10).
   penumbra::Quartiles b = quartiles({40.0, 10.0, 30.0, 20.0});
   EXPECT_DOUBLE_EQ(b.q1, 17.5);
@@ -34,9 +36,12 @@ TEST(Percentile, QuartilesByHand) {
   penumbra::Quartiles one = quartiles({5.0});
   EXPECT_EQ(one.q1, 5.0);
   EXPECT_EQ(one.q3, 5.0);
+  EXPECT_EQ(one.min, 5.0);
+  EXPECT_EQ(one.max, 5.0);
   penumbra::Quartiles none = quartiles({});
   EXPECT_EQ(none.q1, 0.0);
   EXPECT_EQ(none.q3, 0.0);
+  EXPECT_EQ(none.max, 0.0);
 }
 
 TEST(Percentile, InterpolatedQuantileEnds) {
