@@ -103,9 +103,6 @@ MsRange rangeOf(double median, double lo, double hi, double q1, double q3) {
 MsRange frameRange(const BenchRow& r) {
   return rangeOf(r.frameMs, r.frameMsMin, r.frameMsMax, r.frameMsQ1, r.frameMsQ3);
 }
-MsRange precomputeRange(const BenchRow& r) {
-  return rangeOf(r.precomputeMs, r.precomputeMsMin, r.precomputeMsMax, r.precomputeMsQ1, r.precomputeMsQ3);
-}
 bool hasFrameSpread(const BenchRow& r) {
   return (std::isfinite(r.frameMsMin) && std::isfinite(r.frameMsMax)) ||
          (std::isfinite(r.frameMsQ1) && std::isfinite(r.frameMsQ3));

@@ -11,7 +11,7 @@
 
 namespace penumbra::bench {
 
-// A quartile not measured.
+// A quartile or extreme not measured.
 inline constexpr double kNoQuartile = std::numeric_limits<double>::quiet_NaN();
 
 // One method at one setting on one scene. Times in ms.
@@ -112,8 +112,7 @@ struct MsRange {
   double lo = 0.0, hi = 0.0;
 };
 MsRange frameRange(const BenchRow& r);
-MsRange precomputeRange(const BenchRow& r);  // the same for precompute_ms
-bool hasFrameSpread(const BenchRow& r);      // frameRange is more than the median alone
+bool hasFrameSpread(const BenchRow& r);  // frameRange is more than the median alone
 bool clearlyFaster(const BenchRow& a, const BenchRow& b);  // a's frame range wholly below b's
 bool tieWithinNoise(const BenchRow& a, const BenchRow& b);  // the frame ranges overlap
 

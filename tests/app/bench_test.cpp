@@ -251,8 +251,8 @@ std::map<std::pair<std::string, std::string>, std::map<std::string, std::string>
 // bench's own rule does not call the run faster than itself. For independent repetitions that
 // rule parts the same work 2 times in 252 (sweep_report_test measures it), so of the 18 times
 // compared here (frame and precompute of 9 runs) 3 or more part by chance 4 times in 10,000;
-// that is the limit. A bench whose timings did not repeat (a warm-up counted in one
-// repetition, a cache kept between runs, times from another run's work) fails it.
+// that is the limit. It fails where the bench's numbers do not repeat: errors that change
+// from run to run, or a noise rule that tells the same work apart more often than chance.
 TEST(Bench, TwoQuickRunsAtOnceAreConsistentAndAgreePerRow) {
   const fs::path scene = writeTinyScene(), dir = tempDir();
   const fs::path out[2] = {dir / "out0", dir / "out1"};
