@@ -30,16 +30,16 @@ std::string fmtMs(double ms) {
 
 std::string fmtErr(double e) { return printf1("%.4f", e); }
 
-// "8.12-9.40": an interquartile range in ms, or "n/a" when it was not measured.
-std::string fmtRange(double q1, double q3) {
-  if (!std::isfinite(q1) || !std::isfinite(q3)) return "n/a";
-  return fmtMs(q1) + "-" + fmtMs(q3);
-}
+// Whether a range's two ends were measured (kNoQuartile is NaN).
+bool measured(double lo, double hi) { return std::isfinite(lo) && std::isfinite(hi); }
+
+// "8.12-9.40": a range in ms (quartiles or extremes), or "n/a" when it was not measured.
+std::string fmtRange(double lo, double hi) { return measured(lo, hi) ? fmtMs(lo) + "-" + fmtMs(hi) : "n/a"; }
 
 // "11.0-14.0 (10.2-15.1)": quartiles, then extremes where measured.
 std::string fmtSpread(double q1, double q3, double lo, double hi) {
   const std::string quartiles = fmtRange(q1, q3);
-  return std::isfinite(lo) && std::isfinite(hi) ? quartiles + " (" + fmtRange(lo, hi) + ")" : quartiles;
+  return measured(lo, hi) ? quartiles + " (" + fmtRange(lo, hi) + ")" : quartiles;
 }
 
 // "12.3x", or "n/a" when the denominator was not measured.
@@ -93,8 +93,8 @@ namespace {
 // The range of a median: [lo, hi] where both are measured, else [q1, q3], else the median alone.
 MsRange rangeOf(double median, double lo, double hi, double q1, double q3) {
   const double m = asPrinted(median);
-  if (std::isfinite(lo) && std::isfinite(hi)) return {std::min(asPrinted(lo), m), std::max(asPrinted(hi), m)};
-  if (std::isfinite(q1) && std::isfinite(q3)) return {std::min(asPrinted(q1), m), std::max(asPrinted(q3), m)};
+  if (measured(lo, hi)) return {std::min(asPrinted(lo), m), std::max(asPrinted(hi), m)};
+  if (measured(q1, q3)) return {std::min(asPrinted(q1), m), std::max(asPrinted(q3), m)};
   return {m, m};
 }
 
@@ -104,8 +104,7 @@ MsRange frameRange(const BenchRow& r) {
   return rangeOf(r.frameMs, r.frameMsMin, r.frameMsMax, r.frameMsQ1, r.frameMsQ3);
 }
 bool hasFrameSpread(const BenchRow& r) {
-  return (std::isfinite(r.frameMsMin) && std::isfinite(r.frameMsMax)) ||
-         (std::isfinite(r.frameMsQ1) && std::isfinite(r.frameMsQ3));
+  return measured(r.frameMsMin, r.frameMsMax) || measured(r.frameMsQ1, r.frameMsQ3);
 }
 
 bool clearlyFaster(const BenchRow& a, const BenchRow& b) { return frameRange(a).hi < frameRange(b).lo; }
@@ -463,11 +462,11 @@ std::string formatSvgPlot(const std::string& scene, const std::vector<BenchRow>&
     const MsRange range = frameRange(r);
     const double y = yOf(r), xa = px(range.lo), xb = px(range.hi);
     o << "<g class=\"error-bar\" fill=\"none\" stroke=\"" << colour(r.series) << "\"><title>" << xmlEscape(runName(r))
-      << ": frame min-max " << fmtMs(range.lo) << "-" << fmtMs(range.hi) << " ms, q1-q3 "
+      << ": frame min-max " << fmtRange(range.lo, range.hi) << " ms, q1-q3 "
       << fmtRange(r.frameMsQ1, r.frameMsQ3) << " ms</title><path stroke-width=\"1\" d=\"M" << num(xa) << " " << num(y)
       << " H" << num(xb) << " M" << num(xa) << " " << num(y - 5) << " V" << num(y + 5) << " M" << num(xb) << " "
       << num(y - 5) << " V" << num(y + 5) << "\"/>";
-    if (std::isfinite(r.frameMsQ1) && std::isfinite(r.frameMsQ3))
+    if (measured(r.frameMsQ1, r.frameMsQ3))
       o << "<path stroke-width=\"3\" d=\"M" << num(px(std::max(asPrinted(r.frameMsQ1), range.lo))) << " " << num(y)
         << " H" << num(px(std::min(asPrinted(r.frameMsQ3), range.hi))) << "\"/>";
     o << "</g>\n";

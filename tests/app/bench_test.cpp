@@ -37,12 +37,17 @@ std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
+// The shell command that runs build/penumbra with `args` (shell words) from `dir`, without a
+// display, its output in dir/stdout<suffix> and dir/stderr<suffix>.
+std::string penumbraCommand(const fs::path& dir, const std::string& args, const std::string& suffix = "") {
+  return "cd '" + dir.string() + "' && env -u DISPLAY '" PENUMBRA_BINARY_DIR "/penumbra' " + args + " >'" +
+         (dir / ("stdout" + suffix)).string() + "' 2>'" + (dir / ("stderr" + suffix)).string() + "'";
+}
+
 // Runs build/penumbra with `args` (shell words) from the temp dir, without a display; the exit code.
 int runPenumbra(const std::string& args, std::string* err = nullptr) {
   fs::path dir = tempDir();
-  std::string cmd = "cd '" + dir.string() + "' && env -u DISPLAY '" PENUMBRA_BINARY_DIR "/penumbra' " + args +
-                    " >'" + (dir / "stdout").string() + "' 2>'" + (dir / "stderr").string() + "'";
-  int status = std::system(cmd.c_str());
+  int status = std::system(penumbraCommand(dir, args).c_str());
   if (err) *err = slurp(dir / "stderr");
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
@@ -58,8 +63,7 @@ TwoRuns runPenumbraTwiceAtOnce(const std::string (&args)[2]) {
   std::string cmd;
   for (int i = 0; i < 2; ++i) {
     const std::string k = std::to_string(i);
-    cmd += "(cd '" + dir.string() + "' && env -u DISPLAY '" PENUMBRA_BINARY_DIR "/penumbra' " + args[i] +
-           " >stdout" + k + " 2>stderr" + k + "; echo $? >rc" + k + ") & ";
+    cmd += "(" + penumbraCommand(dir, args[i], k) + "; echo $? >'" + (dir / ("rc" + k)).string() + "') & ";
   }
   cmd += "wait";
   (void)std::system(cmd.c_str());
