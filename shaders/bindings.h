@@ -23,8 +23,7 @@
 // Shader storage buffers (std430; layouts in src/render/gpu_layouts.h and shaders/common.glsl).
 #define BIND_SSBO_VIEWS 0       // LightViewGpu[]: the sample views being voted
 #define BIND_SSBO_LIGHTS 1      // LightGpu[]: the layout probe's (the shade pass reads BIND_UBO_LIGHTS)
-#define BIND_SSBO_HARD_VIEWS 3  // LightViewGpu[]: the hard shadow maps' views (a light's faces in a row)
-#define BIND_SSBO_LAM_FALLBACK 4  // LightViewGpu[]: the LAM's resident sample views, face by face
+#define BIND_SSBO_HARD_VIEWS 3  // LightViewGpu[]: the hard shadow maps' views, past MAX_HARD_VIEWS (HARD_VIEWS_SSBO)
 #define BIND_SSBO_FACE_VIEWS 5  // LightViewGpu[]: the centre views of a light's faces (accumulation)
 #define BIND_SSBO_LAM_COUNTERS 6  // uint[1]: pixels whose LAM lookup fell back to the resident views
 
@@ -38,8 +37,20 @@
 // Most lights a scene may have (scene::kMaxLights): the blocks above then take 15 KB and 12 KB,
 // within the 16 KB every OpenGL 4.5 implementation gives a uniform block.
 #define MAX_LIGHTS 192
+// The LAM's resident sample views, face by face (LightViewGpu[MAX_LAM_RESIDENT], 12.5 KB): a
+// uniform block for the same reason (lam_lookup.glsl).
+#define BIND_UBO_LAM_RESIDENT 4
+// The hard shadow maps' views (a light's faces in a row; LightViewGpu[MAX_HARD_VIEWS], 15 KB),
+// the same way; a scene with more such views than that reads them from BIND_SSBO_HARD_VIEWS
+// (the shade pass's define HARD_VIEWS_SSBO).
+#define BIND_UBO_HARD_VIEWS 5
+#define MAX_HARD_VIEWS 96
 
 // Most faces a light's views are split into (shadow/light_view.h: a hemicube's five).
 #define MAX_LIGHT_FACES 5
+
+// Resident sample views a LAM keeps per face for its fallback (render/lam.cpp), and in all.
+#define LAM_RESIDENT_PER_FACE 16
+#define MAX_LAM_RESIDENT (LAM_RESIDENT_PER_FACE * MAX_LIGHT_FACES)
 
 #endif

@@ -30,7 +30,10 @@ uniform int uLamLayers[MAX_LIGHT_FACES];   // layers in use per face
 uniform vec4 uLamEye;      // light centre
 uniform float uLamEpsRel;  // layer epsilon as a fraction of the centre-view depth
 layout(binding = BIND_TEX_LAM_FALLBACK) uniform sampler2DArray uLamFallback;  // the resident sample views
-layout(std430, binding = BIND_SSBO_LAM_FALLBACK) readonly buffer LamFallback { LightViewGpu lamFallback[]; };
+// A uniform block, not a storage buffer: llvmpipe reads a uniform block at a uniform index
+// once per 8 pixels, a storage buffer per pixel, and it runs the loops below in every pixel
+// under a mask, taken or not (with a storage buffer a boxes LAM frame took 1.4x as long).
+layout(std140, binding = BIND_UBO_LAM_RESIDENT) uniform LamResident { LightViewGpu lamFallback[MAX_LAM_RESIDENT]; };
 uniform int uLamFallbackFirst[MAX_LIGHT_FACES];  // per face: first resident view, count
 uniform int uLamFallbackCount[MAX_LIGHT_FACES];
 uniform int uLamWeighted;  // 1: irradiance-weighted votes

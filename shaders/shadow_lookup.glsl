@@ -7,7 +7,11 @@
 #include "light_views.glsl"
 
 layout(binding = BIND_TEX_VIEW_MAPS) uniform sampler2DArray uHardMaps;
+#if defined(HARD_VIEWS_SSBO)
 layout(std430, binding = BIND_SSBO_HARD_VIEWS) readonly buffer HardViews { LightViewGpu hardViews[]; };
+#else
+layout(std140, binding = BIND_UBO_HARD_VIEWS) uniform HardViews { LightViewGpu hardViews[MAX_HARD_VIEWS]; };
+#endif
 uniform int uSoftLight;  // the light whose soft input is bound (-1: none)
 
 #if defined(SHADOW_TEXTURE)

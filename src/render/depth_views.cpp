@@ -50,12 +50,10 @@ void DepthViews::render(const GpuScene& scene, const std::vector<shadow::LightVi
   glViewport(callerViewport[0], callerViewport[1], callerViewport[2], callerViewport[3]);
 }
 
-void DepthViews::uploadViews(gpu::Buffer& ssbo, const std::vector<shadow::LightView>& views) {
-  std::vector<LightViewGpu> data;
-  data.reserve(views.size());
-  for (const auto& v : views) data.push_back(toGpu(v));
-  ssbo = gpu::createBuffer(static_cast<GLsizeiptr>(std::max<size_t>(data.size(), 1) * sizeof(LightViewGpu)),
-                           data.empty() ? nullptr : data.data(), 0);
+void DepthViews::uploadViews(gpu::Buffer& buffer, const std::vector<shadow::LightView>& views, size_t minCount) {
+  std::vector<LightViewGpu> data(std::max<size_t>({views.size(), minCount, 1}), LightViewGpu{});
+  for (size_t i = 0; i < views.size(); ++i) data[i] = toGpu(views[i]);
+  buffer = gpu::createBuffer(static_cast<GLsizeiptr>(data.size() * sizeof(LightViewGpu)), data.data(), 0);
 }
 
 SampleViewsUniforms::SampleViewsUniforms(const std::vector<shadow::LightView>& views, const glm::vec3& centreEye) {

@@ -23,7 +23,9 @@ class DepthViews {
   // the lower-left resolution^2 texels of its slot (a view's resolution <= the maps').
   void render(const GpuScene& scene, const std::vector<shadow::LightView>& views, int first, int count);
   // Uploads every view's parameters to the SSBO at binding `binding` (shader index = view index).
-  static void uploadViews(gpu::Buffer& ssbo, const std::vector<shadow::LightView>& views);
+  // Into a new buffer of max(views.size(), minCount) LightViewGpu, zero past the views (a
+  // uniform block must be backed to its declared size).
+  static void uploadViews(gpu::Buffer& buffer, const std::vector<shadow::LightView>& views, size_t minCount = 1);
 
   GLuint texture() const { return maps_.id(); }
   int resolution() const { return resolution_; }

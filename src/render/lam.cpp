@@ -16,7 +16,8 @@ namespace penumbra::render {
 namespace {
 
 constexpr int kBatch = 32;      // sample views rendered per vote dispatch
-constexpr int kFallbackGrid = 4;  // up to 4 x 4 = 16 resident views
+constexpr int kFallbackGrid = 4;  // up to 4 x 4 = 16 resident views per face
+static_assert(kFallbackGrid * kFallbackGrid <= LAM_RESIDENT_PER_FACE, "the resident views' uniform block");
 
 // One sample per cell of a kFallbackGrid^2 grid over the light's parameter square (the one
 // nearest the cell's centre), so the resident subset covers the light evenly and is centred
@@ -77,7 +78,7 @@ Lam::Lam(const scene::Light& light, const Bounds3& region, const LamConfig& conf
     faces_.push_back(std::move(f));
   }
   const int faceCount = static_cast<int>(faces_.size());
-  DepthViews::uploadViews(fallbackSsbo_, resident);
+  DepthViews::uploadViews(fallbackUbo_, resident, MAX_LAM_RESIDENT);
   fallbackMaps_ = gpu::createTexture2DArray(GL_DEPTH_COMPONENT32F, r, r, static_cast<int>(resident.size()));
   batch_ = std::make_unique<DepthViews>(r, std::min(kBatch, config.samples));
 
@@ -272,7 +273,7 @@ void Lam::bindForDisplay(const gpu::Program& p) const {
   p.set("uLamEye", glm::vec4(light_.position, 1.0f));
   p.set("uLamEpsRel", config_.epsilonRel);
   glBindTextureUnit(BIND_TEX_LAM_FALLBACK, fallbackMaps_.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BIND_SSBO_LAM_FALLBACK, fallbackSsbo_.id());
+  glBindBufferBase(GL_UNIFORM_BUFFER, BIND_UBO_LAM_RESIDENT, fallbackUbo_.id());
   p.set("uLamWeighted", config_.weighted ? 1 : 0);
   p.set("uLamLightDir", light_.direction);
 }

@@ -104,7 +104,7 @@ class Lam {
   std::vector<glm::vec3> samples_;
   std::vector<Face> faces_;
   gpu::Texture fallbackMaps_;  // DEPTH32F array: every face's resident views
-  gpu::Buffer fallbackSsbo_;   // their LightViewGpu, same order
+  gpu::Buffer fallbackUbo_;    // their LightViewGpu, same order (BIND_UBO_LAM_RESIDENT's block)
   std::unique_ptr<DepthViews> batch_;
   gpu::Texture peel_;      // RGBA32F array: (depth, normal) per layer
   gpu::Texture previous_;  // RGBA32F: the last peeled layer, read by the next peel pass

@@ -210,7 +210,8 @@ void Renderer::buildHardMaps() {
       ++hardFaces_[l];
     }
   }
-  DepthViews::uploadViews(hardViewsSsbo_, hardViews_);
+  PENUMBRA_CHECK(hardViewsInSsbo_ == (hardViews_.size() > MAX_HARD_VIEWS), "hard views counted as laid out");
+  DepthViews::uploadViews(hardViewsBuffer_, hardViews_, hardViewsInSsbo_ ? 1 : MAX_HARD_VIEWS);
   if (hardViews_.empty()) return;
   hardMaps_ = std::make_unique<DepthViews>(settings_.lamSize, static_cast<int>(hardViews_.size()));
   precomputeTimings_.viewsMs += gpu::timeGpuMs(
@@ -312,13 +313,20 @@ void Renderer::replan(bool rebuild) {
   // Each pass compiles the irradiance code of the light types it shades and the hard shadow
   // lookup where it shades a light with hard maps, and nothing else.
   const std::vector<int> passOf = shadePassOfLights();
+  size_t hardViews = 0;  // as buildHardMaps lays them out: every face of every hard or PCSS light
   for (size_t l = 0; l < lights_.size(); ++l) {
     addDefine(shadePasses_[passOf[l]].defines, lightTypeDefine(lights_[l].type));
     const shadow::ShadowPass pass = plan_.lights[l].pass;
-    if (pass == shadow::ShadowPass::kHardMap || pass == shadow::ShadowPass::kPcss)  // PCSS's width-0 lights fall back
+    if (pass == shadow::ShadowPass::kHardMap || pass == shadow::ShadowPass::kPcss) {  // PCSS's width-0 lights fall back
       addDefine(shadePasses_[passOf[l]].defines, "SHADOW_HARD");
+      hardViews += plan_.lights[l].faces.size();
+    }
     if (attCountsBelowHorizon(pass, settings_)) addDefine(shadePasses_[passOf[l]].defines, "ATT_HORIZON");
   }
+  // Past MAX_HARD_VIEWS the views do not fit their uniform block (shaders/bindings.h).
+  hardViewsInSsbo_ = hardViews > MAX_HARD_VIEWS;
+  if (hardViewsInSsbo_)
+    for (ShadePass& sp : shadePasses_) addDefine(sp.defines, "HARD_VIEWS_SSBO");
   buildHardMaps();
   uploadLights();  // after the hard-map slots and shade passes are known
 }
@@ -543,7 +551,8 @@ void Renderer::renderFrame(const scene::Camera& camera, int width, int height) {
     }
     glBindBufferBase(GL_UNIFORM_BUFFER, BIND_UBO_LIGHTS, lightsUbo_.id());
     glBindBufferBase(GL_UNIFORM_BUFFER, BIND_UBO_OUTLINES, outlinesUbo_.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BIND_SSBO_HARD_VIEWS, hardViewsSsbo_.id());
+    if (hardViewsInSsbo_) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BIND_SSBO_HARD_VIEWS, hardViewsBuffer_.id());
+    else glBindBufferBase(GL_UNIFORM_BUFFER, BIND_UBO_HARD_VIEWS, hardViewsBuffer_.id());
     if (k == 1) {
       glEnable(GL_BLEND);
       glBlendFunc(GL_ONE, GL_ONE);

@@ -187,7 +187,8 @@ class Renderer {
   std::vector<int> hardSlot_;   // per light: its first hard map, -1 for none
   std::vector<int> hardFaces_;  // per light: its hard maps, one per face
   std::string hardKey_;         // which lights, faces and light versions hardMaps_ holds
-  gpu::Buffer hardViewsSsbo_;
+  gpu::Buffer hardViewsBuffer_;  // hardViews_ as LightViewGpu: a uniform block, or past MAX_HARD_VIEWS a storage buffer
+  bool hardViewsInSsbo_ = false;
   gpu::Program accumProgram_;
 
   // Frame targets.

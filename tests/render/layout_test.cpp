@@ -68,6 +68,7 @@ TEST(GpuLayouts, ShadersBindWhereTheHeaderSays) {
   EXPECT_EQ(unit("uLam"), BIND_TEX_LAM);
   EXPECT_EQ(resourceProperty(p, GL_UNIFORM_BLOCK, "Lights", GL_BUFFER_BINDING), BIND_UBO_LIGHTS);
   EXPECT_EQ(resourceProperty(p, GL_UNIFORM_BLOCK, "Outlines", GL_BUFFER_BINDING), BIND_UBO_OUTLINES);
+  EXPECT_EQ(resourceProperty(p, GL_UNIFORM_BLOCK, "LamResident", GL_BUFFER_BINDING), BIND_UBO_LAM_RESIDENT);
   // The blocks' std140 layout is the std430 one above (a struct of vec4s), at the declared sizes
   // the renderer uploads.
   auto uniformOffset = [&](const char* name) { return resourceProperty(p, GL_UNIFORM, name, GL_OFFSET); };
@@ -78,6 +79,20 @@ TEST(GpuLayouts, ShadersBindWhereTheHeaderSays) {
             static_cast<GLint>(MAX_LIGHTS * sizeof(LightGpu)));
   EXPECT_EQ(resourceProperty(p, GL_UNIFORM_BLOCK, "Outlines", GL_BUFFER_DATA_SIZE),
             static_cast<GLint>(4 * MAX_LIGHTS * sizeof(glm::vec4)));
+  // The LAM's resident views: LightViewGpu in std140 (mat4s and vec4s: the std430 layout).
+  EXPECT_EQ(uniformOffset("lamFallback[0].eye"), static_cast<GLint>(offsetof(LightViewGpu, eye)));
+  EXPECT_EQ(uniformOffset("lamFallback[1].viewProj") - uniformOffset("lamFallback[0].viewProj"),
+            static_cast<GLint>(sizeof(LightViewGpu)));
+  EXPECT_EQ(resourceProperty(p, GL_UNIFORM_BLOCK, "LamResident", GL_BUFFER_DATA_SIZE),
+            static_cast<GLint>(MAX_LAM_RESIDENT * sizeof(LightViewGpu)));
+  // The hard maps' views: a uniform block, or a storage buffer past MAX_HARD_VIEWS.
+  EXPECT_EQ(resourceProperty(p, GL_UNIFORM_BLOCK, "HardViews", GL_BUFFER_BINDING), BIND_UBO_HARD_VIEWS);
+  EXPECT_EQ(uniformOffset("hardViews[1].eye") - uniformOffset("hardViews[0].eye"), static_cast<GLint>(sizeof(LightViewGpu)));
+  EXPECT_EQ(resourceProperty(p, GL_UNIFORM_BLOCK, "HardViews", GL_BUFFER_DATA_SIZE),
+            static_cast<GLint>(MAX_HARD_VIEWS * sizeof(LightViewGpu)));
+  gpu::Program many = gpu::Program::graphics("fullscreen.vert", "shade.frag",
+                                             {"SHADOW_HARD", "LIGHT_POINT", "LIGHT_RECT", "HARD_VIEWS_SSBO"});
+  EXPECT_EQ(resourceProperty(many.id(), GL_SHADER_STORAGE_BLOCK, "HardViews", GL_BUFFER_BINDING), BIND_SSBO_HARD_VIEWS);
 }
 
 }  // namespace
