@@ -8,6 +8,6 @@ target_sources(penumbra PRIVATE viewer.cpp viewer_controls.cpp viewer_render.cpp
   view_files.cpp)
 target_link_libraries(penumbra PRIVATE
   penumbra_render penumbra_platform penumbra_ui penumbra_raytrace penumbra_compare penumbra_bench
-  CLI11::CLI11 nlohmann_json::nlohmann_json penumbra_warnings)
+  CLI11::CLI11 nlohmann_json::nlohmann_json ZLIB::ZLIB penumbra_warnings)
 set_target_properties(penumbra PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 add_dependencies(penumbra penumbra_shaders)

@@ -3,6 +3,9 @@
 #include <CLI/CLI.hpp>
 
 #include "app/options.h"
+#include "app/output_paths.h"
+#include "compare/image_compare.h"
+#include "core/atomic_file.h"
 
 namespace penumbra::app {
 
@@ -37,10 +40,31 @@ struct CompareCommandOptions {
 CLI::App* addCompareCommand(CLI::App& cli, CompareCommandOptions& o);
 int runCompare(CompareCommandOptions& o);
 // `render --expect`: its flags, the checks made before rendering, and the comparison (or the
-// golden file's update) after; finishExpect returns the exit code (0, or 3 when it differs).
+// golden file's update) as part of the render's all-or-nothing write (core/atomic_file.h).
 void addExpectOptions(CLI::App& cmd, RenderOptions& o);
 void checkExpectOptions(RenderOptions& o);
-int finishExpect(const RenderOptions& o);
+// What --expect reads (the golden, unless --update-expected writes it) and writes (--diff,
+// --report; the golden with --update-expected), for checkOutputFiles before any work.
+std::vector<std::string> expectInputs(const RenderOptions& o);
+std::vector<OutputFile> expectOutputs(const RenderOptions& o);
+class ExpectStep {
+ public:
+  explicit ExpectStep(const RenderOptions& o) : o_(o) {}
+  // Called with --out's temporary once it is written: compares it with the golden, named
+  // --out in messages. InputError when the two cannot be compared (size, channels, format), so
+  // the render writes none of its files.
+  void compareWritten(const std::string& outTemporary);
+  // The files written with --out, in the same set: --diff and --report from the comparison,
+  // or the golden itself with --update-expected (by writeOut, --out's own writer).
+  std::vector<FileWrite> files(const std::function<void(const std::string&)>& writeOut);
+  // After the set is written: prints the summary (or "updated"); 0, or 3 when the image differs.
+  int finish() const;
+
+ private:
+  const RenderOptions& o_;
+  compare::FileComparison comparison_;
+  bool compared_ = false;
+};
 
 struct InitTestOptions {
   std::string scene, dir;

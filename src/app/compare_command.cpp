@@ -7,6 +7,7 @@
 #include "compare/report.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/text_file.h"
 
 namespace penumbra::app {
 
@@ -18,9 +19,9 @@ void addToleranceOptions(CLI::App& c, CompareFlags& f, const std::string& what) 
   c.add_option("--max-diff", f.options.maxDiff,
                "a pixel fails when it differs by more than D: abs in the image's units (PNG: [0, 1], "
                "one 8-bit level = 1/255), flip a FLIP value in [0, 1]" + what)
-      ->check(CLI::Range(0.0, 1e30))->capture_default_str();
+      ->check(numberIn(0.0, 1e30))->capture_default_str();
   c.add_option("--max-fraction", f.options.maxFraction, "the comparison fails when more than F of the pixels fail" + what)
-      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+      ->check(numberIn(0.0, 1.0))->capture_default_str();
   c.add_option("--metric", f.metric,
                "per-pixel difference: abs (largest over the channels) or flip (NVIDIA's LDR-FLIP of the "
                "R,G,B colour, PNG only)" + what)
@@ -28,7 +29,7 @@ void addToleranceOptions(CLI::App& c, CompareFlags& f, const std::string& what) 
   c.add_option("--ppd", f.options.ppd,
                "flip: the observer's pixels per degree (default: 0.7 m from a 0.7 m wide 3840-pixel "
                "monitor)" + what)
-      ->check(CLI::Range(compare::kFlipMinPpd, compare::kFlipMaxPpd))->capture_default_str();
+      ->check(numberIn(compare::kFlipMinPpd, compare::kFlipMaxPpd))->capture_default_str();
   c.add_option("--channel", f.options.channels,
                "channels to compare, repeated or comma-separated (default: R,G,B, else Y, else all)" + what)
       ->delimiter(',');
@@ -55,10 +56,24 @@ void checkFlags(CompareFlags& f) {
   checkOutputPath(f.reportPath, "--report", ".html");
 }
 
-int compareAndReport(const std::string& expected, const std::string& actual, const CompareFlags& f) {
-  compare::FileComparison c = compare::compareFiles(expected, actual, f.options);
-  if (!f.diffPath.empty()) compare::writeHeatMap(f.diffPath, c, f.options);
-  if (!f.reportPath.empty()) compare::writeReport(f.reportPath, c, f.options);
+// The comparison's own files: the heat map and the report.
+std::vector<OutputFile> reportOutputs(const CompareFlags& f) {
+  std::vector<OutputFile> out;
+  if (!f.diffPath.empty()) out.push_back({"--diff", f.diffPath});
+  if (!f.reportPath.empty()) out.push_back({"--report", f.reportPath});
+  return out;
+}
+
+std::vector<FileWrite> reportWrites(const compare::FileComparison& c, const CompareFlags& f) {
+  std::vector<FileWrite> out;
+  if (!f.diffPath.empty())
+    out.push_back({f.diffPath, [&c, &f](const std::string& tmp) { compare::writeHeatMap(tmp, c, f.options); }});
+  if (!f.reportPath.empty())
+    out.push_back({f.reportPath, [&c, &f](const std::string& tmp) { compare::writeReport(tmp, c, f.options); }});
+  return out;
+}
+
+int reportSummary(const compare::FileComparison& c, const CompareFlags& f) {
   std::printf("%s\n", compare::summaryLine(c.result, f.options).c_str());
   return c.result.pass ? 0 : kExitDifferent;
 }
@@ -76,7 +91,10 @@ CLI::App* addCompareCommand(CLI::App& cli, CompareCommandOptions& o) {
 
 int runCompare(CompareCommandOptions& o) {
   checkFlags(o.flags);
-  return compareAndReport(o.expected, o.actual, o.flags);
+  checkOutputFiles(reportOutputs(o.flags), {o.expected, o.actual});  // never an input, nor each other
+  const compare::FileComparison c = compare::compareFiles(o.expected, o.actual, o.flags.options);
+  writeAllAtomically(reportWrites(c, o.flags));
+  return reportSummary(c, o.flags);
 }
 
 void addExpectOptions(CLI::App& c, RenderOptions& o) {
@@ -97,25 +115,48 @@ void checkExpectOptions(RenderOptions& o) {
       std::filesystem::path(o.expectPath).extension() == ".exr")
     throw InputError(o.expectPath + ": --metric flip compares display-referred sRGB images (PNG), not an EXR's "
                      "linear values (HDR-FLIP is not implemented)");
-  if (!o.updateExpected && !std::filesystem::is_regular_file(o.expectPath))
-    throw InputError(o.expectPath + ": no such file (--update-expected writes it)");
+  if (!o.updateExpected) {
+    std::error_code ec;
+    if (!std::filesystem::exists(std::filesystem::symlink_status(o.expectPath, ec)))
+      throw InputError(o.expectPath + ": no such file (--update-expected writes it)");
+    checkInputFile(o.expectPath);  // a folder, FIFO or device is refused unopened
+  }
   std::filesystem::path dir = std::filesystem::path(o.expectPath).parent_path();
   if (o.updateExpected && !dir.empty() && !std::filesystem::is_directory(dir))
     throw InputError(o.expectPath + ": no such directory " + dir.string());
 }
 
-int finishExpect(const RenderOptions& o) {
-  if (o.expectPath.empty()) return 0;
-  if (o.updateExpected) {
-    writeAtomically(o.expectPath, [&](const std::string& tmp) {
-      std::error_code ec;
-      std::filesystem::copy_file(o.out, tmp, std::filesystem::copy_options::overwrite_existing, ec);
-      if (ec) throw InputError(o.expectPath + ": cannot write: " + ec.message());
-    });
-    std::printf("updated %s\n", o.expectPath.c_str());
+std::vector<std::string> expectInputs(const RenderOptions& o) {
+  if (o.expectPath.empty() || o.updateExpected) return {};
+  return {o.expectPath};
+}
+
+std::vector<OutputFile> expectOutputs(const RenderOptions& o) {
+  if (o.expectPath.empty()) return {};
+  if (o.updateExpected) return {{"--expect (with --update-expected)", o.expectPath}};
+  return reportOutputs(o.expect);
+}
+
+void ExpectStep::compareWritten(const std::string& outTemporary) {
+  if (o_.expectPath.empty() || o_.updateExpected) return;
+  comparison_ = compare::compareFiles(o_.expectPath, outTemporary, o_.expect.options, o_.out);
+  compared_ = true;
+}
+
+std::vector<FileWrite> ExpectStep::files(const std::function<void(const std::string&)>& writeOut) {
+  if (o_.expectPath.empty()) return {};
+  if (o_.updateExpected) return {{o_.expectPath, writeOut}};
+  return reportWrites(comparison_, o_.expect);
+}
+
+int ExpectStep::finish() const {
+  if (o_.expectPath.empty()) return 0;
+  if (o_.updateExpected) {
+    std::printf("updated %s\n", o_.expectPath.c_str());
     return 0;
   }
-  return compareAndReport(o.expectPath, o.out, o.expect);
+  PENUMBRA_CHECK(compared_, "--expect: the image was not compared");
+  return reportSummary(comparison_, o_.expect);
 }
 
 }  // namespace penumbra::app

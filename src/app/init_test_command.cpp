@@ -18,8 +18,8 @@ CLI::App* addInitTestCommand(CLI::App& cli, InitTestOptions& o) {
   c->add_option("dir", o.dir, "folder for the golden image and the CMake snippet (created if missing)")->required();
   c->add_option("--method", o.method, "none|hard|pcss|lam|accum|raytrace|cbrt")
       ->check(CLI::IsMember({"none", "hard", "pcss", "lam", "accum", "raytrace", "cbrt"}))->capture_default_str();
-  c->add_option("--width", o.width, "image width (pixels)")->check(CLI::Range(1, 4096))->capture_default_str();
-  c->add_option("--height", o.height, "image height (pixels)")->check(CLI::Range(1, 4096))->capture_default_str();
+  c->add_option("--width", o.width, "image width (pixels)")->check(integerIn(1, 4096))->capture_default_str();
+  c->add_option("--height", o.height, "image height (pixels)")->check(integerIn(1, 4096))->capture_default_str();
   return c;
 }
 

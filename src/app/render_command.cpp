@@ -43,7 +43,7 @@ CLI::App* addRenderCommand(CLI::App& cli, RenderOptions& o) {
   addShadowOptions(*c, o);
   c->add_option("--background", o.background,
                  "R,G,B (linear): composite the colour output over it, opaque (default: black, A = coverage)")
-      ->expected(3)->delimiter(',')->check(CLI::Range(0.0f, 1e6f));
+      ->expected(3)->delimiter(',')->check(numberIn(0.0, 1e6));
   addExpectOptions(*c, o);
   return c;
 }
@@ -87,9 +87,13 @@ int runRender(RenderOptions& o) {
   std::vector<OutputFile> outputs = {{"--out", o.out}};
   if (preview) outputs.push_back({"the preview beside --out", previewPath});
   if (!o.statsPath.empty()) outputs.push_back({"--stats", o.statsPath});
-  // Fail before any work, not after: every output can be written and clobbers nothing.
-  checkOutputFiles(outputs, {o.scene});
   checkExpectOptions(o);
+  for (const OutputFile& f : expectOutputs(o)) outputs.push_back(f);
+  // Fail before any work, not after: every output can be written and clobbers nothing, the
+  // golden --expect reads included.
+  std::vector<std::string> inputs = expectInputs(o);
+  inputs.push_back(o.scene);
+  checkOutputFiles(outputs, inputs);
   Stopwatch total;
   RunStats stats;
   stats.method = shadow::methodName(o.shadow.method);
@@ -192,9 +196,17 @@ int runRender(RenderOptions& o) {
     out = withChannel(full, raysImage, "rays");
   }
   if (!out.allFinite()) throw InternalError("the rendered image holds a non-finite value");
+  const auto writeOut = [&](const std::string& tmp) {
+    if (tile.count > 0)
+      writeExrBand(tmp, rowsOf(out, rows.begin, rows.end), o.height, rows.begin, tileTags(o, tile, scene.files));
+    else writeImage(tmp, out, kind);
+  };
+  // --expect compares the written image before anything is renamed into place: an image that
+  // cannot be compared with the golden (size, channels, format) leaves every file as it was.
+  ExpectStep expect(o);
   std::vector<FileWrite> files = {{o.out, [&](const std::string& tmp) {
-                                     if (tile.count > 0) writeExrBand(tmp, rowsOf(out, rows.begin, rows.end), o.height, rows.begin);
-                                     else writeImage(tmp, out, kind);
+                                     writeOut(tmp);
+                                     expect.compareWritten(tmp);
                                    }}};
   Image previewImage;
   if (preview) {
@@ -206,9 +218,10 @@ int runRender(RenderOptions& o) {
   }
   stats.totalMs = total.elapsedMs();
   if (!o.statsPath.empty()) files.push_back({o.statsPath, [&](const std::string& tmp) { writeStats(tmp, stats); }});
+  for (FileWrite& f : expect.files(writeOut)) files.push_back(std::move(f));
   writeAllAtomically(files);  // all of them or none
   std::printf("%s\n", o.out.c_str());
-  return finishExpect(o);
+  return expect.finish();
 }
 
 }  // namespace penumbra::app

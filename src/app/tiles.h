@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/image.h"
+#include "app/options.h"
 #include "core/image_io.h"
 
 namespace penumbra::app {
@@ -24,8 +25,18 @@ struct RowRange {
 };
 RowRange tileRows(int height, TileSpec t, int align);
 
+// What makes a tile part of one still, written into its EXR header (ExrBand::tags):
+//  - "penumbra:tile": "I/N";
+//  - "penumbra:settings": every setting that shapes the pixels, "name=value" joined by "; "
+//    (the shadow settings table's rows and per-light rows, output, light, size, background);
+//  - "penumbra:inputs": how many files the scene read and the CRC-32 of their bytes, so a tile
+//    of another scene, or of the same path edited between tiles, is refused.
+using TileTags = std::vector<std::pair<std::string, std::string>>;
+TileTags tileTags(const RenderOptions& o, TileSpec t, const std::vector<std::string>& sceneFiles);
+
 // The whole image from its tiles (EXRs written by render --tile, in any order): every tile must
-// have the same image size and channels, and together they must hold every row exactly once.
+// carry the tags above, with one N, the same settings and inputs, distinct I; have the same image
+// size and channels, all 32-bit float and finite; and together hold every row exactly once.
 // Throws InputError naming the file and the problem.
 Image mergeTiles(const std::vector<std::string>& paths);
 

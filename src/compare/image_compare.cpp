@@ -54,10 +54,11 @@ std::vector<std::string> channelsToCompare(const Image& img, const CompareOption
   return img.channels();
 }
 
-// |a - b|, 0 when both are the same value (NaN included), +inf when one is not finite.
+// |a - b|; +inf when either is not finite, whatever the other: a NaN or infinity is a broken
+// pixel (penumbra writes none), so a golden that holds one never passes, not even against itself.
 double valueDifference(float a, float b) {
-  if (a == b || (std::isnan(a) && std::isnan(b))) return 0.0;
   if (!std::isfinite(a) || !std::isfinite(b)) return std::numeric_limits<double>::infinity();
+  if (a == b) return 0.0;
   return std::abs(static_cast<double>(a) - static_cast<double>(b));
 }
 
@@ -152,7 +153,6 @@ std::string summaryLine(const CompareResult& r, const CompareOptions& options) {
 ImageFile readImageFile(const std::string& path) {
   const std::string ext = lowerExtension(path);
   if (ext != ".png" && ext != ".exr") throw InputError(path + ": not a .png or .exr image");
-  if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such file");
   ImageFile f;
   f.path = path;
   f.linear = ext == ".exr";
@@ -161,17 +161,19 @@ ImageFile readImageFile(const std::string& path) {
 }
 
 FileComparison compareFiles(const std::string& expectedPath, const std::string& actualPath,
-                            const CompareOptions& options) {
+                            const CompareOptions& options, const std::string& actualName) {
   FileComparison c;
   c.expected = readImageFile(expectedPath);
   c.actual = readImageFile(actualPath);
+  if (!actualName.empty()) c.actual.path = actualName;
+  const std::string& name = c.actual.path;
   if (c.expected.linear != c.actual.linear)
-    throw InputError(actualPath + ": cannot compare with " + expectedPath +
+    throw InputError(name + ": cannot compare with " + expectedPath +
                      ": one is EXR (linear) and the other PNG (display values)");
   if (options.metric == Metric::kFlip && c.expected.linear)
     throw InputError(expectedPath + ": --metric flip compares display-referred sRGB images (PNG), not an EXR's "
                      "linear values (HDR-FLIP is not implemented)");
-  c.result = compareImages(c.expected.image, c.actual.image, options, expectedPath, actualPath);
+  c.result = compareImages(c.expected.image, c.actual.image, options, expectedPath, name);
   return c;
 }
 

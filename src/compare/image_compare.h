@@ -79,7 +79,9 @@ struct FileComparison {
   ImageFile expected, actual;
   CompareResult result;
 };
+// actualName, if given, names the actual image in messages and the report (a temporary file
+// that becomes it).
 FileComparison compareFiles(const std::string& expectedPath, const std::string& actualPath,
-                            const CompareOptions& options);
+                            const CompareOptions& options, const std::string& actualName = "");
 
 }  // namespace penumbra::compare

@@ -7,9 +7,20 @@ namespace penumbra {
 
 // Bad input: an unreadable or malformed file, or a flag out of range. The message is one line
 // that names the file (or flag) and the problem; the app prints it and exits with code 2.
+// A NUL byte in the message (quoted from a hostile file) is kept as the two characters "\0":
+// what() is a C string, and would end there.
 class InputError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit InputError(const std::string& what) : std::runtime_error(withoutNul(what)) {}
+  explicit InputError(const char* what) : std::runtime_error(what) {}
+
+ private:
+  static std::string withoutNul(const std::string& s) {
+    if (s.find('\0') == std::string::npos) return s;
+    std::string out;
+    for (char c : s) out += c == '\0' ? std::string("\\0") : std::string(1, c);
+    return out;
+  }
 };
 
 // Internal failure: a violated precondition or a driver error. The app exits with code 1.

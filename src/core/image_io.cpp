@@ -8,6 +8,7 @@
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStringAttribute.h>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -15,18 +16,35 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/text_file.h"
 
 namespace penumbra {
 
+namespace {
+
+// An image file's claimed size against the limits; InputError naming the file otherwise.
+void checkImageSize(const std::string& path, const char* what, int64_t w, int64_t h) {
+  if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide)
+    throw InputError(path + ": " + what + " of " + std::to_string(w) + " x " + std::to_string(h) +
+                     " pixels (images are read up to " + std::to_string(kMaxImageSide) + " per side)");
+}
+
+}  // namespace
+
 void writeExr(const std::string& path, const Image& image) { writeExrBand(path, image, image.height(), 0); }
 
-void writeExrBand(const std::string& path, const Image& image, int fullHeight, int firstRow) {
+void writeExrBand(const std::string& path, const Image& image, int fullHeight, int firstRow,
+                  const std::vector<std::pair<std::string, std::string>>& tags) {
   PENUMBRA_CHECK(firstRow >= 0 && firstRow + image.height() <= fullHeight, "writeExrBand: the band lies outside the image");
   writeAtomically(path, [&](const std::string& tmp) {
     try {
       const Imath::Box2i display(Imath::V2i(0, 0), Imath::V2i(image.width() - 1, fullHeight - 1));
       const Imath::Box2i data(Imath::V2i(0, firstRow), Imath::V2i(image.width() - 1, firstRow + image.height() - 1));
       Imf::Header header(display, data);
+      for (const auto& [name, value] : tags) {
+        PENUMBRA_CHECK(name.rfind("penumbra:", 0) == 0, "writeExrBand: a tag's name starts with penumbra:");
+        header.insert(name, Imf::StringAttribute(value));
+      }
       Imf::FrameBuffer fb;
       const size_t xStride = sizeof(float) * image.channelCount();
       const size_t yStride = xStride * image.width();
@@ -48,9 +66,22 @@ void writeExrBand(const std::string& path, const Image& image, int fullHeight, i
 }
 
 Image readExr(const std::string& path, ExrBand* band) {
+  checkInputFile(path);  // a FIFO or device would block OpenEXR's open
   try {
     Imf::InputFile file(path.c_str());
     Imath::Box2i dw = file.header().dataWindow();
+    // Sizes from the header, checked before anything is allocated: a few bytes can claim any.
+    checkImageSize(path, "EXR", static_cast<int64_t>(dw.max.x) - dw.min.x + 1, static_cast<int64_t>(dw.max.y) - dw.min.y + 1);
+    {
+      const Imath::Box2i disp = file.header().displayWindow();
+      checkImageSize(path, "EXR display window", static_cast<int64_t>(disp.max.x) - disp.min.x + 1,
+                     static_cast<int64_t>(disp.max.y) - disp.min.y + 1);
+      int count = 0;
+      for (auto it = file.header().channels().begin(); it != file.header().channels().end(); ++it) ++count;
+      if (count < 1 || count > kMaxImageChannels)
+        throw InputError(path + ": EXR with " + std::to_string(count) + " channels (1 to " +
+                         std::to_string(kMaxImageChannels) + " are read)");
+    }
     if (band) {
       const Imath::Box2i disp = file.header().displayWindow();
       band->width = disp.max.x - disp.min.x + 1;
@@ -58,6 +89,15 @@ Image readExr(const std::string& path, ExrBand* band) {
       band->firstRow = dw.min.y - disp.min.y;
       if (dw.min.x != disp.min.x || dw.max.x != disp.max.x)
         throw InputError(path + ": its data window is not the full width of its display window");
+      for (auto it = file.header().begin(); it != file.header().end(); ++it) {
+        const std::string name = it.name();
+        if (name.rfind("penumbra:", 0) != 0) continue;
+        const auto* text = dynamic_cast<const Imf::StringAttribute*>(&it.attribute());
+        if (!text) throw InputError(path + ": its attribute " + name + " is not a string");
+        band->tags.emplace_back(name, text->value());
+      }
+      for (auto it = file.header().channels().begin(); it != file.header().channels().end(); ++it)
+        if (it.channel().type != Imf::FLOAT) band->allFloat = false;
     }
     int w = dw.max.x - dw.min.x + 1, h = dw.max.y - dw.min.y + 1;
     std::vector<std::string> names;
@@ -170,10 +210,16 @@ void writePng(const std::string& path, const Image& image, PngEncoding encoding)
 }
 
 Image readPng(const std::string& path) {
+  checkInputFile(path);  // a FIFO or device would block libpng's open
   png_image img{};
   img.version = PNG_IMAGE_VERSION;
   if (!png_image_begin_read_from_file(&img, path.c_str()))
     throw InputError(path + ": cannot read PNG: " + img.message);
+  struct Free {
+    png_image& img;
+    ~Free() { png_image_free(&img); }
+  } release{img};
+  checkImageSize(path, "PNG", img.width, img.height);  // from its header, before decoding
   const bool grey = (img.format & PNG_FORMAT_FLAG_COLOR) == 0;
   const bool alpha = (img.format & PNG_FORMAT_FLAG_ALPHA) != 0;
   // Read at the file's own depth: libpng's simplified API then applies no transfer curve

@@ -31,13 +31,17 @@ JsonDepth jsonDepth(std::string_view text, int limit) {
 }
 
 void checkJsonDepth(const std::string& path, std::string_view text, int limit) {
+  auto where = [&](size_t at) {
+    size_t line = 1 + std::count(text.begin(), text.begin() + at, '\n');
+    size_t lineStart = text.rfind('\n', at);
+    size_t column = at - (lineStart == std::string_view::npos ? 0 : lineStart + 1) + 1;
+    return "line " + std::to_string(line) + ", column " + std::to_string(column);
+  };
+  if (size_t nul = text.find('\0'); nul != std::string_view::npos)
+    throw InputError(path + ": a NUL byte at " + where(nul) + " (JSON text has none)");
   JsonDepth d = jsonDepth(text, limit);
   if (d.overAt == std::string_view::npos) return;
-  size_t line = 1 + std::count(text.begin(), text.begin() + d.overAt, '\n');
-  size_t lineStart = text.rfind('\n', d.overAt);
-  size_t column = d.overAt - (lineStart == std::string_view::npos ? 0 : lineStart + 1) + 1;
-  throw InputError(path + ": JSON nested deeper than " + std::to_string(limit) + " levels (line " +
-                   std::to_string(line) + ", column " + std::to_string(column) + ")");
+  throw InputError(path + ": JSON nested deeper than " + std::to_string(limit) + " levels (" + where(d.overAt) + ")");
 }
 
 }  // namespace penumbra

@@ -1,4 +1,5 @@
-// A nesting-depth limit for JSON, checked by a flat scan before any recursive parser sees it.
+// A nesting-depth limit for JSON (and no NUL bytes), checked by a flat scan before any
+// recursive parser sees it.
 #pragma once
 #include <string>
 #include <string_view>
@@ -17,7 +18,9 @@ struct JsonDepth {
 };
 JsonDepth jsonDepth(std::string_view text, int limit = kMaxJsonDepth);
 
-// Throws InputError "<path>: JSON nested deeper than 256 levels (line L, column C)".
+// Throws InputError "<path>: JSON nested deeper than 256 levels (line L, column C)", or
+// "<path>: a NUL byte at line L, column C (JSON text has none)": nlohmann's parser takes a NUL
+// for the end of its input, so "{...}\0anything" would parse as the object alone.
 void checkJsonDepth(const std::string& path, std::string_view text, int limit = kMaxJsonDepth);
 
 }  // namespace penumbra

@@ -17,7 +17,7 @@
 #include "core/error.h"
 #include "scene/gltf_accessor.h"
 #include "scene/gltf_schema.h"
-#include "scene/load.h"
+#include "core/text_file.h"
 
 namespace penumbra::scene {
 

@@ -12,12 +12,4 @@ namespace penumbra::scene {
 // Any problem throws InputError with one line "<path>: <problem>".
 Scene loadScene(const std::string& path);
 
-// Input files larger than this are refused before they are read.
-constexpr unsigned long long kMaxInputBytes = 2ull << 30;  // 2 GiB
-
-// The whole file as bytes; InputError "<path>: ..." when it is missing, a symlink loop,
-// unreadable, larger than kMaxInputBytes, or not a regular file (a folder, FIFO, socket or
-// device: none of them is read, so none can block).
-std::string readInputFile(const std::string& path);
-
 }  // namespace penumbra::scene

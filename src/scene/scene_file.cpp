@@ -10,7 +10,7 @@
 #include "core/error.h"
 #include "core/json_depth.h"
 #include "scene/gltf_loader.h"
-#include "scene/load.h"
+#include "core/text_file.h"
 #include "scene/shapes.h"
 
 namespace penumbra::scene {

@@ -11,7 +11,7 @@
 #include "core/error.h"
 #include "core/json_depth.h"
 #include "core/parse.h"
-#include "scene/load.h"
+#include "core/text_file.h"
 #include "shadow/settings_schema.h"
 
 namespace penumbra::ui {
@@ -246,7 +246,7 @@ std::vector<std::string> loadSettingsFile(const std::string& path, ViewerSetting
   if (path.empty() || !std::filesystem::exists(std::filesystem::symlink_status(path, ec))) return {};
   std::string text;
   try {
-    text = scene::readInputFile(path);  // regular files only: a FIFO must not block the start
+    text = readInputFile(path);  // regular files only: a FIFO must not block the start
     checkJsonDepth(path, text);
   } catch (const InputError& e) {
     return {std::string(e.what()) + "; using defaults"};

@@ -6,7 +6,7 @@ add_dependencies(cli_test penumbra)
 penumbra_add_test(bench_test SOURCES bench_test.cpp LIBS penumbra_bench penumbra_core LABELS app)
 add_dependencies(bench_test penumbra)
 # Hostile and careless input against the binary: exit codes, one clean line, no file clobbered.
-penumbra_add_test(hostile_input_test SOURCES hostile_input_test.cpp LIBS penumbra_core LABELS app)
+penumbra_add_test(hostile_input_test SOURCES hostile_input_test.cpp LIBS penumbra_core OpenEXR::OpenEXR LABELS app)
 add_dependencies(hostile_input_test penumbra)
 # `penumbra compare` and `render --expect` end to end (exit 0 / 2 / 3, diff image, report).
 penumbra_add_test(compare_cli_test SOURCES compare_cli_test.cpp cli_run.cpp

@@ -16,6 +16,13 @@
 #include <sstream>
 #include <thread>
 
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfOutputFile.h>
+
+#include <cmath>
+
 #include "core/image_io.h"
 
 namespace fs = std::filesystem;
@@ -173,6 +180,12 @@ TEST_F(Hostile, NanAndInfinityAreRefusedForEveryFloatFlag) {
     EXPECT_REFUSED(penumbra({"render", kBoxes, "--out", "x.png", "--bias", v}, 20), "--bias",
                    std::vector<std::string>{});
     EXPECT_REFUSED(penumbra({"plan", kBoxes, "--bias", v}, 20), "finite", std::vector<std::string>{});
+    // Refused before any work: no image, however far the render would have got.
+    EXPECT_REFUSED(penumbra({"render", kBoxes, "--out", "x.png", "--background", std::string(v) + ",0,0"}, 20),
+                   "--background", std::vector<std::string>{});
+    for (const char* flag : {"--max-diff", "--max-fraction", "--ppd"})
+      EXPECT_REFUSED(penumbra({"render", kBoxes, "--out", "x.png", "--expect", "g.png", flag, v}, 20), flag,
+                     std::vector<std::string>{});
   }
 }
 
@@ -408,6 +421,133 @@ TEST_F(Hostile, HugeImagesSayTheSizeLimit) {
                  (std::vector<std::string>{"huge.png", "img.bin", "img.gltf"}));
 }
 
+TEST_F(Hostile, ImageFilesClaimingHugeSizesAreRefusedBeforeDecoding) {
+  // 74 bytes with valid CRCs whose header claims 100000 x 100000 RGB pixels (30 GB decoded).
+  const char* hex =
+      "89504e470d0a1a0a0000000d49484452000186a0000186a0080200000027309c9f0000001149444154789c63601805a360140c77"
+      "000003e80001b3a6d3460000000049454e44ae426082";
+  std::string bytes;
+  for (size_t i = 0; hex[i] && hex[i + 1]; i += 2) bytes += static_cast<char>(std::stoi(std::string(hex + i, 2), nullptr, 16));
+  write("bomb.png", bytes);
+  EXPECT_REFUSED(penumbra({"compare", "bomb.png", "bomb.png"}, 20), "bomb.png: PNG of 100000 x 100000 pixels",
+                 std::vector<std::string>{"bomb.png"});
+  // An EXR whose display window claims 64 x 10^8 pixels around a one-row data window.
+  {
+    Imf::Header h(Imath::Box2i({0, 0}, {63, 99'999'999}), Imath::Box2i({0, 0}, {63, 0}));
+    h.channels().insert("Y", Imf::Channel(Imf::FLOAT));
+    std::vector<float> row(64, 0.5f);
+    Imf::FrameBuffer fb;
+    fb.insert("Y", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(row.data()), sizeof(float), 0));
+    Imf::OutputFile f(path("tall.exr").c_str(), h);
+    f.setFrameBuffer(fb);
+    f.writePixels(1);
+  }
+  EXPECT_REFUSED(penumbra({"merge", "tall.exr", "--out", "m.exr"}, 20), "64 x 100000000 pixels",
+                 (std::vector<std::string>{"bomb.png", "tall.exr"}));
+}
+
+// --- The comparison's files ------------------------------------------------------------------
+
+TEST_F(Hostile, TheComparisonsFilesNeverClobberAnInputOrAnotherOutput) {
+  const std::vector<std::string> small = {"render", kBoxes, "--width", "32", "--height", "24", "--method", "hard"};
+  auto render = [&](std::vector<std::string> more) {
+    std::vector<std::string> a = small;
+    a.insert(a.end(), more.begin(), more.end());
+    return penumbra(a, 30);
+  };
+  ASSERT_EQ(render({"--out", "g.png"}).code, 0);
+  const std::string golden = read(path("g.png"));
+  const std::vector<std::string> keep = {"g.png"};
+  EXPECT_REFUSED(penumbra({"compare", "g.png", "g.png", "--diff", "g.png"}, 20), "--diff is an input file", keep);
+  EXPECT_REFUSED(render({"--out", "o.png", "--expect", "g.png", "--diff", "g.png"}), "--diff is an input file", keep);
+  EXPECT_REFUSED(render({"--out", "o.png", "--expect", "g.png", "--diff", "o.png"}), "--diff is the same file as --out",
+                 keep);
+  EXPECT_REFUSED(render({"--out", "o.png", "--expect", "g.png", "--stats", "g.png"}), "--stats is an input file", keep);
+  EXPECT_REFUSED(render({"--out", "o.png", "--expect", "g.png", "--report", "r.html", "--stats", "r.html"}),
+                 "same file", keep);
+  EXPECT_REFUSED(render({"--out", "g.png", "--expect", "g.png", "--update-expected"}), "same file as --out", keep);
+  EXPECT_EQ(read(path("g.png")), golden);
+}
+
+TEST_F(Hostile, ARenderItsGoldenCannotBeComparedWithWritesNothing) {
+  const std::vector<std::string> small = {"render", kBoxes, "--height", "24", "--method", "hard"};
+  auto render = [&](const std::string& width, std::vector<std::string> more) {
+    std::vector<std::string> a = small;
+    a.insert(a.end(), {"--width", width});
+    a.insert(a.end(), more.begin(), more.end());
+    return penumbra(a, 30);
+  };
+  ASSERT_EQ(render("32", {"--out", "g.png"}).code, 0);
+  fs::copy_file(kBoxes, path("notpng.png"));  // JSON under a PNG's name
+  write("o.png", "the previous image");
+  write("s.json", "the previous stats");
+  write("o.preview.png", "the previous preview");
+  const std::vector<std::string> keep = {"g.png", "notpng.png", "o.png", "s.json", "o.preview.png"};
+  auto unchanged = [&] {
+    EXPECT_EQ(read(path("o.png")), "the previous image");
+    EXPECT_EQ(read(path("s.json")), "the previous stats");
+    EXPECT_EQ(read(path("o.preview.png")), "the previous preview");
+  };
+  // Another size, a golden that is no PNG, channels it lacks: found after rendering, and still
+  // no file written (the comparison runs before the set of files is renamed into place).
+  EXPECT_REFUSED(render("40", {"--out", "o.png", "--stats", "s.json", "--expect", "g.png", "--diff", "d.png"}),
+                 "40x24 pixels, but g.png has 32x24", keep);
+  unchanged();
+  EXPECT_REFUSED(render("32", {"--out", "o.png", "--stats", "s.json", "--expect", "notpng.png"}), "notpng.png", keep);
+  unchanged();
+  EXPECT_REFUSED(render("32", {"--out", "o.png", "--expect", "g.png", "--channel", "Z"}), "no channel 'Z'", keep);
+  unchanged();
+  // The same for an EXR still and the preview beside it.
+  ASSERT_EQ(penumbra({"render", kBoxes, "--width", "32", "--height", "24", "--method", "raytrace", "--light-cells", "2",
+                      "--out", "g.exr"}, 30).code, 0);
+  fs::remove(path("g.preview.png"));
+  const std::vector<std::string> keep2 = {"g.png", "notpng.png", "o.png", "s.json", "o.preview.png", "g.exr"};
+  EXPECT_REFUSED(penumbra({"render", kBoxes, "--width", "32", "--height", "24", "--method", "raytrace", "--light-cells",
+                           "2", "--out", "o.exr", "--expect", "g.exr", "--channel", "Z"}, 30),
+                 "no channel 'Z'", keep2);
+  unchanged();
+}
+
+// --- Tiles of one still --------------------------------------------------------------------
+
+TEST_F(Hostile, MergeRefusesTilesOfAnotherStill) {
+  fs::copy_file(kBoxes, path("scene.json"));
+  auto tile = [&](const std::string& scene, const std::string& spec, const std::string& out, const char* cells = "4") {
+    return penumbra({"render", scene, "--width", "32", "--height", "48", "--method", "raytrace", "--light-cells", cells,
+                     "--tile", spec, "--out", out}, 30).code;
+  };
+  ASSERT_EQ(tile("scene.json", "1/2", "a.exr"), 0);
+  ASSERT_EQ(tile("scene.json", "2/2", "b.exr"), 0);
+  ASSERT_EQ(tile("scene.json", "2/2", "cells.exr", "8"), 0);
+  ASSERT_EQ(tile("scene.json", "2/3", "third.exr"), 0);
+  ASSERT_EQ(penumbra({"merge", "a.exr", "b.exr", "--out", "m.exr"}, 20).code, 0);
+  fs::remove(path("m.exr"));
+  // The same path with other contents (the scene edited between tiles).
+  write("scene.json", read(path("scene.json")) + " ");  // one byte more: other bytes, the same scene
+  ASSERT_EQ(tile("scene.json", "2/2", "edited.exr"), 0);
+  // A tile with a NaN, and an EXR that is no tile, both written with the real tile's windows.
+  penumbra::ExrBand band;
+  penumbra::Image img = penumbra::readExr(path("b.exr").string(), &band);
+  img.at(3, 2, 0) = std::nanf("");
+  penumbra::writeExrBand(path("nan.exr").string(), img, band.height, band.firstRow, band.tags);
+  penumbra::writeExrBand(path("untagged.exr").string(), penumbra::readExr(path("b.exr").string()), band.height,
+                         band.firstRow);
+  ASSERT_EQ(::mkfifo(path("pipe.exr").c_str(), 0644), 0);
+  const std::vector<std::string> keep = {"scene.json", "a.exr", "b.exr", "cells.exr", "third.exr", "edited.exr",
+                                         "nan.exr", "untagged.exr", "pipe.exr"};
+  EXPECT_REFUSED(penumbra({"merge", "a.exr", "cells.exr", "--out", "m.exr"}, 20), "other settings than a.exr (light-cells=8)",
+                 keep);
+  EXPECT_REFUSED(penumbra({"merge", "a.exr", "edited.exr", "--out", "m.exr"}, 20), "other scene files than a.exr", keep);
+  EXPECT_REFUSED(penumbra({"merge", "a.exr", "third.exr", "--out", "m.exr"}, 20), "tile 2/3, but a.exr is one of 2 tiles",
+                 keep);
+  EXPECT_REFUSED(penumbra({"merge", "a.exr", "a.exr", "--out", "m.exr"}, 20), "tile 1/2 is also a.exr", keep);
+  EXPECT_REFUSED(penumbra({"merge", "a.exr", "nan.exr", "--out", "m.exr"}, 20), "nan.exr: holds a non-finite value", keep);
+  EXPECT_REFUSED(penumbra({"merge", "a.exr", "untagged.exr", "--out", "m.exr"}, 20), "not a tile written by render --tile",
+                 keep);
+  EXPECT_REFUSED(penumbra({"merge", "a.exr", "pipe.exr", "--out", "m.exr"}, 20), "pipe.exr: is a FIFO", keep);
+  EXPECT_REFUSED(penumbra({"compare", "a.exr", "pipe.exr"}, 20), "pipe.exr: is a FIFO", keep);
+}
+
 // 10^5 and 10^6 instances of one triangle: the shadow region was quadratic in them (minutes
 // at 10^5); now seconds (10^6: about 14 s and 1 GB on the 2-core VM, the cap on instances).
 TEST_F(Hostile, ManyInstancesPlanInSeconds) {
@@ -472,6 +612,18 @@ TEST_F(Hostile, ControlCharactersAndInvalidUtf8AreEscaped) {
   EXPECT_REFUSED(r, "\\x1b[31m\\nname\\xff.json", std::vector<std::string>{});
   sceneFile("keys.json", kPlane, kRect, ", \"\\u001b[2J\\u0007\": 1");
   EXPECT_REFUSED(penumbra({"plan", "keys.json"}, 10), "\\x1b[2J\\x07", std::vector<std::string>{"keys.json"});
+}
+
+TEST_F(Hostile, NulBytesAreShownNotCutShort) {
+  // A NUL inside a JSON string is quoted as \0, with the rest of the line after it.
+  sceneFile("nul.json", kPlane,
+            R"([{"type": "rect\u0000x", "position": [0, 3, 0], "direction": [0, -1, 0], "up": [0, 0, -1], "size": [1, 1]}])");
+  EXPECT_REFUSED(penumbra({"plan", "nul.json"}, 10), "unknown light type \"rect\\0x\" (expected",
+                 std::vector<std::string>{"nul.json"});
+  // A raw NUL byte after the JSON text: refused, where the parser would stop at it.
+  write("tail.json", read(kBoxes) + std::string("\0{garbage", 10));
+  EXPECT_REFUSED(penumbra({"plan", "tail.json"}, 10), "tail.json: a NUL byte at line",
+                 (std::vector<std::string>{"nul.json", "tail.json"}));
 }
 
 TEST_F(Hostile, LongValuesAreCut) {

@@ -68,8 +68,8 @@ TEST(TiledStill, BadTilesAndBadTileValuesAreExitTwoWithOneLine) {
   };
   const Bad bad[] = {
       {"merge a.exr --out m.exr", "leave row 32 of the image empty"},
-      {"merge a.exr a.exr b.exr --out m.exr", "row 0 is also in a.exr"},
-      {"merge a.exr narrow.exr --out m.exr", "narrow.exr: a tile of a 80 x 72 image"},
+      {"merge a.exr a.exr b.exr --out m.exr", "tile 1/2 is also a.exr"},
+      {"merge a.exr narrow.exr --out m.exr", "narrow.exr: rendered with other settings than a.exr (size=80x72)"},
       {"merge a.exr b.exr --out a.exr", "a.exr"},  // never overwrites a tile
       {"merge a.exr nothere.exr --out m.exr", "nothere.exr"},
       {kStill + " --tile 0/3 --out x.exr", "--tile: I: "},

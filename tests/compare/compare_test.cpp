@@ -183,16 +183,22 @@ TEST(Compare, CoverageMaskSkipsBackgroundButCountsCoverageChanges) {
   EXPECT_DOUBLE_EQ(r.fraction, 1.0 / 6.0);
 }
 
-TEST(Compare, NonFiniteValuesDifferInfinitelyUnlessBothAreNaN) {
-  Image e(3, 1, {"Y"}), a(3, 1, {"Y"});
+TEST(Compare, NonFiniteValuesDifferInfinitelyEvenFromThemselves) {
+  // NaN against NaN, infinity against a number, infinity against the same infinity: all fail.
+  Image e(4, 1, {"Y"}), a(4, 1, {"Y"});
   e.at(0, 0, 0) = a.at(0, 0, 0) = std::nanf("");
   a.at(1, 0, 0) = std::numeric_limits<float>::infinity();
+  e.at(2, 0, 0) = a.at(2, 0, 0) = std::numeric_limits<float>::infinity();
   CompareOptions o;
   o.maxDiff = 1e30;
   CompareResult r = compareImages(e, a, o);
-  EXPECT_EQ(r.above, 1);
+  EXPECT_EQ(r.above, 3);
+  EXPECT_FALSE(r.pass);
   EXPECT_TRUE(std::isinf(r.max));
-  EXPECT_EQ(r.difference.at(0, 0, 0), 0.0f);
+  EXPECT_TRUE(std::isinf(r.difference.at(0, 0, 0)));
+  EXPECT_EQ(r.difference.at(3, 0, 0), 0.0f);
+  // So an image holding NaN does not pass against itself.
+  EXPECT_FALSE(compareImages(e, e, o).pass);
 }
 
 TEST(Compare, SummaryLineIsOneLineWithTheFigures) {

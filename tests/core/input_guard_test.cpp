@@ -71,6 +71,19 @@ TEST(JsonDepth, RefusesPastTheLimitNamingWhere) {
   }
 }
 
+TEST(JsonDepth, RefusesANulByteNamingWhere) {
+  try {
+    checkJsonDepth("f.json", std::string("{\"a\": 1}\n\0{}", 12));
+    FAIL() << "not refused";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "f.json: a NUL byte at line 2, column 1 (JSON text has none)");
+  }
+}
+
+TEST(InputErrorText, ANulInTheMessageIsShownNotCutShort) {
+  EXPECT_EQ(std::string(InputError(std::string("a\0b: no such file", 17)).what()), "a\\0b: no such file");
+}
+
 namespace {
 fs::path scratch(const std::string& name) {
   fs::path d = fs::temp_directory_path() / ("penumbra_guard_test_" + std::to_string(::getpid()));
