@@ -115,8 +115,11 @@ glm::vec2 Scene::nearFar(const glm::vec3& eye) const {
   float radius = std::max(0.5f * b.diagonal(), 1e-6f);
   float dist = glm::length(eye - b.centre());
   float farPlane = dist + radius * 1.01f;
-  // Keep far/near <= ~1e4 for depth precision; the near plane hugs the bounds when outside.
-  float nearPlane = std::max(dist - radius * 1.01f, farPlane * 1e-4f);
+  // The near plane hugs the bounds when outside them, and is far * 1e-7 at most from the eye
+  // inside: reversed Z in float depth (core/projection.h) resolves depth relative to distance
+  // whatever far / near is, so a scene spanning 100 km keeps the floor 2 m below the camera.
+  // (A cap of 1e4 put the near plane 10 m out there and clipped every pixel.)
+  float nearPlane = std::max(dist - radius * 1.01f, farPlane * 1e-7f);
   return {nearPlane, farPlane};
 }
 

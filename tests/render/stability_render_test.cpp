@@ -64,6 +64,38 @@ TEST(StabilityRender, FarFromTheOrigin) {
     expectStable("far" + std::to_string(int(far)), cubeScene(10.0, glm::dvec3(far + 0.37, 0.0, far - 0.61)), easy);
 }
 
+// A floor and light by the camera, and a box 1 to 100 km away: the scene's bounds are that wide,
+// and the camera's near plane must still stay closer than the floor 2-5 m away (it was put
+// at far / 1e4, 10 m at 100 km, and the image came out empty). Every pixel's coverage and
+// shadow factor is the one the scene without the box gives.
+TEST(StabilityRender, AFarObjectKeepsTheGeometryBesideTheCamera) {
+  auto scene = [](double boxAt) {
+    std::ostringstream j;
+    j << R"({"models": [{"shape": "plane", "size": [6, 6]})";
+    if (boxAt > 0) j << R"(, {"shape": "box", "size": [1, 0.02, 1], "translation": [)" << boxAt << ", 0, 0]}";
+    j << R"(], "lights": [{"type": "rect", "position": [0, 3, 0], "direction": [0, -1, 0], "up": [0, 0, -1],)"
+         R"( "size": [1, 1]}], "camera": {"position": [2.5, 2.5, 3.5], "target": [0, 0.4, 0]}})";
+    return scene::parseSceneFile(j.str(), "far-box.json");
+  };
+  const scene::Scene near = scene(0);
+  for (double boxAt : {1e3, 1e5}) {
+    const scene::Scene far = scene(boxAt);
+    for (Method m : {Method::kNone, Method::kHard}) {
+      hc::Frame a = hc::renderAny(far, settings(m), 64, 48), b = hc::renderAny(near, settings(m), 64, 48);
+      int coveredA = 0, coveredB = 0, differ = 0;
+      for (int y = 0; y < 48; ++y)
+        for (int x = 0; x < 64; ++x) {
+          coveredA += a.att.at(x, y, 1) > 0.0f;
+          coveredB += b.att.at(x, y, 1) > 0.0f;
+          differ += std::abs(a.att.at(x, y, 0) - b.att.at(x, y, 0)) > 1e-6f;
+        }
+      EXPECT_GT(coveredB, 64 * 48 / 2) << "the floor fills most of the view";
+      EXPECT_EQ(coveredA, coveredB) << boxAt << " m, " << hc::name(m);
+      EXPECT_EQ(differ, 0) << boxAt << " m, " << hc::name(m);
+    }
+  }
+}
+
 TEST(StabilityRender, UnoccludedPlaneFarOutIsExactlyLit) {
   for (double far : {1e5 + 0.37}) {
     std::ostringstream j;
