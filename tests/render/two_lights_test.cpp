@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "../raytrace/double_tracer.h"
+#include "gpu/bindings.h"
 #include "hard_cases_common.h"
 #include "raytrace/embree_scene.h"
 #include "raytrace/light_cells.h"
@@ -200,6 +201,55 @@ TEST(MultiLight, ACameraMoveBringsALightIntoViewAndBuildsItsLamOnce) {
   for (int y = 0; y < 120; ++y)
     for (int x = 0; x < 160; ++x) dark += att.at(x, y, 1) > 0.0f && att.at(x, y, 0) < 0.5f;
   EXPECT_GT(dark, 50);
+}
+
+// Past MAX_HARD_VIEWS hard-map faces the shade pass reads the views from a storage buffer
+// (HARD_VIEWS_SSBO), below it from a uniform block. 100 point lights over a box: each light's
+// shadow factor there against the same light alone in the scene (the uniform block's path),
+// which has the same shadow map, so the same image, to the bit.
+TEST(MultiLight, PastTheUniformBlocksHardViewsEachLightKeepsItsOwnShadow) {
+  auto base = [] {
+    scene::Scene s;
+    s.meshes.push_back(scene::makePlane(8.0f, 8.0f));
+    s.meshes.push_back(scene::makeBox({1, 1, 1}, glm::translate(glm::mat4(1.0f), {0, 0.5f, 0})));
+    s.camera = hc::cameraAbove({0, 0, 0}, 6.0f, 3.5f);
+    return s;
+  };
+  scene::Scene many = base();
+  for (int i = 0; i < 100; ++i) {
+    scene::Light l;
+    l.type = scene::LightType::kPoint;
+    l.position = {-2.7f + 0.6f * (i % 10), 3.0f + 0.05f * (i / 10), -2.7f + 0.6f * (i / 10)};
+    many.lights.push_back(l);
+  }
+  shadow::ShadowSettings st = hc::settingsFor(Method::kHard);
+  st.lamSize = 128;
+  {
+    ensureContext();
+    render::Renderer r(many);
+    r.setSettings(st);
+    r.setView(many.camera, 64, 48);
+    r.precompute();
+    size_t faces = 0;
+    for (const shadow::LightPlan& lp : r.plan().lights) {
+      ASSERT_EQ(lp.pass, shadow::ShadowPass::kHardMap) << lp.why;
+      faces += lp.faces.size();
+    }
+    ASSERT_GT(faces, size_t(MAX_HARD_VIEWS)) << "the storage buffer's path";
+  }
+  for (int l : {0, 37, 99}) {
+    scene::Scene one = base();
+    one.lights = {many.lights[l]};
+    const Image a = hc::renderAny(many, st, 64, 48, l).att, b = hc::renderAny(one, st, 64, 48, 0).att;
+    int differ = 0, dark = 0;
+    for (int y = 0; y < 48; ++y)
+      for (int x = 0; x < 64; ++x) {
+        differ += a.at(x, y, 0) != b.at(x, y, 0) || a.at(x, y, 1) != b.at(x, y, 1);
+        dark += b.at(x, y, 1) > 0.0f && b.at(x, y, 0) == 0.0f;
+      }
+    EXPECT_EQ(differ, 0) << "light " << l;
+    EXPECT_GT(dark, 20) << "light " << l << ": the box's shadow is in view";
+  }
 }
 
 // Five area lights: five LAMs within the default budget, built progressively a batch at a
