@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cerrno>
 #include <cfloat>
 #include <climits>
@@ -146,6 +147,10 @@ class Flattener {
       if (trs) fail(at("nodes", i) + ": has both matrix and translation/rotation/scale");
       if (n.matrix.size() != 16) fail(at("nodes", i) + ".matrix: expected 16 numbers");
       m = glm::make_mat4(n.matrix.data());  // column-major, as glTF stores it
+      // glTF requires a TRS-decomposable (so affine) matrix; the scene file's check, the same words.
+      if (std::abs(m[0][3]) > 1e-6 || std::abs(m[1][3]) > 1e-6 || std::abs(m[2][3]) > 1e-6 || std::abs(m[3][3] - 1.0) > 1e-6)
+        fail(at("nodes", i) + ".matrix: must be affine: elements 3, 7 and 11 must be 0 and element 15 must be 1 "
+                              "(column-major: the translation is elements 12-14)");
     } else {
       if ((!n.translation.empty() && n.translation.size() != 3) ||
           (!n.rotation.empty() && n.rotation.size() != 4) || (!n.scale.empty() && n.scale.size() != 3))

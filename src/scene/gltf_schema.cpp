@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "core/json_depth.h"
+#include "scene/json_keys.h"
 
 namespace penumbra::scene {
 
@@ -310,6 +311,7 @@ void checkGltfSchema(const std::string& path, const std::string& bytes, bool bin
   CapScan caps;
   json::sax_parse(text.begin(), text.end(), &caps, nlohmann::detail::input_format_t::json, false);
   if (!caps.over.empty()) throw InputError(path + ": " + caps.over + ", past the limit on glTF sizes");
+  if (std::string dup = duplicateKey(text); !dup.empty()) throw InputError(path + ": " + dup + ": given twice in one object");
   try {
     root = json::parse(text.begin(), text.end());
   } catch (const json::exception& e) {

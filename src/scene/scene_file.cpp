@@ -9,8 +9,9 @@
 
 #include "core/error.h"
 #include "core/json_depth.h"
-#include "scene/gltf_loader.h"
 #include "core/text_file.h"
+#include "scene/gltf_loader.h"
+#include "scene/json_keys.h"
 #include "scene/shapes.h"
 
 namespace penumbra::scene {
@@ -123,6 +124,8 @@ std::string positionOf(const std::string& text, const std::string& token) {
 json parseJson(const Reader& r, const std::string& text) {
   checkJsonDepth(r.path(), text);
   try {
+    // Keys given twice: nlohmann would keep the last and drop the first without a word.
+    if (std::string dup = duplicateKey(text); !dup.empty()) r.fail(dup, "given twice in one object");
     return json::parse(text);
   } catch (const json::exception& e) {
     std::string what = e.what();

@@ -626,6 +626,25 @@ TEST_F(Hostile, NulBytesAreShownNotCutShort) {
                  (std::vector<std::string>{"nul.json", "tail.json"}));
 }
 
+TEST_F(Hostile, KeysGivenTwiceAreRefusedNamingWhere) {
+  // nlohmann keeps the last of two equal keys: the first "lights" (or size) would vanish unsaid.
+  sceneFile("twice.json", kPlane, "[]", ", \"lights\": " + kRect);
+  EXPECT_REFUSED(penumbra({"plan", "twice.json"}, 10), "twice.json: lights: given twice in one object",
+                 std::vector<std::string>{"twice.json"});
+  sceneFile("size.json", R"([{"shape": "plane", "size": [4, 4], "size": [5, 5]}])", kRect);
+  EXPECT_REFUSED(penumbra({"plan", "size.json"}, 10), "models[0].size: given twice",
+                 (std::vector<std::string>{"twice.json", "size.json"}));
+  std::string g = triangleGltf("dup", 1.0f, R"(, "asset": {"version": "2.0"})");
+  EXPECT_REFUSED(penumbra({"plan", g}, 10), "dup.gltf: asset: given twice",
+                 (std::vector<std::string>{"twice.json", "size.json", "dup.gltf", "dup.bin"}));
+}
+
+TEST_F(Hostile, AGltfNodeMatrixMustBeAffineAsInASceneFile) {
+  std::string g = triangleGltf("proj", 1.0f, "", "", R"([{"mesh": 0, "matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,0]}])");
+  EXPECT_REFUSED(penumbra({"plan", g}, 10), "nodes[0].matrix: must be affine",
+                 (std::vector<std::string>{"proj.gltf", "proj.bin"}));
+}
+
 TEST_F(Hostile, LongValuesAreCut) {
   std::string uri = "data:application/octet-stream;base64," + std::string(3'000'000, '!');
   std::string g = triangleGltf("longuri", 1.0f, "", uri);
