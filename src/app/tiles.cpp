@@ -108,10 +108,10 @@ TileTags tileTags(const RenderOptions& o, TileSpec t, const std::vector<std::str
 
 Image mergeTiles(const std::vector<std::string>& paths) {
   if (paths.empty()) throw InputError("merge: no tiles given");
-  ExrBand first;
+  ExrBand first;  // the first tile's windows and tags: every other tile is held to them
   TileSpec firstSpec;
   Image whole;
-  std::vector<int> owner;  // per row: the tile that holds it, -1 none
+  std::vector<int> owner;    // per row: the tile that holds it, -1 none
   std::vector<int> byIndex;  // per I: the tile given for it, -1 none
   for (size_t i = 0; i < paths.size(); ++i) {
     ExrBand band;
@@ -132,34 +132,32 @@ Image mergeTiles(const std::vector<std::string>& paths) {
     if (!band.allFloat) throw InputError(paths[i] + ": a channel is not stored as 32-bit float (render --tile writes float)");
     if (!tile.allFinite()) throw InputError(paths[i] + ": holds a non-finite value (NaN or infinity)");
     if (i == 0) {
+      first = band;
       firstSpec = spec;
       byIndex.assign(spec.count + 1, -1);
+      whole = Image(band.width, band.height, tile.channels());
+      owner.assign(band.height, -1);
     } else {
-      const ExrBand& f = first;
+      const std::string& firstSettings = *findTag(first.tags, kSettingsTag);
+      const std::string& firstInputs = *findTag(first.tags, kInputsTag);
       if (spec.count != firstSpec.count)
         throw InputError(paths[i] + ": tile " + *tileTag + ", but " + paths[0] + " is one of " +
                          std::to_string(firstSpec.count) + " tiles");
-      if (*settings != *findTag(f.tags, kSettingsTag))
+      if (*settings != firstSettings)
         throw InputError(paths[i] + ": rendered with other settings than " + paths[0] + " (" +
-                         firstDifference(*settings, *findTag(f.tags, kSettingsTag)) + ")");
-      if (*inputs != *findTag(f.tags, kInputsTag))
+                         firstDifference(*settings, firstSettings) + ")");
+      if (*inputs != firstInputs)
         throw InputError(paths[i] + ": rendered from other scene files than " + paths[0] + " (" + *inputs +
-                         " against " + *findTag(f.tags, kInputsTag) + ")");
+                         " against " + firstInputs + ")");
+      if (band.width != first.width || band.height != first.height)
+        throw InputError(paths[i] + ": a tile of a " + std::to_string(band.width) + " x " + std::to_string(band.height) +
+                         " image, but " + paths[0] + " is one of " + std::to_string(first.width) + " x " +
+                         std::to_string(first.height));
+      if (tile.channels() != whole.channels()) throw InputError(paths[i] + ": its channels differ from " + paths[0] + "'s");
     }
     if (byIndex[spec.index] >= 0)
       throw InputError(paths[i] + ": tile " + *tileTag + " is also " + paths[byIndex[spec.index]]);
     byIndex[spec.index] = static_cast<int>(i);
-    if (i == 0) {
-      first = band;
-      whole = Image(band.width, band.height, tile.channels());
-      owner.assign(band.height, -1);
-    } else if (band.width != first.width || band.height != first.height) {
-      throw InputError(paths[i] + ": a tile of a " + std::to_string(band.width) + " x " + std::to_string(band.height) +
-                       " image, but " + paths[0] + " is one of " + std::to_string(first.width) + " x " +
-                       std::to_string(first.height));
-    } else if (tile.channels() != whole.channels()) {
-      throw InputError(paths[i] + ": its channels differ from " + paths[0] + "'s");
-    }
     if (band.firstRow < 0 || band.firstRow + tile.height() > band.height)
       throw InputError(paths[i] + ": its rows lie outside its image");
     for (int y = 0; y < tile.height(); ++y) {

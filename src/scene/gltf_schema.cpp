@@ -255,24 +255,28 @@ std::string glbJson(const Schema& s, const std::string& bytes) {
 // the lengths of the top-level arrays whose entries parsers allocate one by one, so that a
 // file of 10^7 unused nodes is refused before any parser holds it. (What an accessor's
 // "count" would allocate is bounded later by its buffer view, whose buffer is a file read.)
+// The same scan finds a key given twice in one object (KeyTracker), so the text is walked once.
 class CapScan : public nlohmann::json_sax<json> {
  public:
-  std::string over;  // which cap was passed: "<what>: <value> ..."
+  std::string over;       // which cap was passed: "<what>: <value> ..."
+  std::string duplicate;  // where a key is given twice in one object (KeyTracker::path)
 
-  bool null() override { return true; }
-  bool boolean(bool) override { return true; }
-  bool number_integer(number_integer_t) override { return true; }
-  bool number_unsigned(number_unsigned_t) override { return true; }
-  bool number_float(number_float_t, const string_t&) override { return true; }
-  bool string(string_t&) override { return true; }
-  bool binary(binary_t&) override { return true; }
-  bool start_object(std::size_t) override { return element(); }
-  bool end_object() override { return up(); }
-  bool start_array(std::size_t) override { return element(); }
-  bool end_array() override { return up(); }
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override { return keys_.open(true), element(); }
+  bool end_object() override { return keys_.close(), up(); }
+  bool start_array(std::size_t) override { return keys_.open(false), element(); }
+  bool end_array() override { return keys_.close(), up(); }
   bool key(string_t& k) override {
     if (depth_ == 1) top_ = k;
-    return true;
+    if (keys_.key(k)) return true;
+    duplicate = keys_.path();
+    return false;
   }
   bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
     return false;  // the DOM parse that follows reports it
@@ -295,6 +299,11 @@ class CapScan : public nlohmann::json_sax<json> {
     over = what + ": more than " + std::to_string(cap) + " " + unit + " (" + std::to_string(value) + " so far)";
     return false;
   }
+  bool value() {
+    keys_.value();
+    return true;
+  }
+  KeyTracker keys_;
   int depth_ = 0;
   std::string top_;
   size_t nodes_ = 0, accessors_ = 0, meshes_ = 0;
@@ -311,7 +320,7 @@ void checkGltfSchema(const std::string& path, const std::string& bytes, bool bin
   CapScan caps;
   json::sax_parse(text.begin(), text.end(), &caps, nlohmann::detail::input_format_t::json, false);
   if (!caps.over.empty()) throw InputError(path + ": " + caps.over + ", past the limit on glTF sizes");
-  if (std::string dup = duplicateKey(text); !dup.empty()) throw InputError(path + ": " + dup + ": given twice in one object");
+  if (!caps.duplicate.empty()) throw InputError(path + ": " + caps.duplicate + ": given twice in one object");
   try {
     root = json::parse(text.begin(), text.end());
   } catch (const json::exception& e) {

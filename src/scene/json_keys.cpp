@@ -1,12 +1,24 @@
-// duplicateKey: a SAX scan keeping, per open object, the keys seen so far.
+// KeyTracker and duplicateKey: a SAX scan keeping, per open object, the keys seen so far.
 #include "scene/json_keys.h"
 
 #include <nlohmann/json.hpp>
 
-#include <set>
-#include <vector>
-
 namespace penumbra::scene {
+
+bool KeyTracker::key(const std::string& k) {
+  Level& l = stack_.back();
+  l.key = k;
+  return l.keys.insert(k).second;
+}
+
+std::string KeyTracker::path() const {
+  std::string p;
+  for (const Level& l : stack_) {
+    if (l.object) p += (p.empty() ? "" : ".") + l.key;
+    else p += "[" + std::to_string(l.index) + "]";
+  }
+  return p;
+}
 
 namespace {
 
@@ -23,54 +35,23 @@ class KeyScan : public nlohmann::json_sax<json> {
   bool number_float(number_float_t, const string_t&) override { return value(); }
   bool string(string_t&) override { return value(); }
   bool binary(binary_t&) override { return value(); }
-  bool start_object(std::size_t) override { return open(true); }
-  bool start_array(std::size_t) override { return open(false); }
-  bool end_object() override { return close(); }
-  bool end_array() override { return close(); }
+  bool start_object(std::size_t) override { return keys_.open(true), true; }
+  bool start_array(std::size_t) override { return keys_.open(false), true; }
+  bool end_object() override { return keys_.close(), true; }
+  bool end_array() override { return keys_.close(), true; }
   bool key(string_t& k) override {
-    Level& l = stack_.back();
-    l.key = k;
-    if (!l.keys.insert(k).second) {
-      found = path();
-      return false;  // stop: one is enough
-    }
-    return true;
+    if (keys_.key(k)) return true;
+    found = keys_.path();
+    return false;  // stop: one is enough
   }
   bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
 
  private:
-  struct Level {
-    bool object = false;
-    std::set<std::string> keys;
-    std::string key;  // object: the current member's key
-    long index = -1;  // array: the current element's index
-  };
-  // A value starts: in an array, the next element.
-  void element() {
-    if (!stack_.empty() && !stack_.back().object) ++stack_.back().index;
-  }
   bool value() {
-    element();
+    keys_.value();
     return true;
   }
-  bool open(bool object) {
-    element();
-    stack_.push_back({object, {}, {}, -1});
-    return true;
-  }
-  bool close() {
-    stack_.pop_back();
-    return true;
-  }
-  std::string path() const {
-    std::string p;
-    for (const Level& l : stack_) {
-      if (l.object) p += (p.empty() ? "" : ".") + l.key;
-      else p += "[" + std::to_string(l.index) + "]";
-    }
-    return p;
-  }
-  std::vector<Level> stack_;
+  KeyTracker keys_;
 };
 
 }  // namespace
