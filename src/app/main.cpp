@@ -26,7 +26,7 @@ void report(const char* prefix, const char* what) {
 // A signal recorded while the run could not stop (it finished first) still sets the exit code.
 int finished(int code) {
   if (penumbra::interruptSignal() == 0) return code;
-  report("", "interrupted");
+  if (penumbra::claimInterruptReport()) report("", "interrupted");
   return penumbra::interruptExitCode();
 }
 
@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
     std::printf("%s", cli.help().c_str());
     return 0;
   } catch (const Interrupted& e) {
-    report("", e.what());
+    if (claimInterruptReport()) report("", e.what());
     return interruptExitCode();
   } catch (const InputError& e) {
     report("", e.what());

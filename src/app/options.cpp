@@ -81,7 +81,7 @@ void finishShadowOptions(RenderOptions& o) {
       throw InputError("--" + std::string(e.what()));
     }
   }
-  for (const auto& [name, arg] : o.lightArgs) shadow::applyLightSettingArgument(o.shadow, name, arg);
+  shadow::applyLightSettingArguments(o.shadow, o.lightArgs);
 }
 
 }  // namespace penumbra::app

@@ -1,5 +1,6 @@
 // Command-line options shared by the modes, and their registration with CLI11.
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,7 +35,7 @@ struct RenderOptions {
   // table (shadow/settings_schema.h) names them; finishShadowOptions applies them to `shadow`.
   std::vector<std::pair<std::string, std::string>> shadowArgs;
   bool compareBruteForce = false;  // --compare-brute-force: cbrt also traces every cell, for its speed-up
-  std::string tile;                // --tile I/N: write only tile I of N (app/tiles.h)
+  std::optional<std::string> tile;  // --tile I/N: write only tile I of N (app/tiles.h)
   std::string expectPath;       // --expect: compare the image with this golden file
   bool updateExpected = false;  // --update-expected: rewrite the golden file instead
   CompareFlags expect;

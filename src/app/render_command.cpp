@@ -37,7 +37,7 @@ CLI::App* addRenderCommand(CLI::App& cli, RenderOptions& o) {
   c->add_flag("--compare-brute-force", o.compareBruteForce,
               "cbrt: also trace every cell with the same tracer and put the measured speed-up in --stats "
               "(brute_force); doubles the work or more");
-  c->add_option("--tile", o.tile,
+  c->add_option_function<std::string>("--tile", [&o](const std::string& v) { o.tile = v; },
                  "I/N: write only tile I (1..N) of N, a band of whole rows, as an EXR that `penumbra merge` joins "
                  "with the others; the same pixels as the whole image");
   addShadowOptions(*c, o);
@@ -74,7 +74,7 @@ int runRender(RenderOptions& o) {
   finishShadowOptions(o);
   std::string ext = std::filesystem::path(o.out).extension().string();
   if (ext != ".exr" && ext != ".png") throw InputError(o.out + ": --out must end in .exr or .png");
-  const TileSpec tile = o.tile.empty() ? TileSpec{} : parseTile(o.tile);
+  const TileSpec tile = o.tile ? parseTile(*o.tile) : TileSpec{};  // given empty: refused, not the whole image
   if (tile.count > 0 && ext != ".exr") throw InputError(o.out + ": --tile writes an EXR (penumbra merge joins them)");
   if (tile.count > 0 && !o.expectPath.empty()) throw InputError("--tile: --expect compares whole images (merge first)");
   // A tile's rows: bands of the coherent tracer's scan tiles, so each pixel is traced as in the

@@ -55,8 +55,7 @@ void applyExplicitFlags(const ViewOptions& o, ui::ViewerSettings& s) {
     }
     shadow::setShadowSetting(s.shadow, name, value);  // checked when parsed
   }
-  for (const auto& [name, arg] : o.render.lightArgs)  // checked by finishShadowOptions
-    shadow::applyLightSettingArgument(s.shadow, name, arg);
+  shadow::applyLightSettingArguments(s.shadow, o.render.lightArgs);  // checked by finishShadowOptions
   if (given("--width")) s.width = o.render.width;
   if (given("--height")) s.height = o.render.height;
 }

@@ -20,6 +20,7 @@ char gSlotPath[kSlots][kPathMax];
 std::atomic<int> gSignal{0};
 std::atomic<int> gCancellable{0};
 std::atomic<int> gHeld{0};
+std::atomic<bool> gReported{false};  // the run's one "interrupted" line is claimed
 
 void writeStderr(const char* s) {
   ssize_t n = ::write(2, s, std::strlen(s));
@@ -49,6 +50,7 @@ void onSignal(int sig) {
   int first = 0;
   bool again = !gSignal.compare_exchange_strong(first, sig);
   if (!again && (gCancellable.load() > 0 || gHeld.load() > 0)) return;  // acted on later
+  if (gReported.exchange(true)) return;  // the run is already reporting its interrupt and exiting
   exitNow(sig);
 }
 
@@ -64,6 +66,8 @@ void installInterruptHandlers() {
 }
 
 int interruptSignal() { return gSignal.load(); }
+
+bool claimInterruptReport() { return !gReported.exchange(true); }
 
 int interruptExitCode() {
   int s = gSignal.load();
@@ -97,7 +101,8 @@ void unregisterTemporary(const std::string& path) {
 SignalsHeld::SignalsHeld() { ++gHeld; }
 
 SignalsHeld::~SignalsHeld() {
-  if (--gHeld == 0 && gSignal.load() != 0 && gCancellable.load() == 0) exitNow(gSignal.load());
+  if (--gHeld == 0 && gSignal.load() != 0 && gCancellable.load() == 0 && claimInterruptReport())
+    exitNow(gSignal.load());
 }
 
 }  // namespace penumbra

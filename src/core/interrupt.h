@@ -7,13 +7,17 @@ namespace penumbra {
 // Installs the handler for SIGINT, SIGTERM and SIGHUP (once, in main). Outside a
 // CancellableScope a signal removes every registered temporary file, prints one line and
 // exits with 128 + signal at once; inside one it only records the signal, and the work polls
-// interruptSignal() and unwinds (a second signal exits at once).
+// interruptSignal() and unwinds (a second signal exits at once, unless the run has already
+// claimed its report: then it is on its way out, and the signal waits for it).
 void installInterruptHandlers();
 
 // The signal that asked the run to stop, or 0.
 int interruptSignal();
 // 128 + the signal (130 for SIGINT, 143 for SIGTERM, 129 for SIGHUP); 130 when none was seen.
 int interruptExitCode();
+// True for the first caller only, the handler included: whoever prints the run's one
+// "interrupted" line claims it first, so a second signal never prints another beside it.
+bool claimInterruptReport();
 
 // While one lives, signals are recorded, not acted on: for loops that poll interruptSignal().
 class CancellableScope {

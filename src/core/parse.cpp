@@ -15,12 +15,48 @@ std::string rangeText(double lo, double hi) {
   return o.str();
 }
 
+namespace {
+
+bool isDigit(char c) { return c >= '0' && c <= '9'; }
+
+// Decimal as written in files and messages: -?(0|[1-9][0-9]*); no '+', spaces, hex or leading 0.
+bool isDecimalInteger(const std::string& v) {
+  size_t i = v.size() > 0 && v[0] == '-' ? 1 : 0;
+  if (i == v.size() || (v[i] == '0' && i + 1 < v.size())) return false;
+  for (; i < v.size(); ++i)
+    if (!isDigit(v[i])) return false;
+  return true;
+}
+
+// Decimal with an optional fraction and exponent: -?D*(.D*)?([eE][+-]?D+)? with a digit in the
+// mantissa ("5", "-0.25", ".5", "1e-3"); no '+', spaces, hex, inf or nan (strtod takes them all).
+bool isDecimalNumber(const std::string& v) {
+  size_t i = v.size() > 0 && v[0] == '-' ? 1 : 0, digits = 0;
+  for (; i < v.size() && isDigit(v[i]); ++i) ++digits;
+  if (i < v.size() && v[i] == '.')
+    for (++i; i < v.size() && isDigit(v[i]); ++i) ++digits;
+  if (digits == 0) return false;
+  if (i < v.size() && (v[i] == 'e' || v[i] == 'E')) {
+    if (++i < v.size() && (v[i] == '+' || v[i] == '-')) ++i;
+    if (i == v.size()) return false;
+    for (; i < v.size(); ++i)
+      if (!isDigit(v[i])) return false;
+  }
+  return i == v.size();
+}
+
+}  // namespace
+
 std::optional<long long> parseInteger(const std::string& v, long long lo, long long hi, std::string* problem) {
   errno = 0;
   char* end = nullptr;
   long long x = std::strtoll(v.c_str(), &end, 10);
   if (v.empty() || *end != '\0' || errno == ERANGE) {
     *problem = "'" + v + "' is not an integer";
+    return std::nullopt;
+  }
+  if (!isDecimalInteger(v)) {
+    *problem = "'" + v + "' is not an integer in plain decimal (no '+', spaces or leading zeros)";
     return std::nullopt;
   }
   if (x < lo || x > hi) {
@@ -40,6 +76,10 @@ std::optional<double> parseNumber(const std::string& v, double lo, double hi, st
   }
   if (!std::isfinite(x) || errno == ERANGE) {
     *problem = "'" + v + "' is not a finite number";
+    return std::nullopt;
+  }
+  if (!isDecimalNumber(v)) {
+    *problem = "'" + v + "' is not a number in plain decimal (no '+', spaces or hex)";
     return std::nullopt;
   }
   if (x < lo || x > hi) {

@@ -8,7 +8,9 @@
 
 namespace penumbra {
 
-// Each returns the value, or nullopt with the problem in *problem.
+// Each returns the value, or nullopt with the problem in *problem. Integers are plain decimal
+// (-?(0|[1-9][0-9]*)), numbers decimal with an optional fraction and exponent ("-0.25", ".5",
+// "1e-3"): no '+', spaces, hex, leading zeros in integers, inf or nan.
 std::optional<long long> parseInteger(const std::string& v, long long lo, long long hi, std::string* problem);
 std::optional<double> parseNumber(const std::string& v, double lo, double hi, std::string* problem);
 // true|on|1|yes and false|off|0|no.

@@ -220,6 +220,18 @@ void applyLightSettingArgument(ShadowSettings& s, const std::string& name, const
   throw InputError("--light-" + name + ": unknown per-light setting");
 }
 
+void applyLightSettingArguments(ShadowSettings& s, const std::vector<std::pair<std::string, std::string>>& args) {
+  std::vector<std::string> seen;  // "<name> <I>": I is plain decimal once applied, so text compares
+  for (const auto& [name, arg] : args) {
+    applyLightSettingArgument(s, name, arg);
+    const std::string light = arg.substr(0, arg.find('='));
+    const std::string key = name + " " + light;
+    if (std::find(seen.begin(), seen.end(), key) != seen.end())
+      throw InputError("--light-" + name + " " + arg + ": light " + light + "'s " + name + " is given twice");
+    seen.push_back(key);
+  }
+}
+
 std::vector<int> lightsWithSettings(const ShadowSettings& s) {
   std::vector<int> all;
   for (const LightSettingSpec& spec : lightSettingSpecs())

@@ -6,6 +6,7 @@
 #pragma once
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "shadow/settings.h"
@@ -55,6 +56,9 @@ void setLightSetting(ShadowSettings& s, int light, const LightSettingSpec& spec,
 void applyLightSettingArgument(ShadowSettings& s, const LightSettingSpec& spec, const std::string& arg);
 // The same for the row named `name` (InputError when no row has that name).
 void applyLightSettingArgument(ShadowSettings& s, const std::string& name, const std::string& arg);
+// A command line's (name, "I=V") pairs in order; one light's <name> given twice is refused
+// ("--light-mode 0=hard: light 0's mode is given twice"), not last-wins.
+void applyLightSettingArguments(ShadowSettings& s, const std::vector<std::pair<std::string, std::string>>& args);
 // Every light index any per-light row has a value for, ascending, each once.
 std::vector<int> lightsWithSettings(const ShadowSettings& s);
 const SettingSpec* findShadowSetting(const std::string& name);  // null: not a shadow setting

@@ -204,6 +204,23 @@ TEST_F(Hostile, NonNumbersSayWhatIsWrong) {
                  std::vector<std::string>{});
 }
 
+// Numbers are plain decimal everywhere (core/parse): strtod's hex and strtoll's '+' and leading
+// zeros are refused, an empty --tile is not the whole image, and one light's setting given twice
+// on one command line is refused rather than last-wins.
+TEST_F(Hostile, NumbersTilesAndPerLightFlagsAreReadOneWayOnly) {
+  const std::vector<std::string> none;
+  EXPECT_REFUSED(penumbra({"render", kBoxes, "--out", "x.png", "--bias", "0x10"}, 20), "plain decimal", none);
+  EXPECT_REFUSED(penumbra({"render", kBoxes, "--out", "x.png", "--width", "+64"}, 20), "plain decimal", none);
+  EXPECT_REFUSED(penumbra({"view", kBoxes, "--no-settings", "--set", "exposure=0x1p0"}, 20), "plain decimal", none);
+  for (const char* tile : {"", "+1/2", "01/02", "1/02", " 1/2"})
+    EXPECT_REFUSED(penumbra({"render", kBoxes, "--method", "raytrace", "--out", "x.exr", "--tile", tile}, 20), "--tile",
+                   none);
+  EXPECT_REFUSED(penumbra({"render", kBoxes, "--out", "x.png", "--light-mode", "0=hard", "--light-mode", "0=soft"}, 20),
+                 "light 0's mode is given twice", none);
+  EXPECT_REFUSED(penumbra({"view", kBoxes, "--no-settings", "--light-mode", "0=hard", "--light-mode", "0=hard"}, 20),
+                 "given twice", none);
+}
+
 // --- Only regular files are read -----------------------------------------------------------
 
 TEST_F(Hostile, FifoSceneFilesAreRefusedNotWaitedOn) {

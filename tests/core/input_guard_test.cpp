@@ -219,3 +219,40 @@ TEST(WriteAll, ACancellableScopeRecordsTheSignal) {
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 0);
 }
+
+// A second signal once the run has claimed its "interrupted" line (it is on its way out) neither
+// exits before it nor prints a second line; before the claim it exits at once, printing the one.
+TEST(WriteAll, ASecondSignalAfterTheReportIsClaimedPrintsNothingMore) {
+  for (const bool claimFirst : {true, false}) {
+    int err[2];
+    ASSERT_EQ(::pipe(err), 0);
+    pid_t pid = ::fork();
+    if (pid == 0) {
+      ::dup2(err[1], 2);
+      installInterruptHandlers();
+      CancellableScope scope;
+      ::raise(SIGTERM);  // recorded: the work unwinds
+      if (claimFirst) {
+        const bool first = claimInterruptReport(), second = claimInterruptReport();
+        if (!first || second) ::_exit(1);  // claimed once only
+      }
+      ::raise(SIGTERM);  // the impatient second one
+      ::_exit(0);
+    }
+    ::close(err[1]);
+    std::string text;
+    char buf[256];
+    for (ssize_t n; (n = ::read(err[0], buf, sizeof buf)) > 0;) text.append(buf, size_t(n));
+    ::close(err[0]);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status));
+    if (claimFirst) {
+      EXPECT_EQ(WEXITSTATUS(status), 0) << "the second signal must wait for the claimed report";
+      EXPECT_EQ(text, "");
+    } else {
+      EXPECT_EQ(WEXITSTATUS(status), 143);
+      EXPECT_EQ(text, "penumbra: interrupted by SIGTERM\n");
+    }
+  }
+}

@@ -107,6 +107,33 @@ TEST(SettingsSchema, PerLightRowsRoundTripAndInvalidatePerLight) {
     EXPECT_FALSE(parseLightSettingKey(key)) << key;
 }
 
+// A command line's per-light flags: each light once per row; a second value for the same light
+// is refused (not last-wins), other lights and "+3" / "03" spellings of an index are not the same.
+TEST(SettingsSchema, OneLightsRowGivenTwiceOnOneCommandLineIsRefused) {
+  for (const LightSettingSpec& spec : lightSettingSpecs()) {
+    const std::string name = spec.value.name, v = spec.value.choices.front(), w = spec.value.choices.back();
+    ShadowSettings s;
+    applyLightSettingArguments(s, {{name, "0=" + v}, {name, "1=" + w}, {name, "2=" + v}});
+    EXPECT_EQ(spec.get(s, 0), v);
+    EXPECT_EQ(spec.get(s, 1), w);
+    for (const auto& twice : {std::vector<std::pair<std::string, std::string>>{{name, "1=" + v}, {name, "1=" + w}},
+                              {{name, "1=" + v}, {name, "0=" + v}, {name, "1=" + v}}}) {
+      ShadowSettings t;
+      try {
+        applyLightSettingArguments(t, twice);
+        ADD_FAILURE() << name << ": light 1 given twice was accepted";
+      } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("light 1's " + name + " is given twice"), std::string::npos) << e.what();
+      }
+    }
+    for (const char* index : {"+1", "01", " 1"}) {
+      ShadowSettings t;
+      EXPECT_THROW(applyLightSettingArguments(t, {{name, "1=" + v}, {name, std::string(index) + "=" + v}}), InputError)
+          << index << ": an index is plain decimal";
+    }
+  }
+}
+
 TEST(SettingsSchema, TheReadmesFlagTableIsTheTables) {
   std::ifstream in(std::string(PENUMBRA_SOURCE_DIR) + "/README.md");
   std::stringstream readme;
