@@ -9,7 +9,7 @@
 #define BIND_TEX_GBUFFER_NORMAL 1    // RGBA16F: octahedral shading and geometric normals
 #define BIND_TEX_GBUFFER_ALBEDO 2    // SRGB8_ALPHA8
 #define BIND_TEX_VIEW_MAPS 3         // DEPTH32F arrays: hard shadow maps, a batch of sample views
-#define BIND_TEX_SHADOW_INPUT 4      // RG32F: a shadow factor computed elsewhere (CPU, accumulation)
+#define BIND_TEX_SHADOW_INPUT 4      // RG32F: a shadow factor computed elsewhere (CPU, accumulation, LAM)
 #define BIND_TEX_LAM 5               // RG32UI array: the LAM's packed entries
 #define BIND_TEX_LAM_FALLBACK 6      // DEPTH32F array: the LAM's resident sample views
 #define BIND_TEX_DEBUG_SHADOW_A 2    // debug views: the interactive shadow factor
@@ -18,14 +18,14 @@
 #define BIND_TEX_PASS_INPUT 0
 
 // Image units.
-#define BIND_IMAGE_OUTPUT 0  // the compute passes' target (accumulation, LAM votes, finalize)
+#define BIND_IMAGE_OUTPUT 0  // the compute passes' target (accumulation, LAM votes, finalize, display)
 
 // Shader storage buffers (std430; layouts in src/render/gpu_layouts.h and shaders/common.glsl).
 #define BIND_SSBO_VIEWS 0       // LightViewGpu[]: the sample views being voted
 #define BIND_SSBO_LIGHTS 1      // LightGpu[]: the layout probe's (the shade pass reads BIND_UBO_LIGHTS)
 #define BIND_SSBO_HARD_VIEWS 3  // LightViewGpu[]: the hard shadow maps' views, past MAX_HARD_VIEWS (HARD_VIEWS_SSBO)
 #define BIND_SSBO_FACE_VIEWS 5  // LightViewGpu[]: the centre views of a light's faces (accumulation)
-#define BIND_SSBO_LAM_COUNTERS 6  // uint[1]: pixels whose LAM lookup fell back to the resident views
+#define BIND_SSBO_LAM_FALLBACK 6  // the LAM display's fallback list (lam_shadow.comp): dispatch args, counts, pixels
 
 // Uniform buffers (std140).
 #define BIND_UBO_SAMPLE_VIEWS 1  // vec4[1024]: the sample views' shears (sample_views.glsl)
@@ -48,6 +48,13 @@
 
 // Most faces a light's views are split into (shadow/light_view.h: a hemicube's five).
 #define MAX_LIGHT_FACES 5
+
+// The LAM display pass's work groups (lam_shadow.comp): llvmpipe runs a work group as one
+// task, so 8 x 8 groups at 720p spent a fifth of the pass starting 14,400 tasks on 2 threads.
+#define LAM_DISPLAY_GROUP_X 32
+#define LAM_DISPLAY_GROUP_Y 8
+// The fallback pass's (lam_fallback.comp), over the listed pixels; the list counts its groups.
+#define LAM_FALLBACK_GROUP 64
 
 // Resident sample views a LAM keeps per face for its fallback (render/lam.cpp), and in all.
 #define LAM_RESIDENT_PER_FACE 16

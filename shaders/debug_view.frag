@@ -39,7 +39,7 @@ vec3 depthGrey(int f, float d) {
   return vec3(1.0 - 0.85 * sqrt(t));
 }
 
-// p's nearest LAM texel as lamShadow reads it (lamMatch, in the face that holds p): x = the
+// p's nearest LAM texel as lamLookup reads it (lamMatch, in the face that holds p): x = the
 // matching layer (-1 none: the resident fallback views answer, -2 outside every face), y =
 // layers at the texel, z = depth of layer uLayer there (0: empty); w = the face.
 vec4 lamTexel(vec3 p, vec3 n) {

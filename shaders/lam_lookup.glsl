@@ -13,6 +13,10 @@
 // first face whose centre view holds it. A point in no face (beyond a single face's widest
 // angle) is outside the region, so unshadowed, but still dark from its unlit side: it gets
 // the fraction of the resident sample points above its horizon.
+// The lookup runs as its own passes (lam_shadow.comp, then lam_fallback.comp for the pixels
+// no layer answered): llvmpipe runs every branch of a shader under a mask, taken or not, so
+// the resident views' loop inside the lookup cost every pixel.
+// LAM_FACES, where defined, is the face count as a constant (a single face's index folds).
 
 // RG32UI, uLamSlices slices per face, nearest first, packed by lam_finalize.comp: depth from
 // the face's centre view in metres (negative on a texel's last entry, 0 for none),
@@ -20,7 +24,11 @@
 // on its texel's centre ray and its plane, so a pixel matches an entry by its distance to the
 // entry's plane, which is exact for planes at any slope (a floor under grazing light).
 layout(binding = BIND_TEX_LAM) uniform usampler2DArray uLam;
+#ifdef LAM_FACES
+const int uLamFaces = LAM_FACES;
+#else
 uniform int uLamFaces;
+#endif
 uniform int uLamSlices;    // slices per face (the LAM's layer capacity)
 uniform mat4 uLamViewProj[MAX_LIGHT_FACES];
 uniform mat4 uLamView[MAX_LIGHT_FACES];
@@ -37,8 +45,6 @@ layout(std140, binding = BIND_UBO_LAM_RESIDENT) uniform LamResident { LightViewG
 uniform int uLamFallbackFirst[MAX_LIGHT_FACES];  // per face: first resident view, count
 uniform int uLamFallbackCount[MAX_LIGHT_FACES];
 uniform int uLamWeighted;  // 1: irradiance-weighted votes
-// Pixels that matched no layer and took the resident views (Renderer::lamFallbackPixels).
-layout(std430, binding = BIND_SSBO_LAM_COUNTERS) buffer LamCounters { uint lamFallbackPixels; };
 uniform vec3 uLamLightDir;
 
 // The accumulation estimator over face f's resident views.
@@ -126,9 +132,11 @@ int lamFace(vec3 p) {
   return f;
 }
 
-float lamShadow(vec3 p, vec3 n) {
-  int f = lamFace(p);
-  if (f == uLamFaces) return lamHorizon(p, n);  // outside every face: unshadowed above the horizon
+// The LAM's own answer at p in face f = lamFace(p) < uLamFaces (n: the seen side's normal):
+// true, with att set, where a layer matched; false where only the resident views can answer
+// (lamFallbackShadow).
+bool lamLookup(int f, vec3 p, vec3 n, out float att) {
+  att = 0.0;
   LightViewGpu v = lamCentre(f);
   vec4 c = v.viewProj * vec4(p, 1.0);
   vec2 ndc = c.xy / c.w;
@@ -145,15 +153,17 @@ float lamShadow(vec3 p, vec3 n) {
     ivec2 o = ivec2(j & 1, j >> 1);
     ivec2 q = clamp(i0 + o, ivec2(0), ivec2(res - 1));
     float w = (o.x == 1 ? fr.x : 1.0 - fr.x) * (o.y == 1 ? fr.y : 1.0 - fr.y);
-    float att;
-    if (lamMatch(f, q, pv, nv, tol, att) >= 0) {
-      sum += w * att;
+    float a;
+    if (lamMatch(f, q, pv, nv, tol, a) >= 0) {
+      sum += w * a;
       wsum += w;
     }
   }
-  if (wsum == 0.0) {
-    atomicAdd(lamFallbackPixels, 1u);
-    return lamDirect(p, n, f);
-  }
-  return clamp(sum / wsum, 0.0, 1.0);  // clamp: float rounding of the weights
+  if (wsum == 0.0) return false;  // no layer within tolerance: the resident views
+  att = clamp(sum / wsum, 0.0, 1.0);  // clamp: float rounding of the weights
+  return true;
 }
+
+// Where lamLookup had no answer (p in a face): the accumulation estimator over the resident
+// views of the face that holds p.
+float lamFallbackShadow(vec3 p, vec3 n) { return lamDirect(p, n, lamFace(p)); }

@@ -1,5 +1,5 @@
-// Light shadow factors for shade.frag. The light uSoftLight gets the soft input a define
-// binds (SHADOW_LAM: its LAM; SHADOW_TEXTURE: its per-pixel factor); SHADOW_PCSS filters
+// Light shadow factors for shade.frag. The light uSoftLight gets its soft input, a per-pixel
+// factor (SHADOW_TEXTURE: from the LAM's display pass, accumulation or a CPU tracer); SHADOW_PCSS filters
 // the lights whose shade.y is a width; SHADOW_HARD, where the pass shades a light with hard
 // shadow maps, compiles their lookup: lights[l].outline.z is the first slot (-1 for none) and
 // outline.w the light's face count, one map per face (shadow/light_view.h). A pass compiles
@@ -15,10 +15,9 @@ layout(std140, binding = BIND_UBO_HARD_VIEWS) uniform HardViews { LightViewGpu h
 uniform int uSoftLight;  // the light whose soft input is bound (-1: none)
 
 #if defined(SHADOW_TEXTURE)
-// Precomputed per pixel (accumulated shadow maps, or a CPU tracer): RG = (sum, weight).
+// Precomputed per pixel (the LAM's display pass, accumulated shadow maps, or a CPU tracer):
+// RG = (sum, weight).
 layout(binding = BIND_TEX_SHADOW_INPUT) uniform sampler2D uShadowTexture;
-#elif defined(SHADOW_LAM)
-#include "lam_lookup.glsl"
 #endif
 #if defined(SHADOW_PCSS)
 #include "pcss.glsl"
@@ -60,8 +59,6 @@ float shadowFactor(int l, vec3 p, vec3 n, LightGpu L, ivec2 px) {
 #if defined(SHADOW_TEXTURE)
     vec2 s = texelFetch(uShadowTexture, px, 0).rg;
     return s.g > 0.0 ? clamp(s.r / s.g, 0.0, 1.0) : 0.0;
-#elif defined(SHADOW_LAM)
-    return lamShadow(p, n);
 #endif
   }
 #if defined(SHADOW_HARD)

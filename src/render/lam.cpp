@@ -94,6 +94,9 @@ Lam::Lam(const scene::Light& light, const Bounds3& region, const LamConfig& conf
   peelProgram_ = gpu::Program::graphics("mesh.vert", "lam_peel.frag");
   voteProgram_ = gpu::Program::compute("lam_vote.comp");
   finalizeProgram_ = gpu::Program::compute("lam_finalize.comp");
+  const std::vector<std::string> faceDefine = {"LAM_FACES " + std::to_string(faceCount)};
+  displayProgram_ = gpu::Program::compute("lam_shadow.comp", faceDefine);
+  fallbackProgram_ = gpu::Program::compute("lam_fallback.comp", faceDefine);
   const float zero[4] = {0, 0, 0, 0};
   glClearTexImage(peel_.id(), 0, GL_RGBA, GL_FLOAT, zero);
   glClearTexImage(lam_.id(), 0, GL_RGBA, GL_FLOAT, zero);
@@ -276,6 +279,28 @@ void Lam::bindForDisplay(const gpu::Program& p) const {
   glBindBufferBase(GL_UNIFORM_BUFFER, BIND_UBO_LAM_RESIDENT, fallbackUbo_.id());
   p.set("uLamWeighted", config_.weighted ? 1 : 0);
   p.set("uLamLightDir", light_.direction);
+}
+
+void Lam::display(GLuint position, GLuint normal, GLuint factor, GLuint list, int width, int height) const {
+  const GLuint reset[4] = {0, 1, 1, 0};  // no groups yet (y = z = 1), an empty list
+  glNamedBufferSubData(list, 0, sizeof reset, reset);
+  glBindTextureUnit(BIND_TEX_GBUFFER_POSITION, position);
+  glBindTextureUnit(BIND_TEX_GBUFFER_NORMAL, normal);
+  glBindImageTexture(BIND_IMAGE_OUTPUT, factor, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RG32F);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BIND_SSBO_LAM_FALLBACK, list);
+  // The layers, every pixel.
+  bindForDisplay(displayProgram_);
+  glProgramUniform2i(displayProgram_.id(), displayProgram_.location("uSize"), width, height);
+  displayProgram_.use();
+  glDispatchCompute((width + LAM_DISPLAY_GROUP_X - 1) / LAM_DISPLAY_GROUP_X, (height + LAM_DISPLAY_GROUP_Y - 1) / LAM_DISPLAY_GROUP_Y, 1);
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
+  // The resident views, the listed pixels only.
+  bindForDisplay(fallbackProgram_);
+  fallbackProgram_.use();
+  glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, list);
+  glDispatchComputeIndirect(0);
+  glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
+  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
 }
 
 Image Lam::readLayer(int k, int face) const {

@@ -58,6 +58,13 @@ class Lam {
   bool complete() const { return stats_.viewsDone == stats_.viewsTotal; }
   // Binds the LAM at texture unit 5 and sets lam_lookup.glsl's uniforms on `program`.
   void bindForDisplay(const gpu::Program& program) const;
+  // The display pass, once per frame: the light's factor at every covered G-buffer pixel
+  // (`position`, `normal`) into `factor` (RG32F at width x height, stored as (factor, 1)):
+  // lam_shadow.comp from the layers, listing the pixels they cannot answer in `list`
+  // (BIND_SSBO_LAM_FALLBACK's layout, room for width x height pixels; its dispatch arguments
+  // and count are reset here, its `counted` word is the caller's), then lam_fallback.comp
+  // from the resident views over those pixels alone.
+  void display(GLuint position, GLuint normal, GLuint factor, GLuint list, int width, int height) const;
 
   const LamStats& stats() const { return stats_; }
   const LamConfig& config() const { return config_; }
@@ -115,6 +122,8 @@ class Lam {
   gpu::Program peelProgram_;
   gpu::Program voteProgram_;
   gpu::Program finalizeProgram_;
+  gpu::Program displayProgram_;   // lam_shadow.comp, the face count compiled in
+  gpu::Program fallbackProgram_;  // lam_fallback.comp, the same
   LamStats stats_;
 };
 

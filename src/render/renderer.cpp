@@ -45,10 +45,9 @@ const char* lightTypeDefine(scene::LightType t) {
   return "LIGHT_RECT";
 }
 
-// The define that binds a soft pass's input in shade.frag (shaders/shadow_lookup.glsl).
-const char* softDefine(shadow::ShadowPass p) {
-  return p == shadow::ShadowPass::kLam ? "SHADOW_LAM" : "SHADOW_TEXTURE";  // accum, CPU: a factor per pixel
-}
+// The define that binds a soft pass's input in shade.frag (shaders/shadow_lookup.glsl): a
+// factor per pixel, from the LAM's display pass, accumulation or a CPU tracer.
+constexpr const char* kSoftDefine = "SHADOW_TEXTURE";
 
 // True when light's shadow factor is a sampled ATT (the fraction of its samples or cells a
 // ray reaches, those below the receiver's horizon counted as blocked): the LAM's and
@@ -170,10 +169,10 @@ int Renderer::lamViewsDone() const {
 }
 
 uint32_t Renderer::lamFallbackPixels() const {
-  if (!lamCounters_) return 0;
+  if (!lamFallbackList_) return 0;
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
   uint32_t n = 0;
-  glGetNamedBufferSubData(lamCounters_.id(), 0, sizeof n, &n);
+  glGetNamedBufferSubData(lamFallbackList_.id(), kLamCountedOffset, sizeof n, &n);
   return n;
 }
 
@@ -303,9 +302,9 @@ void Renderer::replan(bool rebuild) {
     if (isSoftPass(lp.pass)) {
       if (shadePasses_[0].softLight < 0) {
         shadePasses_[0].softLight = static_cast<int>(l);
-        shadePasses_[0].defines = softDefine(lp.pass);
+        shadePasses_[0].defines = kSoftDefine;
       } else {
-        shadePasses_.push_back({softDefine(lp.pass), static_cast<int>(l)});
+        shadePasses_.push_back({kSoftDefine, static_cast<int>(l)});
       }
     }
   }
@@ -376,6 +375,7 @@ void Renderer::ensureTargets(int w, int h) {
   color_ = gpu::createTexture2D(GL_RGBA32F, w, h, GL_LINEAR);
   shadow_ = gpu::createTexture2D(GL_RG32F, w, h);
   for (LightPasses& st : passes_) st.shadowInput = {};  // recreated at the new size when used
+  lamFallbackList_ = {};
   GLuint fbos[2];
   glCreateFramebuffers(2, fbos);
   gbufferFbo_ = gpu::Framebuffer(fbos[0]);
@@ -418,6 +418,18 @@ void Renderer::setShadowImage(int light, const Image& factor) {
     }
   gpu::Texture& t = shadowInputOf(passes_[light].shadowInput, width_, height_);
   glTextureSubImage2D(t.id(), 0, 0, 0, width_, height_, GL_RG, GL_FLOAT, rg.data());
+}
+
+void Renderer::runLamDisplay(int light) {
+  if (!lamFallbackList_) {  // dispatch arguments, count, counted, then a pixel per G-buffer pixel
+    const size_t bytes = kLamPixelsOffset + sizeof(uint32_t) * static_cast<size_t>(width_) * height_;
+    lamFallbackList_ = gpu::createBuffer(static_cast<GLsizeiptr>(bytes), nullptr, GL_DYNAMIC_STORAGE_BIT);
+    const uint32_t zeroCount = 0;
+    glNamedBufferSubData(lamFallbackList_.id(), kLamCountedOffset, sizeof zeroCount, &zeroCount);
+  }
+  passes_[light].lam->display(position_.id(), normal_.id(), shadowInputOf(passes_[light].shadowInput, width_, height_).id(),
+                              lamFallbackList_.id(), width_, height_);
+  logPass("lam_display");
 }
 
 void Renderer::runAccumulation(int light) {
@@ -520,15 +532,15 @@ void Renderer::renderFrame(const scene::Camera& camera, int width, int height) {
   logPass("gbuffer");
   glDisable(GL_FRAMEBUFFER_SRGB);
 
-  // Per-frame shadow passes.
-  for (size_t l = 0; l < lights_.size(); ++l)
+  // Per-frame shadow passes: each accumulation or LAM light's factor per pixel.
+  const uint32_t zeroCount = 0;
+  if (lamFallbackList_) glNamedBufferSubData(lamFallbackList_.id(), kLamCountedOffset, sizeof zeroCount, &zeroCount);
+  for (size_t l = 0; l < lights_.size(); ++l) {
     if (plan_.lights[l].pass == shadow::ShadowPass::kAccum) runAccumulation(static_cast<int>(l));
+    if (plan_.lights[l].pass == shadow::ShadowPass::kLam) runLamDisplay(static_cast<int>(l));
+  }
 
   // Shading: pass 0 replaces, the others add.
-  if (!lamCounters_) lamCounters_ = gpu::createBuffer(sizeof(uint32_t), nullptr, GL_DYNAMIC_STORAGE_BIT);
-  const uint32_t zeroCount = 0;
-  glNamedBufferSubData(lamCounters_.id(), 0, sizeof zeroCount, &zeroCount);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BIND_SSBO_LAM_COUNTERS, lamCounters_.id());
   glBindFramebuffer(GL_FRAMEBUFFER, shadeFbo_.id());
   glViewport(0, 0, width, height);  // the soft passes above rendered light views at their sizes
   glDisable(GL_DEPTH_TEST);
@@ -544,11 +556,8 @@ void Renderer::renderFrame(const scene::Camera& camera, int width, int height) {
     glBindTextureUnit(BIND_TEX_GBUFFER_NORMAL, normal_.id());
     glBindTextureUnit(BIND_TEX_GBUFFER_ALBEDO, albedo_.id());
     if (hardMaps_) glBindTextureUnit(BIND_TEX_VIEW_MAPS, hardMaps_->texture());
-    if (sp.softLight >= 0) {
-      LightPasses& st = passes_[sp.softLight];
-      if (plan_.lights[sp.softLight].pass == shadow::ShadowPass::kLam) st.lam->bindForDisplay(shade);
-      else glBindTextureUnit(BIND_TEX_SHADOW_INPUT, shadowInputOf(st.shadowInput, width_, height_).id());
-    }
+    if (sp.softLight >= 0)
+      glBindTextureUnit(BIND_TEX_SHADOW_INPUT, shadowInputOf(passes_[sp.softLight].shadowInput, width_, height_).id());
     glBindBufferBase(GL_UNIFORM_BUFFER, BIND_UBO_LIGHTS, lightsUbo_.id());
     glBindBufferBase(GL_UNIFORM_BUFFER, BIND_UBO_OUTLINES, outlinesUbo_.id());
     if (hardViewsInSsbo_) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BIND_SSBO_HARD_VIEWS, hardViewsBuffer_.id());

@@ -136,6 +136,8 @@ class Renderer {
   void ensureTargets(int width, int height);
   void buildHardMaps();
   void runAccumulation(int light);
+  // The LAM light's factor per pixel (Lam::display) into its shadowInput.
+  void runLamDisplay(int light);
   const gpu::Program& shadeProgram(const std::string& defines);
   void uploadLights();
   // Per light, the shade pass that adds it (shadePasses_' index).
@@ -200,7 +202,10 @@ class Renderer {
   gpu::Program floorGbufferProgram_, floorShadeProgram_;  // renderFloorFrame
   std::vector<std::pair<std::string, gpu::Program>> shadePrograms_;  // by defines
   gpu::Buffer lightsUbo_, outlinesUbo_;  // the shade pass's uniform blocks (shaders/bindings.h)
-  gpu::Buffer lamCounters_;  // uint: the fallback pixel count of the last frame
+  // The LAM display's fallback list at the frame's size (lam_shadow.comp's LamFallbackList):
+  // groups[3], count, counted (the frame's in-face fallback pixels, all LAM lights), pixels.
+  gpu::Buffer lamFallbackList_;
+  static constexpr GLintptr kLamCountedOffset = 16, kLamPixelsOffset = 20;
   gpu::VertexArray emptyVao_;
   std::vector<std::string> passLog_;
 };
