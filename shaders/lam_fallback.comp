@@ -9,12 +9,6 @@ layout(local_size_x = LAM_FALLBACK_GROUP) in;
 layout(binding = BIND_TEX_GBUFFER_POSITION) uniform sampler2D gPosition;
 layout(binding = BIND_TEX_GBUFFER_NORMAL) uniform sampler2D gNormal;
 layout(rg32f, binding = BIND_IMAGE_OUTPUT) writeonly uniform image2D uFactor;
-layout(std430, binding = BIND_SSBO_LAM_FALLBACK) readonly buffer LamFallbackList {
-  uint groups[3];
-  uint count;
-  uint counted;
-  uint pixels[];
-};
 
 void main() {
   uint i = gl_GlobalInvocationID.x;

@@ -45,6 +45,15 @@ layout(std140, binding = BIND_UBO_LAM_RESIDENT) uniform LamResident { LightViewG
 uniform int uLamFallbackFirst[MAX_LIGHT_FACES];  // per face: first resident view, count
 uniform int uLamFallbackCount[MAX_LIGHT_FACES];
 uniform int uLamWeighted;  // 1: irradiance-weighted votes
+// The display pass's list of the pixels no layer holds (lam_shadow.comp appends,
+// lam_fallback.comp reads). Reset before each light's pass to groups (0, 1, 1) and count 0,
+// `counted` once per frame; Renderer's kLamCountedOffset and kLamPixelsOffset are its offsets.
+layout(std430, binding = BIND_SSBO_LAM_FALLBACK) buffer LamFallbackList {
+  uint groups[3];  // glDispatchComputeIndirect's: ceil(count / LAM_FALLBACK_GROUP) groups
+  uint count;      // pixels in the list
+  uint counted;    // the frame's listed pixels, all LAM lights (Renderer::lamFallbackPixels)
+  uint pixels[];   // x | y << 16
+};
 uniform vec3 uLamLightDir;
 
 // The accumulation estimator over face f's resident views.

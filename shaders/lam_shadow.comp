@@ -11,13 +11,6 @@ layout(local_size_x = LAM_DISPLAY_GROUP_X, local_size_y = LAM_DISPLAY_GROUP_Y) i
 layout(binding = BIND_TEX_GBUFFER_POSITION) uniform sampler2D gPosition;
 layout(binding = BIND_TEX_GBUFFER_NORMAL) uniform sampler2D gNormal;
 layout(rg32f, binding = BIND_IMAGE_OUTPUT) writeonly uniform image2D uFactor;
-// Reset before each light's pass to groups (0, 1, 1) and count 0; `counted` once per frame.
-layout(std430, binding = BIND_SSBO_LAM_FALLBACK) buffer LamFallbackList {
-  uint groups[3];  // glDispatchComputeIndirect's: ceil(count / LAM_FALLBACK_GROUP) groups
-  uint count;      // pixels in the list
-  uint counted;    // the frame's listed pixels, all LAM lights (Renderer::lamFallbackPixels)
-  uint pixels[];   // x | y << 16
-};
 uniform ivec2 uSize;
 
 void main() {

@@ -292,7 +292,8 @@ void Lam::display(GLuint position, GLuint normal, GLuint factor, GLuint list, in
   bindForDisplay(displayProgram_);
   glProgramUniform2i(displayProgram_.id(), displayProgram_.location("uSize"), width, height);
   displayProgram_.use();
-  glDispatchCompute((width + LAM_DISPLAY_GROUP_X - 1) / LAM_DISPLAY_GROUP_X, (height + LAM_DISPLAY_GROUP_Y - 1) / LAM_DISPLAY_GROUP_Y, 1);
+  glDispatchCompute((width + LAM_DISPLAY_GROUP_X - 1) / LAM_DISPLAY_GROUP_X,
+                    (height + LAM_DISPLAY_GROUP_Y - 1) / LAM_DISPLAY_GROUP_Y, 1);
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
   // The resident views, the listed pixels only.
   bindForDisplay(fallbackProgram_);

@@ -421,12 +421,6 @@ void Renderer::setShadowImage(int light, const Image& factor) {
 }
 
 void Renderer::runLamDisplay(int light) {
-  if (!lamFallbackList_) {  // dispatch arguments, count, counted, then a pixel per G-buffer pixel
-    const size_t bytes = kLamPixelsOffset + sizeof(uint32_t) * static_cast<size_t>(width_) * height_;
-    lamFallbackList_ = gpu::createBuffer(static_cast<GLsizeiptr>(bytes), nullptr, GL_DYNAMIC_STORAGE_BIT);
-    const uint32_t zeroCount = 0;
-    glNamedBufferSubData(lamFallbackList_.id(), kLamCountedOffset, sizeof zeroCount, &zeroCount);
-  }
   passes_[light].lam->display(position_.id(), normal_.id(), shadowInputOf(passes_[light].shadowInput, width_, height_).id(),
                               lamFallbackList_.id(), width_, height_);
   logPass("lam_display");
@@ -533,7 +527,11 @@ void Renderer::renderFrame(const scene::Camera& camera, int width, int height) {
   glDisable(GL_FRAMEBUFFER_SRGB);
 
   // Per-frame shadow passes: each accumulation or LAM light's factor per pixel.
-  const uint32_t zeroCount = 0;
+  if (plan_.runsLamPrecompute() && !lamFallbackList_) {  // dispatch arguments, counts, a pixel per pixel
+    const size_t bytes = kLamPixelsOffset + sizeof(uint32_t) * static_cast<size_t>(width_) * height_;
+    lamFallbackList_ = gpu::createBuffer(static_cast<GLsizeiptr>(bytes), nullptr, GL_DYNAMIC_STORAGE_BIT);
+  }
+  const uint32_t zeroCount = 0;  // this frame's count, 0 without a LAM
   if (lamFallbackList_) glNamedBufferSubData(lamFallbackList_.id(), kLamCountedOffset, sizeof zeroCount, &zeroCount);
   for (size_t l = 0; l < lights_.size(); ++l) {
     if (plan_.lights[l].pass == shadow::ShadowPass::kAccum) runAccumulation(static_cast<int>(l));
