@@ -256,42 +256,23 @@ std::string glbJson(const Schema& s, const std::string& bytes) {
 // file of 10^7 unused nodes is refused before any parser holds it. (What an accessor's
 // "count" would allocate is bounded later by its buffer view, whose buffer is a file read.)
 // The same scan finds a key given twice in one object (KeyTracker), so the text is walked once.
-class CapScan : public nlohmann::json_sax<json> {
+class CapScan : public KeyScan {
  public:
-  std::string over;       // which cap was passed: "<what>: <value> ..."
-  std::string duplicate;  // where a key is given twice in one object (KeyTracker::path)
-
-  bool null() override { return value(); }
-  bool boolean(bool) override { return value(); }
-  bool number_integer(number_integer_t) override { return value(); }
-  bool number_unsigned(number_unsigned_t) override { return value(); }
-  bool number_float(number_float_t, const string_t&) override { return value(); }
-  bool string(string_t&) override { return value(); }
-  bool binary(binary_t&) override { return value(); }
-  bool start_object(std::size_t) override { return keys_.open(true), element(); }
-  bool end_object() override { return keys_.close(), up(); }
-  bool start_array(std::size_t) override { return keys_.open(false), element(); }
-  bool end_array() override { return keys_.close(), up(); }
-  bool key(string_t& k) override {
-    if (depth_ == 1) top_ = k;
-    if (keys_.key(k)) return true;
-    duplicate = keys_.path();
-    return false;
-  }
-  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
-    return false;  // the DOM parse that follows reports it
-  }
+  std::string over;  // which cap was passed: "<what>: <value> ..."
 
  private:
-  // Entering a value: an element of a top-level array when at depth 2.
-  bool element() {
+  void keyed(const std::string& k) override {
+    if (depth_ == 1) top_ = k;
+  }
+  // Entering an object or array: an element of a top-level array when at depth 2.
+  bool opened() override {
     if (++depth_ == 3 && (top_ == "nodes" || top_ == "accessors" || top_ == "meshes")) {
       size_t& n = top_ == "nodes" ? nodes_ : top_ == "accessors" ? accessors_ : meshes_;
       if (++n > kMaxGltfElements) return pass(top_, n, kMaxGltfElements, "entries");
     }
     return true;
   }
-  bool up() {
+  bool closed() override {
     --depth_;
     return true;
   }
@@ -299,11 +280,6 @@ class CapScan : public nlohmann::json_sax<json> {
     over = what + ": more than " + std::to_string(cap) + " " + unit + " (" + std::to_string(value) + " so far)";
     return false;
   }
-  bool value() {
-    keys_.value();
-    return true;
-  }
-  KeyTracker keys_;
   int depth_ = 0;
   std::string top_;
   size_t nodes_ = 0, accessors_ = 0, meshes_ = 0;
