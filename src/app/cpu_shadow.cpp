@@ -20,6 +20,7 @@ CpuShadowResult computeCpuShadow(const scene::Scene& scene, render::Renderer& re
   CpuShadowResult out;
   Stopwatch bvh;
   raytrace::EmbreeScene embree(scene);
+  raytrace::prepareForTracing(embree, s.method, s);
   const double bvhMs = bvh.elapsedMs();
   std::vector<std::unique_ptr<ProgressBar>> bars;
   const std::string name = s.method == shadow::Method::kRaytrace ? "raytrace" : "cbrt";
@@ -42,7 +43,9 @@ CpuShadowResult computeCpuShadow(const scene::Scene& scene, render::Renderer& re
   for (size_t l = 0; l < traced.lights.size(); ++l) {
     const raytrace::Stats& st = traced.lights[l].result.stats;
     if (traced.lights[l].traced)
-      perLight.push_back({{"rays_per_pixel_mean", st.raysPerPixelMean}, {"tracing_ms", st.tracingMs}});
+      perLight.push_back({{"rays_per_pixel_mean", st.raysPerPixelMean},
+                          {"tracing_ms", st.tracingMs},
+                          {"unblocked_pixels", st.unblockedPixels}});
     else
       perLight.push_back(nullptr);
   }

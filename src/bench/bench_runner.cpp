@@ -13,6 +13,7 @@
 #include "gpu/debug.h"
 #include "gpu/timing.h"
 #include "raytrace/embree_scene.h"
+#include "raytrace/trace_light.h"
 #include "render/cpu_pass.h"
 #include "render/depth_views.h"
 #include "shadow/light_view.h"
@@ -76,6 +77,7 @@ CpuTrace traceCpu(const scene::Scene& scene, render::Renderer& r, const ShadowSe
   r.setSettings(s);
   Stopwatch bvh;
   raytrace::EmbreeScene embree(scene);
+  raytrace::prepareForTracing(embree, s.method, s);
   const double bvhMs = bvh.elapsedMs();
   render::CpuPassResult traced;
   try {

@@ -27,12 +27,16 @@ VisibilityResult traceCbrt(const EmbreeScene& embree, const scene::Scene& scene,
     ds.offsetScale = settings.offsetScale;
     tracer = std::make_unique<ImageTracer>(
         buildDepthImages(embree, scene, light, receivers, ds, {&progress, 0.0f, split}), settings.image);
-  } else {
-    tracer = std::make_unique<EmbreeTracer>(embree);
   }
   out.stats.depthImagesMs = clock.elapsedMs();
 
   clock.reset();
+  if (settings.tracer == TracerKind::kEmbree) {
+    // The image tracer answers from its depth images, not the triangles: it keeps the paper's
+    // rays, every tile traced.
+    const bool culling = settings.coherence.enabled && settings.coherence.shaftCulling;
+    tracer = std::make_unique<EmbreeTracer>(embree, culling ? &embree.occluders() : nullptr);
+  }
   sampleLight(*tracer, cells, receivers, settings.offsetScale, settings.coherence, out, {&progress, split, 1.0f});
   out.stats.tracingMs = clock.elapsedMs();
   return out;

@@ -1,6 +1,8 @@
 // Coherence-based sampling over serpentine tiles, and brute force over rows.
 #include "raytrace/coherence_sampler.h"
 
+#include <limits>
+
 #include "core/error.h"
 
 namespace penumbra::raytrace {
@@ -48,6 +50,12 @@ class PixelSampler {
 
   // Every cell above the receiver's plane; returns the rays traced.
   int full() { return traceCells(above_.data(), vis_.data()); }
+
+  // Every cell above the receiver's plane visible, no ray: where nothing can block.
+  int unblocked() {
+    vis_ = above_;
+    return 0;
+  }
 
   // Predicts from visibility image a (required), b (optional second neighbour) and d (the
   // pixel diagonally between them, optional); returns the rays traced. `step` rotates the
@@ -147,6 +155,7 @@ void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Rece
   out.irradianceRatio = Image(w, h, {"Y", "A"});
   out.raysPerPixel = Image(w, h, {"Y"});
   std::vector<int> rays(receivers.pixelCount(), -1);  // -1: not shaded
+  std::vector<uint8_t> unblocked(receivers.pixelCount(), 0);  // 1: answered by shaft culling
 
   auto covered = [&](int x, int y) { return receivers.covered[receivers.index(x, y)] != 0; };
   // One lit pixel's outputs from its visibility image and ray count.
@@ -206,6 +215,13 @@ void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Rece
       if (valid(x + dx, y + dy)) ref = std::max(ref, glm::distance(pos(x + dx, y + dy), pos(x, y)));
       return ref == 0.0f || d <= settings.jumpFactor * ref;
     };
+    // The box holding the far ends of the shadow rays from any origin in `origins`: a ray ends
+    // at o + kSegmentEnd (q - o) for a light point q (EmbreeScene::occluded).
+    const double s = EmbreeScene::kSegmentEnd;
+    auto rayEnds = [&](const BoxD& origins) {
+      const glm::dvec3 lo(cells.pointsLo()), hi(cells.pointsHi());
+      return BoxD{(1.0 - s) * origins.lo + s * lo, (1.0 - s) * origins.hi + s * hi};
+    };
     parallelForWithProgress(tilesX * tilesY, [&](int tile) {
       const int x0 = (tile % tilesX) * t, y0 = (tile / tilesX) * t;
       if (!receivers.traced(y0)) return;  // the band holds whole tiles
@@ -213,6 +229,32 @@ void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Rece
       const int tw = x1 - x0;
       const size_t n = static_cast<size_t>(cells.cells());  // words per visibility image
       PixelSampler sampler(tracer, cells, settings);
+      // 0. Shaft culling: every shadow ray of the tile lies in the shaft from its origins' box
+      // to the box of the rays' ends. Where nothing can block inside it, each receiver sees
+      // every cell above its plane, exactly as tracing them all would find.
+      if (settings.shaftCulling) {
+        BoxD origins{glm::dvec3(std::numeric_limits<double>::infinity()),
+                     glm::dvec3(-std::numeric_limits<double>::infinity())};
+        for (int y = y0; y < y1; ++y)
+          for (int x = x0; x < x1; ++x)
+            if (valid(x, y)) {
+              const glm::dvec3 o(shadowRayOrigin(receivers, receivers.index(x, y), offsetScale));
+              origins.lo = glm::min(origins.lo, o);
+              origins.hi = glm::max(origins.hi, o);
+            }
+        if (origins.lo.x <= origins.hi.x && !tracer.mayBlock(Shaft(origins, rayEnds(origins)))) {
+          for (int y = y0; y < y1; ++y)
+            for (int x = x0; x < x1; ++x) {
+              if (!covered(x, y)) continue;
+              if (!valid(x, y)) { writeDark(x, y); continue; }
+              setReceiver(sampler, receivers.index(x, y));
+              const int none = sampler.unblocked();
+              write(x, y, sampler.visibility(), none);
+              unblocked[receivers.index(x, y)] = 1;
+            }
+          return;
+        }
+      }
       // Visibility images of this tile's previous and current rows, and which are computed.
       std::vector<CellRow> rowAbove(tw * n), rowHere(tw * n);
       std::vector<uint8_t> doneAbove(tw, 0), doneHere(tw, 0);
@@ -259,6 +301,8 @@ void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Rece
   st.raysTotal = 0;
   st.shadedPixels = 0;
   st.raysPerPixelMax = 0;
+  st.unblockedPixels = 0;
+  for (size_t k = 0; k < rays.size(); ++k) st.unblockedPixels += unblocked[k];
   for (int n : rays) {
     if (n < 0) continue;
     st.raysTotal += static_cast<uint64_t>(n);

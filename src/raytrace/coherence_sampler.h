@@ -36,6 +36,10 @@ struct CoherenceSettings {
   // pixel footprint), or the normals differ by more than maxNormalAngle (radians).
   float jumpFactor = 3.0f;
   float maxNormalAngle = 0.4363323f;  // 25 degrees
+  // Before a tile is scanned, ask the tracer (ShadowTracer::mayBlock) whether anything can
+  // block a segment from the tile's ray origins to the light's cells (a shaft, shaft.h); where
+  // nothing can, each receiver sees every cell above its plane, with no ray: the exact answer.
+  bool shaftCulling = true;
 };
 
 // Samples every covered receiver's visibility of `cells` with `tracer`, writing attenuation,
@@ -46,6 +50,7 @@ struct CoherenceSettings {
 //
 // Brute force runs parallel over rows. Coherent sampling runs parallel over tiles, each
 // scanned in serpentine order (left to right, then back) so that consecutive pixels touch:
+//  0. With shaftCulling, a tile whose shaft nothing can block is answered without rays.
 //  1. The first pixel of a tile, and any pixel where coherence breaks, traces every cell.
 //  2. Otherwise predict from the previous pixel's visibility image (and, with two-neighbour
 //     prediction, the one above: agreeing cells take the shared value, disagreeing ones the

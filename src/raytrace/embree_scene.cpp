@@ -4,6 +4,7 @@
 #include <embree3/rtcore.h>
 
 #include <algorithm>
+#include <mutex>
 #include <string>
 
 #include "core/error.h"
@@ -19,6 +20,8 @@ struct EmbreeScene::Impl {
   // Copies of what shadingNormal() and surfacePoint() need, per mesh.
   std::vector<std::vector<glm::vec3>> positions, normals;
   std::vector<std::vector<uint32_t>> indices;
+  std::once_flag occludersBuilt;
+  std::unique_ptr<OccluderBvh> occluders;
 
   ~Impl() {
     if (scene) rtcReleaseScene(scene);
@@ -82,6 +85,20 @@ EmbreeScene::EmbreeScene(EmbreeScene&&) noexcept = default;
 EmbreeScene& EmbreeScene::operator=(EmbreeScene&&) noexcept = default;
 
 const Bounds3& EmbreeScene::bounds() const { return impl_->bounds; }
+
+const OccluderBvh& EmbreeScene::occluders() const {
+  Impl& m = *impl_;
+  std::call_once(m.occludersBuilt, [&m] {
+    std::vector<OccluderBvh::Triangle> tris;
+    tris.reserve(m.triangles);
+    for (size_t mi = 0; mi < m.positions.size(); ++mi)
+      for (size_t t = 0; t + 2 < m.indices[mi].size(); t += 3)
+        tris.push_back({{m.positions[mi][m.indices[mi][t]], m.positions[mi][m.indices[mi][t + 1]],
+                         m.positions[mi][m.indices[mi][t + 2]]}});
+    m.occluders = std::make_unique<OccluderBvh>(std::move(tris));
+  });
+  return *m.occluders;
+}
 size_t EmbreeScene::triangleCount() const { return impl_->triangles; }
 
 bool EmbreeScene::intersect(const glm::vec3& o, const glm::vec3& d, float tnear, float tfar, Hit& hit) const {

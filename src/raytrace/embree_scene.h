@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/ray_offset.h"
+#include "raytrace/occluder_bvh.h"
 #include "scene/scene.h"
 
 namespace penumbra::raytrace {
@@ -53,6 +54,10 @@ class EmbreeScene {
   // packets (a last 1 or 2 rays one by one). On every ray of the raytrace tests' scenes the
   // packets answer as occluded() does (coherence_sampler_test).
   void occluded(const glm::vec3& origin, std::span<const glm::vec3> targets, std::span<uint8_t> out) const;
+
+  // The same triangles for region queries (shaft culling), built on the first call (thread-safe;
+  // callers that time their set-up call it there).
+  const OccluderBvh& occluders() const;
 
   // Fraction of the segment kept by occluded().
   static constexpr float kSegmentEnd = 1.0f - 1e-4f;

@@ -22,6 +22,9 @@ class LightCells {
   int cells() const { return cells_; }
   int count() const { return cells_ * cells_; }
   const std::vector<glm::vec3>& points() const { return points_; }  // world space, metres
+  // The bounding box of points() (world space, metres).
+  const glm::vec3& pointsLo() const { return lo_; }
+  const glm::vec3& pointsHi() const { return hi_; }
   const scene::Light& light() const { return light_; }
 
   // The cells a shadow ray from p can reach: those whose sample lies strictly above the plane

@@ -3,6 +3,7 @@
 #include <span>
 
 #include "raytrace/embree_scene.h"
+#include "raytrace/occluder_bvh.h"
 #include "raytrace/receivers.h"
 
 namespace penumbra::raytrace {
@@ -17,12 +18,17 @@ class ShadowTracer {
   // Every light point from one origin: out[i] = 1 where occluded. Default: one by one.
   virtual void occludedMany(const glm::vec3& origin, std::span<const glm::vec3> lightPoints,
                             std::span<uint8_t> out) const;
+  // Can anything block a segment inside the shaft? false only when nothing can: every segment
+  // there is then unoccluded without a ray. Default: true (no culling).
+  virtual bool mayBlock(const Shaft&) const { return true; }
 };
 
 // Exact (to float) visibility through Embree; batches (occludedMany) go as 8-wide packets.
+// With `occluders` (the same triangles), mayBlock asks them; without, it answers true.
 class EmbreeTracer final : public ShadowTracer {
  public:
-  explicit EmbreeTracer(const EmbreeScene& scene) : scene_(scene) {}
+  explicit EmbreeTracer(const EmbreeScene& scene, const OccluderBvh* occluders = nullptr)
+      : scene_(scene), occluders_(occluders) {}
   bool occluded(const glm::vec3& origin, const glm::vec3& lightPoint) const override {
     return scene_.occluded(origin, lightPoint);
   }
@@ -30,9 +36,11 @@ class EmbreeTracer final : public ShadowTracer {
                     std::span<uint8_t> out) const override {
     scene_.occluded(origin, lightPoints, out);
   }
+  bool mayBlock(const Shaft& shaft) const override { return !occluders_ || !occluders_->empty(shaft); }
 
  private:
   const EmbreeScene& scene_;
+  const OccluderBvh* occluders_;
 };
 
 // Shadow-ray origin for receiver k: its position offset along its normal (the seen side) by

@@ -17,6 +17,13 @@ CbrtSettings cbrtSettings(const shadow::ShadowSettings& s) {
   return c;
 }
 
+void prepareForTracing(const EmbreeScene& embree, shadow::Method method, const shadow::ShadowSettings& s) {
+  const CbrtSettings c = cbrtSettings(s);
+  if (method == shadow::Method::kCbrt && c.tracer == TracerKind::kEmbree && c.coherence.enabled &&
+      c.coherence.shaftCulling)
+    embree.occluders();
+}
+
 VisibilityResult traceLight(const EmbreeScene& embree, const scene::Scene& scene, const scene::Light& light,
                             const Receivers& receivers, shadow::Method method, const shadow::ShadowSettings& s,
                             const ProgressCallback& progress) {

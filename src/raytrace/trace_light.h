@@ -17,4 +17,8 @@ VisibilityResult traceLight(const EmbreeScene& embree, const scene::Scene& scene
                             const Receivers& receivers, shadow::Method method, const shadow::ShadowSettings& s,
                             const ProgressCallback& progress = {});
 
+// Builds up front what tracing `method` will ask `embree` for (the occluder BVH of cbrt's shaft
+// culling, on the Embree tracer), so that a caller timing its scene set-up times this too.
+void prepareForTracing(const EmbreeScene& embree, shadow::Method method, const shadow::ShadowSettings& s);
+
 }  // namespace penumbra::raytrace

@@ -14,8 +14,11 @@ struct Stats {
   int64_t shadedPixels = 0;
   double raysPerPixelMean = 0.0;
   int raysPerPixelMax = 0;
+  // Shaded pixels of tiles that no triangle can shadow (CoherenceSettings::shaftCulling): every
+  // cell above the receiver's plane visible, no ray.
+  int64_t unblockedPixels = 0;
   double depthImagesMs = 0.0;  // building the depth images (0 for Embree-only runs)
-  double tracingMs = 0.0;      // sampling the light: every shadow ray
+  double tracingMs = 0.0;      // sampling the light: every shadow ray (and the culling's BVH)
 };
 
 // All images have the receivers' size, row 0 at the top.

@@ -4,6 +4,7 @@
 #include "core/error.h"
 #include "core/timer.h"
 #include "raytrace/primary_hits.h"
+#include "raytrace/trace_light.h"
 #include "render/cpu_pass.h"
 
 namespace penumbra::ui {
@@ -55,6 +56,7 @@ void StillJob::work(StillRequest req) {
   try {
     Stopwatch setup;
     if (!embree_) embree_ = std::make_unique<raytrace::EmbreeScene>(scene_);
+    raytrace::prepareForTracing(*embree_, req.method, req.settings);
     const double bvhMs = setup.elapsedMs();
     raytrace::refineReceivers(*embree_, req.camera, req.receivers);
     const size_t n = scene_.lights.size();

@@ -130,6 +130,10 @@ TEST(Cli, StatsNeverDoublesTheWorkUnlessAsked) {
   nlohmann::json j = nlohmann::json::parse(slurp(stats));
   EXPECT_FALSE(j.contains("brute_force"));
   EXPECT_GT(j["rays"]["per_pixel_mean"].get<double>(), 0.0);
+  // Shaft culling's count: some of boxes' lit floor, never more than the shaded pixels.
+  const int64_t unblocked = j["rays"]["per_light"][0]["unblocked_pixels"].get<int64_t>();
+  EXPECT_GT(unblocked, 0);
+  EXPECT_LE(unblocked, j["rays"]["shaded_pixels"].get<int64_t>());
   CliRun compared = runPenumbra(cmd + " --compare-brute-force");
   ASSERT_EQ(compared.code, 0) << compared.err;
   j = nlohmann::json::parse(slurp(stats));

@@ -83,6 +83,64 @@ INSTANTIATE_TEST_SUITE_P(Scenes, BatchedSampler,
                          ::testing::ValuesIn(testing::kSceneCases),
                          [](const ::testing::TestParamInfo<testing::SceneCase>& i) { return std::string(i.param.name); });
 
+// Shaft culling (the tracer holding an OccluderBvh) against the same sampler without it and
+// against brute force: a pixel either comes out bit for bit as without culling, or it was
+// answered by culling, with no ray, and then bit for bit as brute force (every cell traced).
+struct CullingRun {
+  VisibilityResult culled, unculled, brute;
+  int answeredByCulling = 0;  // pixels with rays without culling and none with it
+};
+CullingRun runWithAndWithoutCulling(const TestScene& t, int cellsPerSide) {
+  EmbreeScene embree(t.scene);
+  OccluderBvh occluders(t.scene.meshes);
+  EmbreeTracer plain(embree), culling(embree, &occluders);
+  LightCells cells(t.light, cellsPerSide, 1);
+  CullingRun r;
+  CoherenceSettings on, off, brute;
+  off.shaftCulling = false;
+  brute.enabled = false;
+  sampleLight(culling, cells, t.receivers, 1.0f, on, r.culled, {});
+  sampleLight(culling, cells, t.receivers, 1.0f, off, r.unculled, {});
+  sampleLight(plain, cells, t.receivers, 1.0f, brute, r.brute, {});
+  const Image &a = r.culled.attenuation, &b = r.unculled.attenuation, &f = r.brute.attenuation;
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x) {
+      bool asWithout = r.culled.raysPerPixel.at(x, y, 0) == r.unculled.raysPerPixel.at(x, y, 0);
+      bool asBrute = r.culled.raysPerPixel.at(x, y, 0) == 0.0f;
+      for (int c = 0; c < 2; ++c) {
+        asWithout = asWithout && a.at(x, y, c) == b.at(x, y, c) &&
+                    r.culled.irradianceRatio.at(x, y, c) == r.unculled.irradianceRatio.at(x, y, c);
+        asBrute = asBrute && a.at(x, y, c) == f.at(x, y, c) &&
+                  r.culled.irradianceRatio.at(x, y, c) == r.brute.irradianceRatio.at(x, y, c);
+      }
+      EXPECT_TRUE(asWithout || asBrute) << t.name << " pixel " << x << ", " << y << ": ATT " << a.at(x, y, 0)
+                                        << " (without culling " << b.at(x, y, 0) << ", brute force "
+                                        << f.at(x, y, 0) << ")";
+      r.answeredByCulling += r.culled.raysPerPixel.at(x, y, 0) == 0.0f && r.unculled.raysPerPixel.at(x, y, 0) > 0.0f;
+    }
+  EXPECT_LE(r.answeredByCulling, r.culled.stats.unblockedPixels) << t.name;
+  EXPECT_LE(r.culled.stats.unblockedPixels, r.culled.stats.shadedPixels) << t.name;
+  EXPECT_EQ(r.unculled.stats.unblockedPixels, 0) << t.name;
+  std::printf("[%s, %d^2 cells] shaft culling: %lld of %lld shaded pixels without rays; rays/pixel %.2f (without "
+              "culling %.2f)\n",
+              t.name.c_str(), cellsPerSide, static_cast<long long>(r.culled.stats.unblockedPixels),
+              static_cast<long long>(r.culled.stats.shadedPixels), r.culled.stats.raysPerPixelMean,
+              r.unculled.stats.raysPerPixelMean);
+  return r;
+}
+
+TEST_P(BatchedSampler, ShaftCullingAnswersExactlyWhereItAnswers) {
+  for (int cellsPerSide : {16, 7}) runWithAndWithoutCulling(GetParam().make(64), cellsPerSide);
+}
+
+// Where the floor around a shadow is lit, culling answers its tiles: on the square occluder's
+// floor (4 x 4 m around a 1 m shadow), most of it, with fewer rays in all.
+TEST(BatchedSampler, ShaftCullingAnswersTheLitFloorWithoutRays) {
+  CullingRun r = runWithAndWithoutCulling(testing::squareOccluderScene(64), 16);
+  EXPECT_GT(r.culled.stats.unblockedPixels, r.culled.stats.shadedPixels / 3);
+  EXPECT_LT(r.culled.stats.raysTotal, r.unculled.stats.raysTotal);
+}
+
 // The widest visibility images (64 cells per row: every bit of a CellRow) and a single cell.
 TEST(BatchedSampler, MatchesTheQueueSamplerAtTheCellLimits) {
   TestScene t = testing::widePenumbraScene(24);

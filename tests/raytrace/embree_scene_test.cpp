@@ -2,6 +2,7 @@
 #include "raytrace/embree_scene.h"
 
 #include <gtest/gtest.h>
+#include <tbb/parallel_for.h>
 
 #include "raytrace/primary_hits.h"
 #include "scene/shapes.h"
@@ -25,6 +26,21 @@ TEST(EmbreeScene, SegmentsAreBlockedOnlyByWhatLiesBetween) {
   std::vector<uint8_t> out(targets.size());
   s.occluded({0, -1, 0}, targets, out);
   for (size_t i = 0; i < targets.size(); ++i) EXPECT_EQ(out[i] != 0, s.occluded({0, -1, 0}, targets[i])) << i;
+}
+
+// The occluder BVH holds the same triangles (an empty mesh skipped), built once for all threads.
+TEST(EmbreeScene, OccludersAreTheSameTrianglesBuiltOnce) {
+  std::vector<scene::Mesh> meshes = {scene::Mesh{}, scene::makeBox({1, 1, 1}, translate(0, 1, 0)),
+                                     scene::makePlane(4, 4, translate(0, 0, 0))};
+  EmbreeScene s(meshes);
+  const OccluderBvh* seen[4] = {};
+  tbb::parallel_for(0, 4, [&](int i) { seen[i] = &s.occluders(); });
+  for (const OccluderBvh* p : seen) EXPECT_EQ(p, seen[0]);
+  ASSERT_EQ(seen[0]->triangleCount(), s.triangleCount());
+  // A shaft from below the box to above it meets the box; one beside it meets nothing (the
+  // plane lies below every point of it).
+  EXPECT_FALSE(s.occluders().empty(Shaft({{-0.1, 0.2, -0.1}, {0.1, 0.3, 0.1}}, {{-0.1, 3.0, -0.1}, {0.1, 3.0, 0.1}})));
+  EXPECT_TRUE(s.occluders().empty(Shaft({{1.5, 0.2, 1.5}, {1.7, 0.3, 1.7}}, {{1.5, 3.0, 1.5}, {1.7, 3.0, 1.7}})));
 }
 
 TEST(EmbreeScene, IntersectReportsMeshNormalAndDistance) {

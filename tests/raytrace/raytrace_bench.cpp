@@ -91,6 +91,11 @@ void bench(const testing::TestScene& t, bool allRules, bool imageTracer) {
                         {"all border, two neighbours", BorderRule::kAll, true},
                         {"strided border, prev. pixel", BorderRule::kStrided, false},
                         {"strided border, two nb. (default)", BorderRule::kStrided, true}};
+  // The default CBRT without shaft culling (a tile nothing can shadow is then traced as well).
+  CbrtSettings unculled;
+  unculled.tracer = TracerKind::kEmbree;
+  unculled.coherence.shaftCulling = false;
+  Run cbrtUnculled = run(embree, t, unculled);
   Run cbrt[2];
   for (int k = 0; k < (imageTracer ? 2 : 1); ++k) {
     const TracerKind tracer = k == 0 ? TracerKind::kEmbree : TracerKind::kImage;
@@ -107,10 +112,15 @@ void bench(const testing::TestScene& t, bool allRules, bool imageTracer) {
       print(rule.name, r, &brute);
       if (rule.border == BorderRule::kStrided && rule.twoNeighbours) cbrt[k] = std::move(r);
     }
+    if (k == 0) print("default, no shaft culling", cbrtUnculled, &brute);
   }
   const Run &cbrtEmbree = cbrt[0], &cbrtImage = cbrt[1];
   auto perRayUs = [](const Run& r) { return 1e3 * r.result.stats.tracingMs / r.result.stats.raysTotal; };
   std::printf(" summary (default CBRT settings)\n");
+  std::printf("  shaft culling: %lld of %lld shaded pixels without rays; CBRT on Embree %.0f ms against %.0f ms without it\n",
+              static_cast<long long>(cbrt[0].result.stats.unblockedPixels),
+              static_cast<long long>(cbrt[0].result.stats.shadedPixels), cbrt[0].result.stats.tracingMs,
+              cbrtUnculled.result.stats.tracingMs);
   if (!imageTracer) {
     std::printf("  CBRT-on-Embree vs brute-force Embree: rays x%.3f, tracing %.0f vs %.0f ms (x%.2f faster)\n",
                 cbrtEmbree.result.stats.raysPerPixelMean / bruteEmbree.result.stats.raysPerPixelMean,

@@ -97,7 +97,10 @@ TEST(Stability, FarFromTheOrigin) {
     }
     Runs r = runAll(l);
     expectSameAsBaseline("offset " + std::to_string(static_cast<int>(far)) + " m", r, baseline());
+    // Shaft culling answered the ground's lit tiles out there as well (as near the origin).
+    EXPECT_GT(r.cbrtEmbree.stats.unblockedPixels, baseline().cbrtEmbree.stats.unblockedPixels / 2) << far;
   }
+  EXPECT_GT(baseline().cbrtEmbree.stats.unblockedPixels, 0);
 }
 
 TEST(Stability, UnoccludedPlaneFarFromTheOriginIsExactlyLit) {
@@ -127,6 +130,10 @@ TEST(Stability, UnoccludedPlaneFarFromTheOriginIsExactlyLit) {
         EXPECT_GT(covered, 1000);
         EXPECT_EQ(dark, 0) << "offset " << far << ", elevation " << elevationDeg;
       }
+      // Nothing but the plane, below every ray: shaft culling answers every pixel, with no ray.
+      EXPECT_EQ(r.cbrtEmbree.stats.unblockedPixels, r.cbrtEmbree.stats.shadedPixels)
+          << "offset " << far << ", elevation " << elevationDeg;
+      EXPECT_EQ(r.cbrtEmbree.stats.raysTotal, 0u);
     }
 }
 

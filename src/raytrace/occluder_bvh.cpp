@@ -1,0 +1,120 @@
+// OccluderBvh: a median-split build and a depth-first shaft search with an explicit stack.
+#include "raytrace/occluder_bvh.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "core/error.h"
+
+namespace penumbra::raytrace {
+
+namespace {
+
+std::vector<OccluderBvh::Triangle> trianglesOf(const std::vector<scene::Mesh>& meshes) {
+  std::vector<OccluderBvh::Triangle> tris;
+  for (const scene::Mesh& m : meshes)
+    for (size_t t = 0; t < m.triangleCount(); ++t) {
+      OccluderBvh::Triangle tri;
+      for (int k = 0; k < 3; ++k) {
+        const uint32_t i = m.indices[3 * t + k];
+        PENUMBRA_CHECK(i < m.positions.size(), "mesh index out of range");
+        tri.v[k] = m.positions[i];
+      }
+      tris.push_back(tri);
+    }
+  return tris;
+}
+
+}  // namespace
+
+OccluderBvh::OccluderBvh(const std::vector<scene::Mesh>& meshes) : OccluderBvh(trianglesOf(meshes)) {}
+
+OccluderBvh::OccluderBvh(std::vector<Triangle> tris) {
+  if (tris.empty()) return;
+  std::vector<BuildItem> items;
+  items.reserve(tris.size());
+  for (uint32_t t = 0; t < tris.size(); ++t) items.push_back({(tris[t].v[0] + tris[t].v[1] + tris[t].v[2]) / 3.0f, t});
+  nodes_.reserve(2 * tris.size() / kLeafSize + 1);
+  build(tris, items, 0, static_cast<uint32_t>(tris.size()));
+  tris_.reserve(tris.size());
+  for (const BuildItem& item : items) tris_.push_back(tris[item.triangle]);
+}
+
+void OccluderBvh::build(const std::vector<Triangle>& tris, std::vector<BuildItem>& items, uint32_t first,
+                        uint32_t count) {
+  const uint32_t self = static_cast<uint32_t>(nodes_.size());
+  nodes_.push_back({});
+  glm::vec3 clo(std::numeric_limits<float>::infinity()), chi(-std::numeric_limits<float>::infinity());
+  for (uint32_t k = first; k < first + count; ++k) {
+    clo = glm::min(clo, items[k].centroid);
+    chi = glm::max(chi, items[k].centroid);
+  }
+  const glm::vec3 extent = chi - clo;
+  if (count <= static_cast<uint32_t>(kLeafSize) || !(std::max({extent.x, extent.y, extent.z}) > 0.0f)) {
+    Node& leaf = nodes_[self];
+    leaf.first = first;
+    leaf.count = count;
+    leaf.lo = glm::dvec3(std::numeric_limits<double>::infinity());
+    leaf.hi = glm::dvec3(-std::numeric_limits<double>::infinity());
+    for (uint32_t k = first; k < first + count; ++k)
+      for (const glm::vec3& v : tris[items[k].triangle].v) {
+        leaf.lo = glm::min(leaf.lo, glm::dvec3(v));
+        leaf.hi = glm::max(leaf.hi, glm::dvec3(v));
+      }
+    return;
+  }
+  // Halves at the median centroid along the longest axis of the centroids' bounds (the items,
+  // centroid and triangle together, partitioned in place); the boxes come bottom-up, each the
+  // union of its children's.
+  const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
+  const uint32_t half = count / 2;
+  std::nth_element(items.begin() + first, items.begin() + first + half, items.begin() + first + count,
+                   [axis](const BuildItem& p, const BuildItem& q) { return p.centroid[axis] < q.centroid[axis]; });
+  build(tris, items, first, half);
+  const uint32_t right = static_cast<uint32_t>(nodes_.size());
+  build(tris, items, first + half, count - half);
+  Node& node = nodes_[self];
+  node.right = right;
+  node.lo = glm::min(nodes_[self + 1].lo, nodes_[right].lo);
+  node.hi = glm::max(nodes_[self + 1].hi, nodes_[right].hi);
+}
+
+template <typename Visit>
+void OccluderBvh::search(const Shaft& shaft, const Visit& visit) const {
+  if (nodes_.empty()) return;
+  uint32_t stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& node = nodes_[stack[--top]];
+    if (!shaft.mayMeetBox(node.lo, node.hi)) continue;
+    if (node.count > 0) {
+      for (uint32_t t = node.first; t < node.first + node.count; ++t)
+        if (shaft.mayMeetTriangle(tris_[t].v[0], tris_[t].v[1], tris_[t].v[2]) && !visit(t)) return;
+      continue;
+    }
+    // Median splits halve the count: depth <= log2(triangles) + 1, far inside the stack.
+    stack[top++] = node.right;
+    stack[top++] = static_cast<uint32_t>(&node - nodes_.data()) + 1;
+  }
+}
+
+size_t OccluderBvh::candidates(const Shaft& shaft, size_t limit, std::vector<uint32_t>& out) const {
+  out.clear();
+  search(shaft, [&](uint32_t t) {
+    out.push_back(t);
+    return out.size() <= limit;
+  });
+  return out.size();
+}
+
+bool OccluderBvh::empty(const Shaft& shaft) const {
+  bool any = false;
+  search(shaft, [&](uint32_t) {
+    any = true;
+    return false;
+  });
+  return !any;
+}
+
+}  // namespace penumbra::raytrace
