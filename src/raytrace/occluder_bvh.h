@@ -45,7 +45,12 @@ class OccluderBvh {
     glm::vec3 centroid;
     uint32_t triangle;
   };
-  void build(const std::vector<Triangle>& tris, std::vector<BuildItem>& items, uint32_t first, uint32_t count);
+  // The subtree over items [first, first + count), its nodes depth first from index 0 (halves
+  // of large subtrees in parallel, then buildInto).
+  static std::vector<Node> build(const std::vector<Triangle>& tris, std::vector<BuildItem>& items, uint32_t first,
+                                 uint32_t count);
+  static void buildInto(const std::vector<Triangle>& tris, std::vector<BuildItem>& items, uint32_t first,
+                        uint32_t count, std::vector<Node>& out);
 
   std::vector<Triangle> tris_;
   std::vector<Node> nodes_;
