@@ -69,9 +69,15 @@ void subdivide(scene::Scene& s, int n) {
 }
 
 void bench(const testing::TestScene& t, bool allRules, bool imageTracer) {
+  Stopwatch bvhClock;
   EmbreeScene embree(t.scene);
-  std::printf("\nscene %s: %d x %d receivers, %zu triangles, 2 x 2 m light, 16 x 16 cells, 4 depth images of 1024^2\n",
-              t.name.c_str(), t.receivers.width, t.receivers.height, embree.triangleCount());
+  const double embreeMs = bvhClock.elapsedMs();
+  bvhClock.reset();
+  embree.occluders();  // shaft culling's BVH, built once per scene as the app does, not in a run's tracing
+  const double occludersMs = bvhClock.elapsedMs();
+  std::printf("\nscene %s: %d x %d receivers, %zu triangles, 2 x 2 m light, 16 x 16 cells, 4 depth images of 1024^2\n"
+              " BVH builds (once per scene): Embree %.0f ms, occluders (shaft culling) %.0f ms\n",
+              t.name.c_str(), t.receivers.width, t.receivers.height, embree.triangleCount(), embreeMs, occludersMs);
   CbrtSettings s;
   s.coherence.enabled = false;
   s.tracer = TracerKind::kEmbree;
