@@ -88,6 +88,7 @@ bool Shaft::mayMeetTriangle(const glm::vec3& v0f, const glm::vec3& v1f, const gl
   const glm::dvec3 e1 = v1 - v0, e2 = v2 - v0, n = glm::cross(e1, e2);
   double reach = 0.0;
   for (const glm::dvec3& c : corners_) reach = std::max(reach, maxAbs(c - v0));
+  // s below is a product of three differences (two in the normal): 100 times the allowance.
   const double m = 1e2 * kRelativeMargin * maxAbs(e1) * maxAbs(e2) * (reach + maxAbs(v0));
   if (!(m > 0.0)) return true;  // degenerate: no plane to separate by
   bool allAbove = true, allBelow = true;
