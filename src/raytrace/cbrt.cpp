@@ -34,8 +34,7 @@ VisibilityResult traceCbrt(const EmbreeScene& embree, const scene::Scene& scene,
   if (settings.tracer == TracerKind::kEmbree) {
     // The image tracer answers from its depth images, not the triangles: it keeps the paper's
     // rays, every tile traced.
-    const bool culling = settings.coherence.enabled && settings.coherence.shaftCulling;
-    tracer = std::make_unique<EmbreeTracer>(embree, culling ? &embree.occluders() : nullptr);
+    tracer = std::make_unique<EmbreeTracer>(embree, usesShaftCulling(settings) ? &embree.occluders() : nullptr);
   }
   sampleLight(*tracer, cells, receivers, settings.offsetScale, settings.coherence, out, {&progress, split, 1.0f});
   out.stats.tracingMs = clock.elapsedMs();

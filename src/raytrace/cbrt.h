@@ -28,6 +28,12 @@ struct CbrtSettings {
   ImageTracerSettings image;
 };
 
+// Whether a run with these settings uses shaft culling, and so embree.occluders(): coherent
+// sampling through Embree with CoherenceSettings::shaftCulling (the image tracer never culls).
+inline bool usesShaftCulling(const CbrtSettings& s) {
+  return s.tracer == TracerKind::kEmbree && s.coherence.enabled && s.coherence.shaftCulling;
+}
+
 // Builds the depth images (image tracer) from scene's triangles with embree (which must hold
 // the same meshes), then samples the light at every covered receiver. Same outputs and
 // conventions as traceReference; stats split depth-image and tracing time. Deterministic for a

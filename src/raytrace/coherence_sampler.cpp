@@ -1,6 +1,7 @@
 // Coherence-based sampling over serpentine tiles, and brute force over rows.
 #include "raytrace/coherence_sampler.h"
 
+#include <atomic>
 #include <limits>
 
 #include "core/error.h"
@@ -155,7 +156,7 @@ void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Rece
   out.irradianceRatio = Image(w, h, {"Y", "A"});
   out.raysPerPixel = Image(w, h, {"Y"});
   std::vector<int> rays(receivers.pixelCount(), -1);  // -1: not shaded
-  std::vector<uint8_t> unblocked(receivers.pixelCount(), 0);  // 1: answered by shaft culling
+  std::atomic<int64_t> unblocked{0};  // shaded pixels answered by shaft culling
 
   auto covered = [&](int x, int y) { return receivers.covered[receivers.index(x, y)] != 0; };
   // One lit pixel's outputs from its visibility image and ray count.
@@ -243,6 +244,7 @@ void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Rece
               origins.hi = glm::max(origins.hi, o);
             }
         if (origins.lo.x <= origins.hi.x && !tracer.mayBlock(Shaft(origins, rayEnds(origins)))) {
+          int64_t answered = 0;
           for (int y = y0; y < y1; ++y)
             for (int x = x0; x < x1; ++x) {
               if (!covered(x, y)) continue;
@@ -250,8 +252,9 @@ void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Rece
               setReceiver(sampler, receivers.index(x, y));
               const int none = sampler.unblocked();
               write(x, y, sampler.visibility(), none);
-              unblocked[receivers.index(x, y)] = 1;
+              ++answered;
             }
+          unblocked += answered;
           return;
         }
       }
@@ -301,8 +304,7 @@ void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Rece
   st.raysTotal = 0;
   st.shadedPixels = 0;
   st.raysPerPixelMax = 0;
-  st.unblockedPixels = 0;
-  for (size_t k = 0; k < rays.size(); ++k) st.unblockedPixels += unblocked[k];
+  st.unblockedPixels = unblocked.load();
   for (int n : rays) {
     if (n < 0) continue;
     st.raysTotal += static_cast<uint64_t>(n);

@@ -7,30 +7,7 @@
 
 #include <tbb/parallel_invoke.h>
 
-#include "core/error.h"
-
 namespace penumbra::raytrace {
-
-namespace {
-
-std::vector<OccluderBvh::Triangle> trianglesOf(const std::vector<scene::Mesh>& meshes) {
-  std::vector<OccluderBvh::Triangle> tris;
-  for (const scene::Mesh& m : meshes)
-    for (size_t t = 0; t < m.triangleCount(); ++t) {
-      OccluderBvh::Triangle tri;
-      for (int k = 0; k < 3; ++k) {
-        const uint32_t i = m.indices[3 * t + k];
-        PENUMBRA_CHECK(i < m.positions.size(), "mesh index out of range");
-        tri.v[k] = m.positions[i];
-      }
-      tris.push_back(tri);
-    }
-  return tris;
-}
-
-}  // namespace
-
-OccluderBvh::OccluderBvh(const std::vector<scene::Mesh>& meshes) : OccluderBvh(trianglesOf(meshes)) {}
 
 OccluderBvh::OccluderBvh(std::vector<Triangle> tris) {
   if (tris.empty()) return;

@@ -5,7 +5,6 @@
 #include <vector>
 
 #include "raytrace/shaft.h"
-#include "scene/scene.h"
 
 namespace penumbra::raytrace {
 
@@ -16,9 +15,8 @@ class OccluderBvh {
   };
   // The triangles in a binary tree of boxes split at the median centroid of the longest axis,
   // at most kLeafSize triangles per leaf (about 0.3 us per triangle on the CI machine).
+  // (EmbreeScene::occluders() builds one from its meshes.)
   explicit OccluderBvh(std::vector<Triangle> triangles);
-  // Every triangle of every mesh.
-  explicit OccluderBvh(const std::vector<scene::Mesh>& meshes);
 
   size_t triangleCount() const { return tris_.size(); }
 

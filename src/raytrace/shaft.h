@@ -28,8 +28,6 @@ class Shaft {
   // strictly on one side. Triangles given by their float vertices (scene meshes).
   bool mayMeetTriangle(const glm::vec3& v0, const glm::vec3& v1, const glm::vec3& v2) const;
 
-  const glm::dvec3& lo() const { return lo_; }
-  const glm::dvec3& hi() const { return hi_; }
   int planeCount() const { return planeCount_; }
 
  private:

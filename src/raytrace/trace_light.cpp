@@ -18,10 +18,7 @@ CbrtSettings cbrtSettings(const shadow::ShadowSettings& s) {
 }
 
 void prepareForTracing(const EmbreeScene& embree, shadow::Method method, const shadow::ShadowSettings& s) {
-  const CbrtSettings c = cbrtSettings(s);
-  if (method == shadow::Method::kCbrt && c.tracer == TracerKind::kEmbree && c.coherence.enabled &&
-      c.coherence.shaftCulling)
-    embree.occluders();
+  if (method == shadow::Method::kCbrt && usesShaftCulling(cbrtSettings(s))) embree.occluders();
 }
 
 VisibilityResult traceLight(const EmbreeScene& embree, const scene::Scene& scene, const scene::Light& light,

@@ -92,8 +92,7 @@ struct CullingRun {
 };
 CullingRun runWithAndWithoutCulling(const TestScene& t, int cellsPerSide) {
   EmbreeScene embree(t.scene);
-  OccluderBvh occluders(t.scene.meshes);
-  EmbreeTracer plain(embree), culling(embree, &occluders);
+  EmbreeTracer plain(embree), culling(embree, &embree.occluders());
   LightCells cells(t.light, cellsPerSide, 1);
   CullingRun r;
   CoherenceSettings on, off, brute;

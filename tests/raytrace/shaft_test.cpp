@@ -123,17 +123,15 @@ TEST(Shaft, CullsTrianglesClearOfTheHull) {
 
 // Random triangle soups: the BVH finds exactly the triangles a loop over all of them finds.
 TEST(OccluderBvh, FindsWhatTestingEveryTriangleFinds) {
-  std::vector<scene::Mesh> meshes(3);
-  for (scene::Mesh& m : meshes)
-    for (int t = 0; t < 700; ++t) {
-      const glm::dvec3 c(uniform(-10, 10), uniform(-10, 10), uniform(-10, 10));
-      const double r = std::pow(10.0, uniform(-2.0, 0.5));
-      for (int k = 0; k < 3; ++k) {
-        m.positions.push_back(glm::vec3(c + r * glm::dvec3(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1))));
-        m.indices.push_back(static_cast<uint32_t>(m.positions.size() - 1));
-      }
-    }
-  OccluderBvh bvh(meshes);
+  std::vector<OccluderBvh::Triangle> tris;
+  for (int t = 0; t < 2100; ++t) {
+    const glm::dvec3 c(uniform(-10, 10), uniform(-10, 10), uniform(-10, 10));
+    const double r = std::pow(10.0, uniform(-2.0, 0.5));
+    OccluderBvh::Triangle tri;
+    for (glm::vec3& v : tri.v) v = glm::vec3(c + r * glm::dvec3(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)));
+    tris.push_back(tri);
+  }
+  OccluderBvh bvh(tris);
   ASSERT_EQ(bvh.triangleCount(), 2100u);
   int emptyShafts = 0, busyShafts = 0;
   std::vector<uint32_t> found;
@@ -168,7 +166,7 @@ TEST(OccluderBvh, FindsWhatTestingEveryTriangleFinds) {
 }
 
 TEST(OccluderBvh, NoTrianglesNothingBlocks) {
-  OccluderBvh bvh(std::vector<scene::Mesh>{});
+  OccluderBvh bvh(std::vector<OccluderBvh::Triangle>{});
   EXPECT_TRUE(bvh.empty(Shaft({{0, 0, 0}, {1, 1, 1}}, {{2, 2, 2}, {3, 3, 3}})));
 }
 
