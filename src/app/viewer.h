@@ -80,9 +80,14 @@ class Viewer {
 
   // viewer_render.cpp: precompute budget, the 3-D view, stills' results, screenshots.
   void stepPrecompute();
+  // Is the 3-D view at its adaptive resolution now (moving, or the LAM being rebuilt)?
+  bool adapting() const;
   void renderView(int fbWidth, int fbHeight);
   void present(int fbWidth, int fbHeight);
   void drawView(int fbWidth, int fbHeight);
+  // The interactive colour view, or ATT for the attenuation view, over (0, 0, width, height)
+  // of the bound framebuffer.
+  void presentInteractive(int width, int height);
   void startStill();
   void pollStill();
   void updateStillError();
@@ -142,6 +147,9 @@ class Viewer {
   render::DisplayCache display_;
   DisplayKey displayKey_;
   bool displayDirty_ = true;
+  // The colour or ATT view presented at its own reduced size while adapting, scaled up by the
+  // copy to the window (present()).
+  render::DisplayCache reduced_;
 
   // The still shown, and its error against the interactive image.
   bool stillAvailable_ = false;

@@ -59,13 +59,16 @@ void Viewer::stepPrecompute() {
   rebuild_.voted(r.lamViewsDone() - doneBefore, info_.precomputeFrameMs, restartedThisFrame_);
 }
 
+bool Viewer::adapting() const {
+  return state_.settings.adaptiveResolution && (interacting_ || !loaded_.renderer->precomputeComplete());
+}
+
 void Viewer::renderView(int fw, int fh) {
   render::Renderer& r = *loaded_.renderer;
   const ui::ViewerSettings& s = state_.settings;
   float scale = s.renderScale;
   if (s.view == ui::ViewMode::kError) scale = 1.0f;  // compared pixel for pixel with the still
-  else if (s.adaptiveResolution && (interacting_ || !r.precomputeComplete()))
-    scale = std::min(scale, adaptive_.scale());  // moving, or the LAM still being rebuilt
+  else if (adapting()) scale = std::min(scale, adaptive_.scale());
   const int rw = std::max(16, static_cast<int>(std::lround(fw * scale)));
   const int rh = std::max(16, static_cast<int>(std::lround(fh * scale)));
   if (rw != r.frameWidth() || rh != r.frameHeight()) renderDirty_ = true;
@@ -94,12 +97,33 @@ void Viewer::present(int fw, int fh) {
   key.stillAvailable = stillAvailable_;
   key.panels = state_.settings.panels;
   key.stillMatches = stillMatchesView();
+  // Adapting, the plain colour or ATT view is presented at its own reduced size and the copy
+  // to the window scales it up (filtered after the exposure and sRGB encoding, while moving
+  // only): presenting at the window's size filtered the float image at every window pixel,
+  // 14 ms of a 45 ms boxes frame at 720p on llvmpipe where the copy costs 5.
+  const render::Renderer& r = *loaded_.renderer;
+  const bool plainView = key.view == ui::ViewMode::kColor || key.view == ui::ViewMode::kAttenuation;
+  const bool stillShown = stillAvailable_ && (key.showStill || key.compare);
+  if (info_.viewRendered && adapting() && plainView && !stillShown && r.frameWidth() < fw && r.frameHeight() < fh) {
+    reduced_.bind(r.frameWidth(), r.frameHeight());
+    presentInteractive(r.frameWidth(), r.frameHeight());
+    reduced_.blitToWindow(fw, fh);
+    displayDirty_ = true;  // the cache no longer holds what the window shows
+    return;
+  }
   if (display_.bind(fw, fh) || displayDirty_ || info_.viewRendered || !(key == displayKey_)) {
     drawView(fw, fh);
     displayKey_ = key;
     displayDirty_ = false;
   }
   display_.blitToWindow();
+}
+
+void Viewer::presentInteractive(int width, int height) {
+  const render::Renderer& r = *loaded_.renderer;
+  const ui::ViewerSettings& s = state_.settings;
+  if (s.view == ui::ViewMode::kAttenuation) presenter_->draw(r.shadowTexture(), 0, 0, width, height, 1.0f, true);
+  else presenter_->draw(r.colorTexture(), 0, 0, width, height, s.exposure, false, s.background);
 }
 
 void Viewer::drawView(int fw, int fh) {
@@ -110,7 +134,7 @@ void Viewer::drawView(int fw, int fh) {
   auto drawInteractive = [&] {
     using M = ui::ViewMode;
     switch (s.view) {
-      case M::kAttenuation: presenter_->draw(r.shadowTexture(), 0, 0, fw, fh, 1.0f, true); return;
+      case M::kAttenuation: presentInteractive(fw, fh); return;
       case M::kLayerIndex: case M::kLayerCount: case M::kLayerDepth:
         if (!r.lam()) break;
         debug_->drawLam(r, static_cast<render::DebugMode>(static_cast<int>(s.view) - static_cast<int>(M::kLayerIndex)),
@@ -132,7 +156,7 @@ void Viewer::drawView(int fw, int fh) {
         return;
       case M::kColor: break;
     }
-    presenter_->draw(r.colorTexture(), 0, 0, fw, fh, s.exposure, false, s.background);
+    presentInteractive(fw, fh);
   };
   auto drawStill = [&] {
     if (s.view == ui::ViewMode::kAttenuation) presenter_->draw(still->shadowTexture(), 0, 0, fw, fh, 1.0f, true);

@@ -19,8 +19,12 @@ bool DisplayCache::bind(int width, int height) {
   return realloc;
 }
 
-void DisplayCache::blitToWindow() const {
-  glBlitNamedFramebuffer(fbo_.id(), 0, 0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+void DisplayCache::blitToWindow() const { blitToWindow(width_, height_); }
+
+void DisplayCache::blitToWindow(int windowWidth, int windowHeight) const {
+  const GLenum filter = windowWidth == width_ && windowHeight == height_ ? GL_NEAREST : GL_LINEAR;
+  glBlitNamedFramebuffer(fbo_.id(), 0, 0, 0, width_, height_, 0, 0, windowWidth, windowHeight, GL_COLOR_BUFFER_BIT,
+                         filter);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 

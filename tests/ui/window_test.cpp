@@ -281,6 +281,74 @@ TEST_F(WindowTest, F12WritesAPngAndAnExrNextToTheConfiguredFolder) {
   EXPECT_EQ(v.quit(), 0);
 }
 
+// Moving at a reduced resolution, the view is presented at its own size and the copy to the
+// window scales it up (Viewer::present): what the window shows is the reduced frame's colour,
+// sRGB-encoded and bilinearly filtered up to the window. F12 during a drag saves both: the PNG
+// is the window as shown, the EXR the frame as rendered.
+TEST_F(WindowTest, MovingAtAReducedResolutionTheWindowShowsThatFrameScaledUp) {
+  const std::string shots = x_->dir() + "/moving";
+  Viewer v(*x_, scene("boxes.json"), kSmall + " --set render-scale=0.5 --set screenshot-dir=" + shots);
+  ASSERT_TRUE(v.hasWindow());
+  ASSERT_TRUE(v.waitFor(lamComplete, kLamWaitS));
+  v.xdo("mousemove --window %W 600 450");
+  v.xdo("mousedown 1");
+  v.xdo("mousemove --window %W 620 446");
+  sleepS(0.05);
+  v.xdo("mousemove --window %W 640 442 key F12");  // the key in the same frame as motion
+  sleepS(0.05);
+  v.xdo("mousemove --window %W 660 438");
+  v.xdo("mouseup 1");
+  ASSERT_TRUE(v.waitFor([](const Json& j) { return j["screenshots"].size() == 1; }, 20));
+  const std::string png = v.stats()["screenshots"][0];
+  const Image shown = penumbra::readPng(png);
+  const Image frame = penumbra::readExr(png.substr(0, png.size() - 4) + ".exr");
+  EXPECT_EQ(v.quit(), 0);
+  ASSERT_EQ(shown.width(), 800);
+  ASSERT_EQ(shown.height(), 600);
+  ASSERT_LE(frame.width(), 400) << "the frame was not at the reduced resolution";
+  ASSERT_LE(frame.height(), 300);
+  const int rgb[3] = {frame.channelIndex("R"), frame.channelIndex("G"), frame.channelIndex("B")};
+  ASSERT_TRUE(rgb[0] >= 0 && rgb[1] >= 0 && rgb[2] >= 0);
+  // The frame as the window should show it: exposure 1 over a black background, sRGB, then
+  // filtered bilinearly at each window pixel's centre (clamped at the edges), as GL's blit.
+  auto encoded = [&](int x, int y, int c) {
+    x = std::clamp(x, 0, frame.width() - 1);
+    y = std::clamp(y, 0, frame.height() - 1);
+    return penumbra::linearToSrgb(std::clamp(frame.at(x, y, rgb[c]), 0.0f, 1.0f));
+  };
+  double sum = 0.0, spread = 0.0;
+  Image expected(shown.width(), shown.height(), {"R", "G", "B"});
+  const double sx = double(frame.width()) / shown.width(), sy = double(frame.height()) / shown.height();
+  for (int y = 0; y < shown.height(); ++y)
+    for (int x = 0; x < shown.width(); ++x) {
+      const double u = (x + 0.5) * sx - 0.5, w = (y + 0.5) * sy - 0.5;
+      const int x0 = static_cast<int>(std::floor(u)), y0 = static_cast<int>(std::floor(w));
+      const double fx = u - x0, fy = w - y0;
+      for (int c = 0; c < 3; ++c) {
+        const double want = (1 - fy) * ((1 - fx) * encoded(x0, y0, c) + fx * encoded(x0 + 1, y0, c)) +
+                            fy * ((1 - fx) * encoded(x0, y0 + 1, c) + fx * encoded(x0 + 1, y0 + 1, c));
+        expected.at(x, y, c) = static_cast<float>(want);
+        sum += std::abs(shown.at(x, y, c) - want);
+        spread += std::abs(shown.at(x, y, c) - 0.5);
+      }
+    }
+  const double mean = sum / (3.0 * shown.width() * shown.height());
+  std::printf("[window] moving at %d x %d: window against the frame scaled up, mean |difference| %.5f\n",
+              frame.width(), frame.height(), mean);
+  // Measured on llvmpipe: 0.0007 (8-bit rounding); the full-size present, which filters before
+  // the sRGB curve, 0.0013. The frame one pixel off gives 0.0024, unscaled 0.18, flipped 0.59.
+  constexpr double kBound = 0.0016;
+  EXPECT_LT(mean, kBound);
+  if (mean >= kBound) {  // diagnostics: the window as shown and as expected, side by side
+    const fs::path dir = fs::temp_directory_path() / "penumbra-test-diagnostics";  // as the render tests'
+    fs::create_directories(dir);
+    fs::copy_file(png, dir / "window_moving_shown.png", fs::copy_options::overwrite_existing);
+    penumbra::writePng((dir / "window_moving_expected.png").string(), expected, penumbra::PngEncoding::kDisplayColor);
+    ADD_FAILURE() << "wrote " << (dir / "window_moving_shown.png") << " and " << (dir / "window_moving_expected.png");
+  }
+  EXPECT_GT(spread / (3.0 * shown.width() * shown.height()), 0.1) << "a flat image";
+}
+
 TEST_F(WindowTest, AStillCancelsRendersAndMatchesTheInteractiveImage) {
   // First a slow still (4096 Embree rays per pixel), cancelled; then a quick cbrt one.
   Viewer v(*x_, scene("boxes.json"), kSmall + " --set still-method=raytrace --set light-cells=64");
