@@ -175,9 +175,6 @@ void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Rece
     out.attenuation.at(x, y, 1) = 1.0f;
     out.irradianceRatio.at(x, y, 1) = 1.0f;
   };
-  auto setReceiver = [&](PixelSampler& sampler, size_t k) {
-    sampler.setReceiver(receivers.position[k], receivers.normal[k], shadowRayOrigin(receivers, k, offsetScale));
-  };
 
   if (!settings.enabled) {
     // Brute force: every cell, parallel over rows.
@@ -188,7 +185,7 @@ void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Rece
         if (!covered(x, y)) continue;
         size_t k = receivers.index(x, y);
         if (!inFrontOfLight(light, receivers.position[k])) { writeDark(x, y); continue; }
-        setReceiver(sampler, k);
+        sampler.setReceiver(receivers.position[k], receivers.normal[k], shadowRayOrigin(receivers, k, offsetScale));
         int n = sampler.full();
         write(x, y, sampler.visibility(), n);
       }
@@ -230,33 +227,40 @@ void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Rece
       const int tw = x1 - x0;
       const size_t n = static_cast<size_t>(cells.cells());  // words per visibility image
       PixelSampler sampler(tracer, cells, settings);
+      // The shadow rays' origins of the tile's valid pixels, once for the shaft and the scan.
+      std::vector<glm::vec3> origin(static_cast<size_t>(tw) * (y1 - y0));
+      auto originAt = [&](int x, int y) -> glm::vec3& { return origin[(y - y0) * tw + (x - x0)]; };
+      BoxD origins{glm::dvec3(std::numeric_limits<double>::infinity()),
+                   glm::dvec3(-std::numeric_limits<double>::infinity())};
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x)
+          if (valid(x, y)) {
+            const glm::vec3 o = shadowRayOrigin(receivers, receivers.index(x, y), offsetScale);
+            originAt(x, y) = o;
+            origins.lo = glm::min(origins.lo, glm::dvec3(o));
+            origins.hi = glm::max(origins.hi, glm::dvec3(o));
+          }
+      auto setReceiver = [&](int x, int y) {
+        const size_t k = receivers.index(x, y);
+        sampler.setReceiver(receivers.position[k], receivers.normal[k], originAt(x, y));
+      };
       // 0. Shaft culling: every shadow ray of the tile lies in the shaft from its origins' box
       // to the box of the rays' ends. Where nothing can block inside it, each receiver sees
       // every cell above its plane, exactly as tracing them all would find.
-      if (settings.shaftCulling) {
-        BoxD origins{glm::dvec3(std::numeric_limits<double>::infinity()),
-                     glm::dvec3(-std::numeric_limits<double>::infinity())};
+      if (settings.shaftCulling && origins.lo.x <= origins.hi.x &&
+          !tracer.mayBlock(Shaft(origins, rayEnds(origins)))) {
+        int64_t answered = 0;
         for (int y = y0; y < y1; ++y)
-          for (int x = x0; x < x1; ++x)
-            if (valid(x, y)) {
-              const glm::dvec3 o(shadowRayOrigin(receivers, receivers.index(x, y), offsetScale));
-              origins.lo = glm::min(origins.lo, o);
-              origins.hi = glm::max(origins.hi, o);
-            }
-        if (origins.lo.x <= origins.hi.x && !tracer.mayBlock(Shaft(origins, rayEnds(origins)))) {
-          int64_t answered = 0;
-          for (int y = y0; y < y1; ++y)
-            for (int x = x0; x < x1; ++x) {
-              if (!covered(x, y)) continue;
-              if (!valid(x, y)) { writeDark(x, y); continue; }
-              setReceiver(sampler, receivers.index(x, y));
-              const int none = sampler.unblocked();
-              write(x, y, sampler.visibility(), none);
-              ++answered;
-            }
-          unblocked += answered;
-          return;
-        }
+          for (int x = x0; x < x1; ++x) {
+            if (!covered(x, y)) continue;
+            if (!valid(x, y)) { writeDark(x, y); continue; }
+            setReceiver(x, y);
+            const int none = sampler.unblocked();
+            write(x, y, sampler.visibility(), none);
+            ++answered;
+          }
+        unblocked += answered;
+        return;
       }
       // Visibility images of this tile's previous and current rows, and which are computed.
       std::vector<CellRow> rowAbove(tw * n), rowHere(tw * n);
@@ -272,7 +276,7 @@ void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Rece
           const int xi = x - x0;
           if (!covered(x, y)) { px = -1; continue; }
           if (!valid(x, y)) { writeDark(x, y); px = -1; continue; }
-          setReceiver(sampler, receivers.index(x, y));
+          setReceiver(x, y);
           // Predictors: the previous pixel in scan order (beside, or above at a row turn) and,
           // with two-neighbour prediction, the one above when that is a different pixel.
           const CellRow* a = px >= 0 && coherentStep(px, py, x, y) ? prevVis : nullptr;
