@@ -85,9 +85,9 @@ class Viewer {
   void renderView(int fbWidth, int fbHeight);
   void present(int fbWidth, int fbHeight);
   void drawView(int fbWidth, int fbHeight);
-  // The interactive colour view, or ATT for the attenuation view, over (0, 0, width, height)
-  // of the bound framebuffer.
-  void presentInteractive(int width, int height);
+  // `source`'s colour, or its ATT in the attenuation view, over (0, 0, width, height) of the
+  // bound framebuffer: the interactive renderer's or the still's.
+  void presentImage(const render::Renderer& source, int width, int height);
   void startStill();
   void pollStill();
   void updateStillError();

@@ -106,7 +106,7 @@ void Viewer::present(int fw, int fh) {
   const bool stillShown = stillAvailable_ && (key.showStill || key.compare);
   if (info_.viewRendered && adapting() && plainView && !stillShown && r.frameWidth() < fw && r.frameHeight() < fh) {
     reduced_.bind(r.frameWidth(), r.frameHeight());
-    presentInteractive(r.frameWidth(), r.frameHeight());
+    presentImage(r, r.frameWidth(), r.frameHeight());
     reduced_.blitToWindow(fw, fh);
     displayDirty_ = true;  // the cache no longer holds what the window shows
     return;
@@ -119,11 +119,10 @@ void Viewer::present(int fw, int fh) {
   display_.blitToWindow();
 }
 
-void Viewer::presentInteractive(int width, int height) {
-  const render::Renderer& r = *loaded_.renderer;
+void Viewer::presentImage(const render::Renderer& source, int width, int height) {
   const ui::ViewerSettings& s = state_.settings;
-  if (s.view == ui::ViewMode::kAttenuation) presenter_->draw(r.shadowTexture(), 0, 0, width, height, 1.0f, true);
-  else presenter_->draw(r.colorTexture(), 0, 0, width, height, s.exposure, false, s.background);
+  if (s.view == ui::ViewMode::kAttenuation) presenter_->draw(source.shadowTexture(), 0, 0, width, height, 1.0f, true);
+  else presenter_->draw(source.colorTexture(), 0, 0, width, height, s.exposure, false, s.background);
 }
 
 void Viewer::drawView(int fw, int fh) {
@@ -134,7 +133,7 @@ void Viewer::drawView(int fw, int fh) {
   auto drawInteractive = [&] {
     using M = ui::ViewMode;
     switch (s.view) {
-      case M::kAttenuation: presentInteractive(fw, fh); return;
+      case M::kAttenuation: presentImage(r, fw, fh); return;
       case M::kLayerIndex: case M::kLayerCount: case M::kLayerDepth:
         if (!r.lam()) break;
         debug_->drawLam(r, static_cast<render::DebugMode>(static_cast<int>(s.view) - static_cast<int>(M::kLayerIndex)),
@@ -156,12 +155,9 @@ void Viewer::drawView(int fw, int fh) {
         return;
       case M::kColor: break;
     }
-    presentInteractive(fw, fh);
+    presentImage(r, fw, fh);
   };
-  auto drawStill = [&] {
-    if (s.view == ui::ViewMode::kAttenuation) presenter_->draw(still->shadowTexture(), 0, 0, fw, fh, 1.0f, true);
-    else presenter_->draw(still->colorTexture(), 0, 0, fw, fh, s.exposure, false, s.background);
-  };
+  auto drawStill = [&] { presentImage(*still, fw, fh); };
   // The still replaces the colour and ATT views only; the other views are the interactive
   // renderer's own (the error view shows both).
   const bool stillView = s.view == ui::ViewMode::kColor || s.view == ui::ViewMode::kAttenuation;
