@@ -228,17 +228,17 @@ void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Rece
       const size_t n = static_cast<size_t>(cells.cells());  // words per visibility image
       PixelSampler sampler(tracer, cells, settings);
       // The shadow rays' origins of the tile's valid pixels, once for the shaft and the scan.
-      std::vector<glm::vec3> origin(static_cast<size_t>(tw) * (y1 - y0));
-      auto originAt = [&](int x, int y) -> glm::vec3& { return origin[(y - y0) * tw + (x - x0)]; };
-      BoxD origins{glm::dvec3(std::numeric_limits<double>::infinity()),
+      std::vector<glm::vec3> rayOrigins(static_cast<size_t>(tw) * (y1 - y0));
+      auto originAt = [&](int x, int y) -> glm::vec3& { return rayOrigins[(y - y0) * tw + (x - x0)]; };
+      BoxD originBox{glm::dvec3(std::numeric_limits<double>::infinity()),
                    glm::dvec3(-std::numeric_limits<double>::infinity())};
       for (int y = y0; y < y1; ++y)
         for (int x = x0; x < x1; ++x)
           if (valid(x, y)) {
             const glm::vec3 o = shadowRayOrigin(receivers, receivers.index(x, y), offsetScale);
             originAt(x, y) = o;
-            origins.lo = glm::min(origins.lo, glm::dvec3(o));
-            origins.hi = glm::max(origins.hi, glm::dvec3(o));
+            originBox.lo = glm::min(originBox.lo, glm::dvec3(o));
+            originBox.hi = glm::max(originBox.hi, glm::dvec3(o));
           }
       auto setReceiver = [&](int x, int y) {
         const size_t k = receivers.index(x, y);
@@ -247,8 +247,8 @@ void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Rece
       // 0. Shaft culling: every shadow ray of the tile lies in the shaft from its origins' box
       // to the box of the rays' ends. Where nothing can block inside it, each receiver sees
       // every cell above its plane, exactly as tracing them all would find.
-      if (settings.shaftCulling && origins.lo.x <= origins.hi.x &&
-          !tracer.mayBlock(Shaft(origins, rayEnds(origins)))) {
+      if (settings.shaftCulling && originBox.lo.x <= originBox.hi.x &&
+          !tracer.mayBlock(Shaft(originBox, rayEnds(originBox)))) {
         int64_t answered = 0;
         for (int y = y0; y < y1; ++y)
           for (int x = x0; x < x1; ++x) {
