@@ -213,12 +213,20 @@ void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Rece
       if (valid(x + dx, y + dy)) ref = std::max(ref, glm::distance(pos(x + dx, y + dy), pos(x, y)));
       return ref == 0.0f || d <= settings.jumpFactor * ref;
     };
-    // The box holding the far ends of the shadow rays from any origin in `origins`: a ray ends
-    // at o + kSegmentEnd (q - o) for a light point q (EmbreeScene::occluded).
+    // The box holding the far ends of the shadow rays from any origin in `origins`. A ray ends
+    // at o + kSegmentEnd (q - o) for a light point q (EmbreeScene::occluded), but in float:
+    // Embree's direction is q - o rounded (u |q_i - o_i| per axis, u = 2^-24) and its hit
+    // distance is within a few ulps, so it can hit a triangle a float step past that end (a
+    // plate at y = 2.9997 under a light at 3 m was). The box is padded by kEndSlack of the
+    // origins-to-light extent on each axis: about 170 float ulps, a tenth of the 1e-4 of the
+    // distance by which the rays stop short of the light (so its own quad stays outside).
     const double s = EmbreeScene::kSegmentEnd;
+    constexpr double kEndSlack = 1e-5;
     auto rayEnds = [&](const BoxD& origins) {
       const glm::dvec3 lo(cells.pointsLo()), hi(cells.pointsHi());
-      return BoxD{(1.0 - s) * origins.lo + s * lo, (1.0 - s) * origins.hi + s * hi};
+      const glm::dvec3 reach = glm::max(glm::abs(hi - origins.lo), glm::abs(origins.hi - lo));
+      return BoxD{(1.0 - s) * origins.lo + s * lo - kEndSlack * reach,
+                  (1.0 - s) * origins.hi + s * hi + kEndSlack * reach};
     };
     parallelForWithProgress(tilesX * tilesY, [&](int tile) {
       const int x0 = (tile % tilesX) * t, y0 = (tile / tilesX) * t;

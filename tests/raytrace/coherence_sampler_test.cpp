@@ -5,11 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 
 #include "queue_sampler.h"
 #include "raytrace/embree_scene.h"
 #include "raytrace/image_tracer.h"
+#include "scene/shapes.h"
 #include "test_scenes.h"
 
 namespace penumbra::raytrace {
@@ -138,6 +140,31 @@ TEST(BatchedSampler, ShaftCullingAnswersTheLitFloorWithoutRays) {
   CullingRun r = runWithAndWithoutCulling(testing::squareOccluderScene(64), 16);
   EXPECT_GT(r.culled.stats.unblockedPixels, r.culled.stats.shadedPixels / 3);
   EXPECT_LT(r.culled.stats.raysTotal, r.unculled.stats.raysTotal);
+}
+
+// A plate just past the shadow rays' ends, under a light 3 m up: Embree's float ray (its
+// direction q - o rounded, its hit distance within ulps) still hits a plate one float step past
+// the exact end o + kSegmentEnd (q - o), so the shaft must reach past it (a red-team pass found
+// y = 2.9997, written as 0.9999 of the light's height, answered lit by culling where brute force
+// saw the plate). Each height from the float nearest the rays' end upwards must come out as
+// brute force's wherever culling answered; a plate halfway between the rays' ends and the light
+// (which no ray reaches, like a lamp's own housing) must still be culled.
+TEST(BatchedSampler, ShaftCullingSeesAPlateJustPastTheRaysEnds) {
+  const float end = EmbreeScene::kSegmentEnd * 3.0f;
+  std::vector<float> heights{2.9997f};
+  for (float y = end, k = 0; k < 4; ++k, y = std::nextafter(y, 4.0f)) heights.push_back(y);
+  const float halfway = 0.5f * (end + 3.0f);
+  heights.push_back(halfway);
+  for (float y : heights) {
+    TestScene t = testing::squareOccluderScene(8);
+    t.name = "plate at y = " + std::to_string(y);
+    t.scene.meshes.push_back(scene::makePlane(4, 4, glm::translate(glm::mat4(1.0f), glm::vec3(0, y, 0))));
+    t.receivers = testing::gridReceivers(-3, 3, -3, 3, 0, 96, 96);  // tiles of 0.5 m: most clear the square
+    CullingRun r = runWithAndWithoutCulling(t, 16);
+    if (y == halfway) {
+      EXPECT_GT(r.culled.stats.unblockedPixels, r.culled.stats.shadedPixels / 2) << t.name;
+    }
+  }
 }
 
 // The widest visibility images (64 cells per row: every bit of a CellRow) and a single cell.
