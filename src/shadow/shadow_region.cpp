@@ -24,6 +24,20 @@ bool planeOf(const scene::Mesh& m, float tol, glm::vec3& n, float& d) {
   return false;
 }
 
+// The float rounding of a plane's signed distance n . p - d (a product and sum over three
+// axes, and the plane fitted from the same floats) is a few ulps of the magnitudes involved:
+// 1e-6 of them is ~16 ulps. The planar and one-side tests allow that much and no more, so
+// small geometry far from the scene's scale stays a caster (a 1 cm die on a 2 km ground; a
+// tolerance of 1e-5 of the scene's size, as before, made any mesh under 2.8 cm there flat).
+constexpr float kPlaneRel = 1e-6f;
+
+// The largest coordinate magnitude in b.
+float magnitude(const Bounds3& b) {
+  const glm::vec3 m = glm::max(glm::abs(b.lo), glm::abs(b.hi));
+  return std::max({m.x, m.y, m.z});
+}
+float magnitude(const glm::vec3& p) { return std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}); }
+
 Bounds3 meshBounds(const scene::Mesh& m) {
   Bounds3 b;
   for (const glm::vec3& p : m.positions) b.extend(p);
@@ -124,7 +138,7 @@ namespace {
 
 Bounds3 regionOf(const scene::Scene& scene, const scene::Light& light, bool& anyCaster) {
   const Bounds3 all = scene.bounds();
-  const float tol = 1e-5f * std::max(all.diagonal(), 1e-30f);
+  const float sceneMagnitude = magnitude(all), lightMagnitude = magnitude(light.position);
   std::vector<Bounds3> bounds;
   for (const scene::Mesh& m : scene.meshes) bounds.push_back(meshBounds(m));
   const BoundsTree tree(bounds);
@@ -138,16 +152,22 @@ Bounds3 regionOf(const scene::Scene& scene, const scene::Light& light, bool& any
   const float lightPlane = glm::dot(light.direction, light.position);
   for (size_t i = 0; i < scene.meshes.size(); ++i) {
     if (bounds[i].empty()) continue;
+    const float own = magnitude(bounds[i]);
     // Behind a one-sided area light's plane, a mesh gets no light from it, so casts nothing.
-    if (light.isArea() && extremeOf(bounds[i], light.direction, lightPlane, 1) <= tol) continue;
+    if (light.isArea() &&
+        extremeOf(bounds[i], light.direction, lightPlane, 1) <= kPlaneRel * (own + lightMagnitude))
+      continue;
     glm::vec3 n;
     float d;
-    if (planeOf(scene.meshes[i], tol, n, d)) {
+    if (planeOf(scene.meshes[i], kPlaneRel * own, n, d)) {
+      const float lightTol = kPlaneRel * (own + lightMagnitude);
       float sl = glm::dot(n, light.position) - d;
-      int lightSide = sl > tol ? 1 : sl < -tol ? -1 : 0;
+      int lightSide = sl > lightTol ? 1 : sl < -lightTol ? -1 : 0;
       // Receiver-only: every other mesh on the light's side or in the plane, i.e. none reaching
       // past the plane on the far side.
-      if (lightSide != 0 && !tree.anyPast(n, d, tol, -lightSide, static_cast<int>(i))) continue;
+      if (lightSide != 0 &&
+          !tree.anyPast(n, d, kPlaneRel * (own + sceneMagnitude), -lightSide, static_cast<int>(i)))
+        continue;
     }
     anyCaster = true;
     region.extend(bounds[i]);

@@ -55,20 +55,21 @@ Receivers fromCamera(const scene::Scene& s, const glm::vec3& eye, const glm::vec
 // A 1 m cube resting on a square ground of side `ground`, lit by a 0.6 m rect light 3 m up and
 // to one side, the camera framing the cube and its penumbra; everything translated by
 // `offset` (world coordinates, written into the scene file as a user would).
-std::string cubeOnGroundJson(double ground, const glm::dvec3& offset) {
+std::string cubeOnGroundJson(double ground, const glm::dvec3& offset, double scale) {
   auto at = [&](double x, double y, double z) {
     std::ostringstream s;
     s.precision(17);
-    s << "[" << offset.x + x << ", " << offset.y + y << ", " << offset.z + z << "]";
+    s << "[" << offset.x + scale * x << ", " << offset.y + scale * y << ", " << offset.z + scale * z << "]";
     return s.str();
   };
   std::ostringstream j;
   j.precision(17);
   j << R"({"models": [{"shape": "plane", "size": [)" << ground << ", " << ground << R"(], "translation": )"
     << at(0, 0, 0) << R"(},
-     {"shape": "box", "size": [1, 1, 1], "translation": )" << at(0, 0.5, 0) << R"(}],
+     {"shape": "box", "size": [)" << scale << ", " << scale << ", " << scale << R"(], "translation": )"
+    << at(0, 0.5, 0) << R"(}],
      "lights": [{"type": "rect", "position": )" << at(0.9, 3.0, 0.4)
-    << R"(, "direction": [0, -1, 0], "up": [0, 0, -1], "size": [0.6, 0.6]}],
+    << R"(, "direction": [0, -1, 0], "up": [0, 0, -1], "size": [)" << 0.6 * scale << ", " << 0.6 * scale << R"(]}],
      "camera": {"position": )" << at(-2.2, 3.2, 3.4) << R"(, "target": )" << at(-0.4, 0.2, -0.3)
     << R"(, "fov_y_deg": 50}})";
   return j.str();

@@ -56,8 +56,10 @@ inline const SceneCase kSceneCases[] = {
 // Scene-file text (format v1): a 1 m cube resting on a square ground of side `ground` (metres),
 // lit by a 0.6 m rect light 3 m up and to one side, the camera framing the cube and its
 // penumbra; everything translated by `offset` (world coordinates, written into the file as a
-// user would). The hard cases of small detail in a big world and of scenes far from the origin.
-std::string cubeOnGroundJson(double ground, const glm::dvec3& offset);
+// user would). With `scale`, everything but the ground is that much smaller or bigger (the
+// cube is `scale` metres). The hard cases of small detail in a big world and of scenes far
+// from the origin.
+std::string cubeOnGroundJson(double ground, const glm::dvec3& offset, double scale = 1.0);
 
 // gtest checks: every output finite, ATT and ratio in [0, 1], rays in [0, maxRays]; A is 1
 // exactly where covered and 0 (with Y = 0) elsewhere.

@@ -58,6 +58,15 @@ TEST(StabilityRender, SmallDetailOnABigGround) {
   for (double ground : {1e4}) expectStable("ground" + std::to_string(int(ground)), cubeScene(ground, {}), easy);
 }
 
+// A 1 cm die on a 10 km ground (10^6 its size) and on a 10 cm one: every method shadows it
+// alike. The plan's planar test once allowed 1e-5 of the scene's size (14 cm here), so the
+// die counted as a flat receiver, nothing cast, and every method drew it unshadowed.
+TEST(StabilityRender, ADieOnABigGroundCastsItsShadow) {
+  const scene::Scene easy = scene::parseSceneFile(raytrace::testing::cubeOnGroundJson(0.1, {}, 0.01), "die.json");
+  const scene::Scene hard = scene::parseSceneFile(raytrace::testing::cubeOnGroundJson(1e4, {}, 0.01), "die.json");
+  expectStable("die", hard, easy);
+}
+
 TEST(StabilityRender, FarFromTheOrigin) {
   const scene::Scene easy = cubeScene(10.0, glm::dvec3(0.0));
   for (double far : {1e4, 1e5})

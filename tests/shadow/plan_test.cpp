@@ -246,7 +246,15 @@ namespace {
 // The reference the tree-based shadowRegion must match exactly.
 Bounds3 quadraticRegion(const scene::Scene& scene, const scene::Light& light) {
   const Bounds3 all = scene.bounds();
-  const float tol = 1e-5f * std::max(all.diagonal(), 1e-30f);
+  // Planar and one-sided within 1e-6 of the magnitudes involved (shadow_region.h).
+  auto mag = [](const Bounds3& b) {
+    float m = 0.0f;
+    for (int a = 0; a < 3; ++a) m = std::max({m, std::abs(b.lo[a]), std::abs(b.hi[a])});
+    return m;
+  };
+  Bounds3 lightBox;
+  lightBox.extend(light.position);
+  const float rel = 1e-6f, sceneMag = mag(all), lightMag = mag(lightBox);
   std::vector<Bounds3> bounds;
   for (const scene::Mesh& m : scene.meshes) {
     Bounds3 b;
@@ -263,6 +271,7 @@ Bounds3 quadraticRegion(const scene::Scene& scene, const scene::Light& light) {
   for (size_t i = 0; i < scene.meshes.size(); ++i) {
     if (bounds[i].empty()) continue;
     const scene::Mesh& m = scene.meshes[i];
+    const float tol = rel * mag(bounds[i]);
     bool planar = false;
     glm::vec3 n;
     float d = 0.0f;
@@ -278,15 +287,16 @@ Bounds3 quadraticRegion(const scene::Scene& scene, const scene::Light& light) {
     }
     if (planar) {
       float sl = glm::dot(n, light.position) - d;
-      int lightSide = sl > tol ? 1 : sl < -tol ? -1 : 0;
+      const float lightTol = rel * (mag(bounds[i]) + lightMag), otherTol = rel * (mag(bounds[i]) + sceneMag);
+      int lightSide = sl > lightTol ? 1 : sl < -lightTol ? -1 : 0;
       bool receiverOnly = lightSide != 0;
       for (size_t j = 0; j < scene.meshes.size() && receiverOnly; ++j) {
         if (j == i || bounds[j].empty()) continue;
         bool pos = false, neg = false;
         for (int c = 0; c < 8; ++c) {
           float s = glm::dot(n, corner(bounds[j], c)) - d;
-          pos |= s > tol;
-          neg |= s < -tol;
+          pos |= s > otherTol;
+          neg |= s < -otherTol;
         }
         receiverOnly = lightSide > 0 ? !neg : !pos;
       }
