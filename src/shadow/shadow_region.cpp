@@ -24,12 +24,13 @@ bool planeOf(const scene::Mesh& m, float tol, glm::vec3& n, float& d) {
   return false;
 }
 
-// The float rounding of a plane's signed distance n . p - d (a product and sum over three
-// axes, and the plane fitted from the same floats) is a few ulps of the magnitudes involved:
-// 1e-6 of them is ~16 ulps. The planar and one-side tests allow that much and no more, so
-// small geometry far from the scene's scale stays a caster (a 1 cm die on a 2 km ground; a
-// tolerance of 1e-5 of the scene's size, as before, made any mesh under 2.8 cm there flat).
-constexpr float kPlaneRel = 1e-6f;
+// The planar and one-side tests allow, for mesh i, 1e-5 of its own size (kOwnRel: a floor's
+// bumps, a box poking a hair through a slightly tilted floor) plus the float rounding of a
+// plane's signed distance n . p - d, a few ulps of the magnitudes involved (kRoundingRel, ~16
+// ulps). Never a fraction of the scene's size: small geometry stays a caster in a big scene
+// (with 1e-5 of the scene's size, as before, a 1 cm die on a 2 km ground was flat, and a coin
+// 1 cm above it lay in the ground's plane).
+constexpr float kOwnRel = 1e-5f, kRoundingRel = 1e-6f;
 
 // The largest coordinate magnitude in b.
 float magnitude(const Bounds3& b) {
@@ -152,21 +153,19 @@ Bounds3 regionOf(const scene::Scene& scene, const scene::Light& light, bool& any
   const float lightPlane = glm::dot(light.direction, light.position);
   for (size_t i = 0; i < scene.meshes.size(); ++i) {
     if (bounds[i].empty()) continue;
-    const float own = magnitude(bounds[i]);
+    const float own = magnitude(bounds[i]), size = kOwnRel * bounds[i].diagonal();
+    const float lightTol = size + kRoundingRel * (own + lightMagnitude);
     // Behind a one-sided area light's plane, a mesh gets no light from it, so casts nothing.
-    if (light.isArea() &&
-        extremeOf(bounds[i], light.direction, lightPlane, 1) <= kPlaneRel * (own + lightMagnitude))
-      continue;
+    if (light.isArea() && extremeOf(bounds[i], light.direction, lightPlane, 1) <= lightTol) continue;
     glm::vec3 n;
     float d;
-    if (planeOf(scene.meshes[i], kPlaneRel * own, n, d)) {
-      const float lightTol = kPlaneRel * (own + lightMagnitude);
+    if (planeOf(scene.meshes[i], size + kRoundingRel * own, n, d)) {
       float sl = glm::dot(n, light.position) - d;
       int lightSide = sl > lightTol ? 1 : sl < -lightTol ? -1 : 0;
       // Receiver-only: every other mesh on the light's side or in the plane, i.e. none reaching
       // past the plane on the far side.
       if (lightSide != 0 &&
-          !tree.anyPast(n, d, kPlaneRel * (own + sceneMagnitude), -lightSide, static_cast<int>(i)))
+          !tree.anyPast(n, d, size + kRoundingRel * (own + sceneMagnitude), -lightSide, static_cast<int>(i)))
         continue;
     }
     anyCaster = true;

@@ -9,9 +9,9 @@
 
 namespace penumbra::shadow {
 
-// A mesh casts no shadow when it is planar (all vertices within float rounding, 1e-6 of its
-// coordinates' magnitude, of one plane) and every other mesh and the light lie on one side of
-// that plane (within 1e-6 of the magnitudes involved): such a
+// A mesh casts no shadow when it is planar (all vertices within 1e-5 of its own size, plus
+// float rounding, of one plane) and every other mesh and the light lie on one side of that
+// plane (within the same): such a
 // receiver-only mesh (a floor) cannot block light to anything. The region is the bounds of
 // every caster, extended along the light's rays from any point of the light past each caster
 // to the far side of the scene's bounds. Points outside it are never shadowed by the light.

@@ -204,6 +204,32 @@ TEST(ShadowRegion, FloorOutsideTheCastersShadowIsLeftOut) {
     }
 }
 
+// Small casters in a big scene (shadow_region.h: tolerances of each mesh's own size, never of
+// the scene's): a 1 cm die on a 10 km ground and a 1 cm coin 1 cm above it both cast, and the
+// ground does not; a floor tilted 0.01 degrees that a box pokes through by 20 micrometres is
+// still a receiver (what is hidden inside the floor is no shadow to render).
+TEST(ShadowRegion, SmallCastersOnABigGroundCastAndAFloorStaysAReceiver) {
+  scene::Light light = floorAndBox(scene::LightType::kRect).lights[0];
+  light.position = {0.0f, 0.05f, 0.0f};
+  light.size = {0.01f, 0.01f};
+  for (bool coin : {false, true}) {
+    scene::Scene s;
+    s.meshes.push_back(scene::makePlane(1e4f, 1e4f));
+    s.meshes.push_back(coin ? scene::makePlane(0.01f, 0.01f, glm::translate(glm::mat4(1.0f), {0, 0.01f, 0}))
+                            : scene::makeBox({0.01f, 0.01f, 0.01f}, glm::translate(glm::mat4(1.0f), {0, 0.005f, 0})));
+    s.lights.push_back(light);
+    const LightRegion r = lightRegion(s, light);
+    EXPECT_TRUE(r.casters) << (coin ? "coin" : "die");
+    EXPECT_LT(r.bounds.extent().x, 1.0f) << (coin ? "coin" : "die") << ": the ground was taken for a caster";
+  }
+  scene::Scene s;
+  s.meshes.push_back(scene::makePlane(10.0f, 10.0f, glm::rotate(glm::mat4(1.0f), glm::radians(0.01f), glm::vec3(1, 0, 1))));
+  s.meshes.push_back(scene::makeBox({0.2f, 0.2f, 0.2f}, glm::translate(glm::mat4(1.0f), {0, 0.1f, 0})));
+  s.lights.push_back(floorAndBox(scene::LightType::kRect).lights[0]);
+  const Bounds3 r = shadowRegion(s, s.lights[0]);
+  EXPECT_LT(r.extent().x, 5.0f) << "the tilted floor was taken for a caster";
+}
+
 TEST(ShadowRegion, NoCasterMeansTheWholeScene) {
   scene::Scene s;
   s.meshes.push_back(scene::makePlane(10.0f, 10.0f));
@@ -246,7 +272,8 @@ namespace {
 // The reference the tree-based shadowRegion must match exactly.
 Bounds3 quadraticRegion(const scene::Scene& scene, const scene::Light& light) {
   const Bounds3 all = scene.bounds();
-  // Planar and one-sided within 1e-6 of the magnitudes involved (shadow_region.h).
+  // Planar and one-sided within 1e-5 of the mesh's own size plus 1e-6 of the magnitudes
+  // involved (shadow_region.h).
   auto mag = [](const Bounds3& b) {
     float m = 0.0f;
     for (int a = 0; a < 3; ++a) m = std::max({m, std::abs(b.lo[a]), std::abs(b.hi[a])});
@@ -254,7 +281,7 @@ Bounds3 quadraticRegion(const scene::Scene& scene, const scene::Light& light) {
   };
   Bounds3 lightBox;
   lightBox.extend(light.position);
-  const float rel = 1e-6f, sceneMag = mag(all), lightMag = mag(lightBox);
+  const float rel = 1e-6f, ownRel = 1e-5f, sceneMag = mag(all), lightMag = mag(lightBox);
   std::vector<Bounds3> bounds;
   for (const scene::Mesh& m : scene.meshes) {
     Bounds3 b;
@@ -271,7 +298,7 @@ Bounds3 quadraticRegion(const scene::Scene& scene, const scene::Light& light) {
   for (size_t i = 0; i < scene.meshes.size(); ++i) {
     if (bounds[i].empty()) continue;
     const scene::Mesh& m = scene.meshes[i];
-    const float tol = rel * mag(bounds[i]);
+    const float size = ownRel * bounds[i].diagonal(), tol = size + rel * mag(bounds[i]);
     bool planar = false;
     glm::vec3 n;
     float d = 0.0f;
@@ -287,7 +314,7 @@ Bounds3 quadraticRegion(const scene::Scene& scene, const scene::Light& light) {
     }
     if (planar) {
       float sl = glm::dot(n, light.position) - d;
-      const float lightTol = rel * (mag(bounds[i]) + lightMag), otherTol = rel * (mag(bounds[i]) + sceneMag);
+      const float lightTol = size + rel * (mag(bounds[i]) + lightMag), otherTol = size + rel * (mag(bounds[i]) + sceneMag);
       int lightSide = sl > lightTol ? 1 : sl < -lightTol ? -1 : 0;
       bool receiverOnly = lightSide != 0;
       for (size_t j = 0; j < scene.meshes.size() && receiverOnly; ++j) {
