@@ -38,7 +38,10 @@ SampleReceiver sampleReceiver(vec3 p, vec3 n, float offsetMetres, float biasRel)
 
 // 1 when view i's eye is above the receiver's tangent plane and the receiver is nearer to
 // view i than the surface stored in layer `layer` of `maps`. A sample below the horizon is
-// blocked by the receiver's own surface, as a ray to it would be. Outside the view: lit.
+// blocked by the receiver's own surface, as a ray to it would be. Outside the view: lit; where
+// the map holds nothing (cleared: 0) lit too, also for a receiver beyond the far plane, whose
+// threshold is negative (litFromView's rule: a tilted light's window sees floor behind the
+// shadow region, and that floor came out shadowed).
 float sampleLit(int i, SampleReceiver r, sampler2DArray maps, int layer) {
   vec4 sh = uSampleShear[i];
   if (dot(r.nc, vec3(sh.xy, 0.0) - r.pc) <= 0.0) return 0.0;
@@ -47,5 +50,6 @@ float sampleLit(int i, SampleReceiver r, sampler2DArray maps, int layer) {
   vec2 ndc = uSampleProj.xy * (qc.xy - sh.xy) / (-qc.z) - sh.zw;
   if (any(greaterThan(abs(ndc), vec2(1.0)))) return 1.0;
   ivec2 t = min(ivec2((0.5 * ndc + 0.5) * uSampleRes), ivec2(int(uSampleRes) - 1));
-  return texelFetch(maps, ivec3(t, layer), 0).r <= zThr ? 1.0 : 0.0;  // cleared (0): lit
+  float z = texelFetch(maps, ivec3(t, layer), 0).r;
+  return z <= 0.0 || z <= zThr ? 1.0 : 0.0;
 }

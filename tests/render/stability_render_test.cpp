@@ -67,6 +67,31 @@ TEST(StabilityRender, ADieOnABigGroundCastsItsShadow) {
   expectStable("die", hard, easy);
 }
 
+// A light 27 degrees off vertical: the sample views' window sees floor behind the shadow
+// region, beyond the views' far plane. There the map holds nothing and the floor is lit; the
+// accumulation's vote once compared a negative depth threshold with the cleared map and shadowed
+// a band of it (mean |diff| 0.0015 against raytrace, max 1, at 320 x 180; a red-team pass).
+TEST(StabilityRender, FloorBeyondTheViewsFarPlaneIsLit) {
+  const scene::Scene s = scene::parseSceneFile(R"({"models": [{"shape": "plane", "size": [10, 10]},
+      {"shape": "box", "size": [0.3, 0.3, 0.3], "translation": [0, 0.15, 0]}],
+    "lights": [{"type": "rect", "position": [-2, 4, 0], "direction": [0.4472, -0.8944, 0], "up": [0, 0, -1],
+                "size": [0.3, 0.3]}],
+    "camera": {"position": [1.5, 1.5, 2.5], "target": [1, 0, 0], "fov_y_deg": 45}})",
+                                               "tilted.json");
+  const hc::Frame ref = hc::renderAny(s, settings(Method::kRaytrace), 320, 180);
+  for (Method m : {Method::kAccum, Method::kLam}) {
+    const hc::Frame f = hc::renderAny(s, settings(m), 320, 180);
+    // Where raytrace sees the whole light (the lit floor), no method may see under half of it.
+    const hc::Diff lit = hc::diffImages(f.att, ref.att, [&](int x, int y) { return ref.att.at(x, y, 0) == 1.0f; });
+    const hc::Diff all = hc::diffImages(f.att, ref.att);
+    hc::report("stability", std::string("tilted light, ") + hc::name(m) + ": mean |diff| against raytrace " +
+                                std::to_string(all.mean) + ", lit floor pixels under 0.5: " + std::to_string(lit.over));
+    EXPECT_GT(lit.pixels, 320 * 180 / 3);
+    EXPECT_EQ(lit.over, 0) << hc::name(m) << hc::diagnose(std::string("tilted_") + hc::name(m), f.att, ref.att);
+    EXPECT_LE(all.mean, 3e-4) << hc::name(m);
+  }
+}
+
 TEST(StabilityRender, FarFromTheOrigin) {
   const scene::Scene easy = cubeScene(10.0, glm::dvec3(0.0));
   for (double far : {1e4, 1e5})
