@@ -132,6 +132,11 @@ int runRender(RenderOptions& o) {
     raysImage = cpu.rays;
     lightFactors = cpu.factors;
     renderer.renderFrame(scene.camera, o.width, o.height);
+    // A light the plan gave a GPU pass (a shadow map where its penumbra is under a pixel): its
+    // factor is the one the frame was shaded with, not "unshadowed" (the colour had the shadow).
+    if (renderer.plan().lights[o.light].pass == shadow::ShadowPass::kHardMap ||
+        renderer.plan().lights[o.light].pass == shadow::ShadowPass::kPcss)
+      shadowImage = lightFactors[o.light] = renderer.readShadow();
   } else {
     stats.precomputeMs = gpu::timeGpuMs([&] { renderer.precompute(); });
     renderer.renderFrame(scene.camera, o.width, o.height);  // warm-up: shader compile, allocation
@@ -189,7 +194,8 @@ int runRender(RenderOptions& o) {
     compositeOver(out, o.background[0], o.background[1], o.background[2]);
   if (kind == OutputKind::kColor && raysImage.width() > 0 && ext == ".exr") {
     // Offline stills also carry the attenuation (Y: light --light's; with several lights
-    // also Y0, Y1, ... one per light, 1 for a light not traced) and the shadow rays per pixel.
+    // also Y0, Y1, ... one per light, 1 for another light not traced) and the shadow rays per
+    // pixel.
     Image full = withChannel(out, shadowImage, "Y");
     if (lightFactors.size() > 1)  // a light not traced: unshadowed where covered
       for (size_t l = 0; l < lightFactors.size(); ++l) full = withChannel(full, lightFactors[l], "Y" + std::to_string(l));

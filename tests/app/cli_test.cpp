@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -234,4 +235,39 @@ TEST(Cli, OfflineStillsCarryOneAttenuationChannelPerLight) {
       differ += img.at(i, j, y0) != img.at(i, j, y1);
     }
   EXPECT_GT(differ, 10);
+}
+
+// A 1 mm light: the plan gives it a shadow map (its penumbra is under a pixel) under every
+// method, raytrace and cbrt included, and their attenuation output is that map's factor, the one
+// the colour was shaded with, bit for bit `hard`'s (it was 1 everywhere: a red-team pass).
+TEST(Cli, ATinyLightsAttenuationUnderTheOfflineMethodsIsItsShadowMap) {
+  const fs::path scene = tempDir() / "tiny_light.json";
+  std::ofstream(scene) << R"({"models": [{"shape": "plane", "size": [20, 20]},
+      {"shape": "box", "size": [0.4, 0.4, 0.4], "translation": [-0.5, 0.2, 0]}],
+    "lights": [{"type": "rect", "position": [0, 3, 0], "direction": [0, -1, 0], "up": [0, 0, -1],
+                "size": [0.001, 0.001], "intensity": 1e7}],
+    "camera": {"position": [2.2, 2.0, 2.8], "target": [0, 0.3, 0], "fov_y_deg": 50}})";
+  std::map<std::string, penumbra::Image> att;
+  for (const std::string m : {"hard", "raytrace", "cbrt"}) {
+    const fs::path stats = tempDir() / ("tiny_" + m + ".json");
+    CliRun r = runPenumbra("render '" + scene.string() + "' --method " + m + " --width 96 --height 64 --output attenuation --out tiny_" +
+                           m + ".exr --stats '" + stats.string() + "'");
+    ASSERT_EQ(r.code, 0) << m << ": " << r.err;
+    EXPECT_EQ(nlohmann::json::parse(slurp(stats))["light_passes"][0]["pass"], "shadow map") << m;
+    att[m] = penumbra::readExr((tempDir() / ("tiny_" + m + ".exr")).string());
+  }
+  const penumbra::Image& hard = att["hard"];
+  const int c = hard.channelIndex("Y");
+  ASSERT_GE(c, 0);
+  int shadowed = 0;
+  for (int y = 0; y < hard.height(); ++y)
+    for (int x = 0; x < hard.width(); ++x) shadowed += hard.at(x, y, c) < 0.5f;
+  EXPECT_GT(shadowed, 20) << "the box casts no shadow map";
+  for (const std::string m : {"raytrace", "cbrt"}) {
+    const penumbra::Image& a = att[m];
+    ASSERT_EQ(a.data().size(), hard.data().size()) << m;
+    int differ = 0;
+    for (size_t i = 0; i < a.data().size(); ++i) differ += a.data()[i] != hard.data()[i];
+    EXPECT_EQ(differ, 0) << m;
+  }
 }
