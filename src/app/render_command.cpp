@@ -132,10 +132,8 @@ int runRender(RenderOptions& o) {
     raysImage = cpu.rays;
     lightFactors = cpu.factors;
     renderer.renderFrame(scene.camera, o.width, o.height);
-    // A light the plan gave a GPU pass (a shadow map where its penumbra is under a pixel): its
-    // factor is the one the frame was shaded with, not "unshadowed" (the colour had the shadow).
-    if (renderer.plan().lights[o.light].pass == shadow::ShadowPass::kHardMap ||
-        renderer.plan().lights[o.light].pass == shadow::ShadowPass::kPcss)
+    // A light the plan gave a shadow map: its factor is the one the frame was shaded with.
+    if (shadow::isShadowMapPass(renderer.plan().lights[o.light].pass))
       shadowImage = lightFactors[o.light] = renderer.readShadow();
   } else {
     stats.precomputeMs = gpu::timeGpuMs([&] { renderer.precompute(); });

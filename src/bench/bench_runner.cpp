@@ -92,6 +92,10 @@ CpuTrace traceCpu(const scene::Scene& scene, render::Renderer& r, const ShadowSe
   out.times.precomputeMs = bvhMs + gathered.total.depthImagesMs;
   out.times.frameMs = gathered.total.tracingMs;
   out.factor = gathered.factors.at(0);  // light 0's (unshadowed where covered if not traced)
+  if (shadow::isShadowMapPass(r.plan().lights.at(0).pass)) {  // the frame's shadow map, as shaded
+    r.renderFrame(camera, width, height);
+    out.factor = r.readShadow();
+  }
   return out;
 }
 

@@ -21,6 +21,10 @@ enum class ShadowPass {
   kCpu,      // traced offline (raytrace, cbrt)
 };
 const char* passName(ShadowPass p);
+// A pass whose shadow factor is a GPU shadow map's (hard or PCSS), the frame's own: under a
+// CPU method, a light the plan gave one (a penumbra under a pixel) is not traced, and its
+// factor is read from the rendered frame (Renderer::readShadow).
+inline bool isShadowMapPass(ShadowPass p) { return p == ShadowPass::kHardMap || p == ShadowPass::kPcss; }
 
 struct LightPlan {
   ShadowPass pass = ShadowPass::kNone;
