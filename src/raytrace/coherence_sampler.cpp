@@ -239,7 +239,7 @@ void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Rece
       std::vector<glm::vec3> rayOrigins(static_cast<size_t>(tw) * (y1 - y0));
       auto originAt = [&](int x, int y) -> glm::vec3& { return rayOrigins[(y - y0) * tw + (x - x0)]; };
       BoxD originBox{glm::dvec3(std::numeric_limits<double>::infinity()),
-                   glm::dvec3(-std::numeric_limits<double>::infinity())};
+                     glm::dvec3(-std::numeric_limits<double>::infinity())};
       for (int y = y0; y < y1; ++y)
         for (int x = x0; x < x1; ++x)
           if (valid(x, y)) {
