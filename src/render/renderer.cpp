@@ -186,8 +186,7 @@ bool Renderer::precomputeComplete() const {
 void Renderer::buildHardMaps() {
   std::string key;
   for (size_t l = 0; l < lights_.size(); ++l) {
-    shadow::ShadowPass pass = plan_.lights[l].pass;
-    if (pass == shadow::ShadowPass::kHardMap || pass == shadow::ShadowPass::kPcss)
+    if (shadow::isShadowMapPass(plan_.lights[l].pass))
       key += std::to_string(l) + ":" + std::to_string(plan_.lights[l].faces.size()) + ":" +
              std::to_string(lightVersion_[l]) + " ";
   }
@@ -199,8 +198,7 @@ void Renderer::buildHardMaps() {
   hardSlot_.assign(lights_.size(), -1);
   hardFaces_.assign(lights_.size(), 0);
   for (size_t l = 0; l < lights_.size(); ++l) {
-    shadow::ShadowPass pass = plan_.lights[l].pass;
-    if (pass != shadow::ShadowPass::kHardMap && pass != shadow::ShadowPass::kPcss) continue;
+    if (!shadow::isShadowMapPass(plan_.lights[l].pass)) continue;
     hardSlot_[l] = static_cast<int>(hardViews_.size());
     const shadow::LightPlan& lp = plan_.lights[l];
     for (size_t f = 0; f < lp.faces.size(); ++f) {
@@ -316,7 +314,7 @@ void Renderer::replan(bool rebuild) {
   for (size_t l = 0; l < lights_.size(); ++l) {
     addDefine(shadePasses_[passOf[l]].defines, lightTypeDefine(lights_[l].type));
     const shadow::ShadowPass pass = plan_.lights[l].pass;
-    if (pass == shadow::ShadowPass::kHardMap || pass == shadow::ShadowPass::kPcss) {  // PCSS's width-0 lights fall back
+    if (shadow::isShadowMapPass(pass)) {  // PCSS's width-0 lights fall back
       addDefine(shadePasses_[passOf[l]].defines, "SHADOW_HARD");
       hardViews += plan_.lights[l].faces.size();
     }

@@ -174,8 +174,8 @@ RenderPlan makePlan(const std::vector<scene::Light>& lights, const std::vector<L
     lp.resolution = s.lamSize;
     lp.requestedSamples = lp.samples = s.lightSamples;
     lp.importance = light.intensity * luminance(light.color) * (light.isArea() ? light.area() : 1.0f);
-    const bool rendersViews = lp.pass == ShadowPass::kHardMap || lp.pass == ShadowPass::kPcss ||
-                              lp.pass == ShadowPass::kLam || lp.pass == ShadowPass::kAccum;
+    const bool rendersViews =
+        isShadowMapPass(lp.pass) || lp.pass == ShadowPass::kLam || lp.pass == ShadowPass::kAccum;
     // CBRT's depth images (its image tracer) look through the same faces, all five of the
     // hemicube where it is needed: one viewpoint's faces must hold every segment from it.
     const bool depthImages = lp.pass == ShadowPass::kCpu && s.method == Method::kCbrt && !s.embreeTracer &&

@@ -32,12 +32,9 @@ bool planeOf(const scene::Mesh& m, float tol, glm::vec3& n, float& d) {
 // 1 cm above it lay in the ground's plane).
 constexpr float kOwnRel = 1e-5f, kRoundingRel = 1e-6f;
 
-// The largest coordinate magnitude in b.
-float magnitude(const Bounds3& b) {
-  const glm::vec3 m = glm::max(glm::abs(b.lo), glm::abs(b.hi));
-  return std::max({m.x, m.y, m.z});
-}
+// The largest coordinate magnitude of a point, and of a box's points.
 float magnitude(const glm::vec3& p) { return std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}); }
+float magnitude(const Bounds3& b) { return magnitude(glm::max(glm::abs(b.lo), glm::abs(b.hi))); }
 
 Bounds3 meshBounds(const scene::Mesh& m) {
   Bounds3 b;
