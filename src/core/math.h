@@ -38,6 +38,15 @@ struct Bounds3 {
     extend(b.hi);
   }
   glm::vec3 centre() const { return 0.5f * (lo + hi); }
+  // Corner i of 8: bit 0 picks hi.x over lo.x, bit 1 hi.y, bit 2 hi.z.
+  glm::vec3 corner(int i) const { return {(i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z}; }
+  // The common part of two boxes (empty if they do not meet).
+  Bounds3 intersected(const Bounds3& b) const {
+    Bounds3 r;
+    r.lo = glm::max(lo, b.lo);
+    r.hi = glm::min(hi, b.hi);
+    return r;
+  }
   glm::vec3 extent() const { return empty() ? glm::vec3(0.0f) : hi - lo; }
   // Length of the diagonal; the scene's characteristic size for scale-relative biases.
   float diagonal() const { return glm::length(extent()); }
@@ -47,10 +56,7 @@ struct Bounds3 {
 inline Bounds3 Bounds3::transformed(const glm::mat4& m) const {
   Bounds3 out;
   if (empty()) return out;
-  for (int i = 0; i < 8; ++i) {
-    glm::vec3 c((i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z);
-    out.extend(glm::vec3(m * glm::vec4(c, 1.0f)));
-  }
+  for (int i = 0; i < 8; ++i) out.extend(glm::vec3(m * glm::vec4(corner(i), 1.0f)));
   return out;
 }
 

@@ -47,6 +47,27 @@ float Light::extentRadius() const {
   return 0.0f;
 }
 
+float Light::extentAlong(const glm::vec3& n) const {
+  switch (type) {
+    case LightType::kRect: return 0.5f * (size.x * std::abs(glm::dot(n, right())) + size.y * std::abs(glm::dot(n, upOrtho())));
+    case LightType::kDisk: {
+      // The rim's reach along n: radius times the length of n's part in the disk's plane.
+      const float along = glm::dot(n, direction);
+      return radius * std::sqrt(std::max(0.0f, glm::dot(n, n) - along * along));
+    }
+    case LightType::kPoint: break;
+  }
+  return 0.0f;
+}
+
+Bounds3 Light::bounds() const {
+  const glm::vec3 half(extentAlong({1, 0, 0}), extentAlong({0, 1, 0}), extentAlong({0, 0, 1}));
+  Bounds3 b;
+  b.extend(position - half);
+  b.extend(position + half);
+  return b;
+}
+
 glm::vec3 Light::pointAt(const glm::vec2& u) const {
   switch (type) {
     case LightType::kRect:

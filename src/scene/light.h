@@ -42,6 +42,11 @@ struct Light {
   // Half-extent of the light's footprint in its plane: largest distance of a light point
   // from the centre (0 for a point light).
   float extentRadius() const;
+  // Half the range of dot(n, p) over the light's points p, for any n: the light lies within
+  // dot(n, position) +- extentAlong(n) (0 for a point light).
+  float extentAlong(const glm::vec3& n) const;
+  // The light's bounding box in world space (exact: a rect's corners, a disk's rim).
+  Bounds3 bounds() const;
   // Point on the light for u in [0, 1)^2: the rect is mapped affinely (u = (0.5, 0.5) is the
   // centre), the disk concentrically. A point light returns its position.
   glm::vec3 pointAt(const glm::vec2& u) const;

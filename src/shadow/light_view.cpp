@@ -74,8 +74,7 @@ const char* faceName(FaceKind k) {
 
 std::vector<glm::vec3> clipBox(const Bounds3& b, const std::vector<HalfSpace>& halfSpaces) {
   glm::vec3 c[8];
-  for (int i = 0; i < 8; ++i)
-    c[i] = {(i & 1) ? b.hi.x : b.lo.x, (i & 2) ? b.hi.y : b.lo.y, (i & 4) ? b.hi.z : b.lo.z};
+  for (int i = 0; i < 8; ++i) c[i] = b.corner(i);
   // The box's six faces as quads (corner indices in order around each face).
   static const int kQuads[6][4] = {{0, 2, 6, 4}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 5, 7, 6}};
   std::vector<glm::vec3> out;

@@ -86,8 +86,7 @@ std::string softWhy(Method m) {
 bool outsideView(const Bounds3& b, const glm::mat4& viewProj) {
   int out[5] = {0, 0, 0, 0, 0};
   for (int c = 0; c < 8; ++c) {
-    glm::vec4 p = viewProj * glm::vec4((c & 1) ? b.hi.x : b.lo.x, (c & 2) ? b.hi.y : b.lo.y,
-                                       (c & 4) ? b.hi.z : b.lo.z, 1.0f);
+    glm::vec4 p = viewProj * glm::vec4(b.corner(c), 1.0f);
     out[0] += p.x < -p.w;
     out[1] += p.x > p.w;
     out[2] += p.y < -p.w;

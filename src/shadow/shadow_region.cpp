@@ -2,23 +2,37 @@
 #include "shadow/shadow_region.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <vector>
+
+#include "shadow/light_view.h"
 
 namespace penumbra::shadow {
 
 namespace {
 
+// A plane through a mesh: unit normal n, offset d = n . point, and one of the mesh's vertices
+// on it (a point near the geometry, for signed distances that keep their precision far from
+// the origin).
+struct Plane {
+  glm::vec3 n;
+  float d;
+  glm::vec3 point;
+};
+
 // Fits a plane to the mesh (its first non-degenerate triangle) and checks every vertex.
-bool planeOf(const scene::Mesh& m, float tol, glm::vec3& n, float& d) {
+bool planeOf(const scene::Mesh& m, float tol, Plane& plane) {
   for (size_t t = 0; t + 2 < m.indices.size(); t += 3) {
     glm::vec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]], c = m.positions[m.indices[t + 2]];
     glm::vec3 cr = glm::cross(b - a, c - a);
     float len = glm::length(cr);
     if (!(len > 0.0f)) continue;
-    n = cr / len;
-    d = glm::dot(n, a);
+    plane.n = cr / len;
+    plane.d = glm::dot(plane.n, a);
+    plane.point = a;
     for (const glm::vec3& p : m.positions)
-      if (std::abs(glm::dot(n, p) - d) > tol) return false;
+      if (std::abs(glm::dot(plane.n, p) - plane.d) > tol) return false;
     return true;
   }
   return false;
@@ -48,8 +62,7 @@ Bounds3 meshBounds(const scene::Mesh& m) {
 float extremeOf(const Bounds3& b, const glm::vec3& n, float d, int sign) {
   float e = sign < 0 ? kInfinity : -kInfinity;
   for (int i = 0; i < 8; ++i) {
-    glm::vec3 c((i & 1) ? b.hi.x : b.lo.x, (i & 2) ? b.hi.y : b.lo.y, (i & 4) ? b.hi.z : b.lo.z);
-    float s = glm::dot(n, c) - d;
+    float s = glm::dot(n, b.corner(i)) - d;
     e = sign < 0 ? std::min(e, s) : std::max(e, s);
   }
   return e;
@@ -67,29 +80,39 @@ class BoundsTree {
     build(0, 0, order_.size());
   }
 
-  // Whether a box other than `skip` has a corner with dot(n, c) - d < -tol (sign < 0) or > tol
-  // (sign > 0): exactly the test of every box in turn, with subtrees whose bounds stay inside
-  // skipped.
-  bool anyPast(const glm::vec3& n, float d, float tol, int sign, int skip) const {
-    if (nodes_.empty()) return false;
-    auto past = [&](const Bounds3& b) {
-      float e = extremeOf(b, n, d, sign);
-      return sign < 0 ? e < -tol : e > tol;
-    };
+  // What a planar mesh in the plane dot(n, p) = d can shadow when the light is on its negative
+  // side: the bounds of the parts past the plane (on the positive side of `past`, the same
+  // plane through a point near the mesh) of every box but `skip` reaching more than tol past
+  // it (dot(n, c) - d > tol at a corner), each cut to `within`. Empty if none. Exactly the test
+  // of every box in turn: subtrees reaching nowhere past or outside `within` are skipped, and
+  // one wholly past and inside `within` is taken whole (its boxes' bounds).
+  Bounds3 pastParts(const glm::vec3& n, float d, float tol, const HalfSpace& past, int skip,
+                    const Bounds3& within) const {
+    Bounds3 out;
+    if (nodes_.empty()) return out;
     std::vector<int> stack = {0};
     while (!stack.empty()) {
       const Node& node = nodes_[stack.back()];
       stack.pop_back();
-      if (!past(node.bounds)) continue;
+      const Bounds3 cut = node.bounds.intersected(within);
+      if (cut.empty() || extremeOf(node.bounds, n, d, 1) <= tol) continue;
+      if (extremeOf(node.bounds, n, d, -1) > tol && cut.lo == node.bounds.lo && cut.hi == node.bounds.hi) {
+        out.extend(node.bounds);
+        continue;
+      }
       if (node.count > 0) {
-        for (size_t k = node.first; k < node.first + node.count; ++k)
-          if (order_[k] != skip && past(boxes_[order_[k]])) return true;
+        for (size_t k = node.first; k < node.first + node.count; ++k) {
+          const int j = order_[k];
+          const Bounds3 part = boxes_[j].intersected(within);
+          if (j == skip || part.empty() || extremeOf(boxes_[j], n, d, 1) <= tol) continue;
+          for (const glm::vec3& p : clipBox(part, {past})) out.extend(p);
+        }
         continue;
       }
       stack.push_back(node.left + 1);
       stack.push_back(node.left);
     }
-    return false;
+    return out;
   }
 
  private:
@@ -130,7 +153,48 @@ class BoundsTree {
   std::vector<Node> nodes_;
 };
 
+// The nearest float at or below (floatDown) or above (floatUp) v.
+float floatDown(double v) {
+  const float f = static_cast<float>(v);
+  return double(f) > v ? std::nextafter(f, -kInfinity) : f;
+}
+float floatUp(double v) {
+  const float f = static_cast<float>(v);
+  return double(f) < v ? std::nextafter(f, kInfinity) : f;
+}
+
 }  // namespace
+
+// footprint: every point p + t (p - l), t >= 0, for p in b and l in `light`, lies for k = 1 + t
+// in the box k b - (k - 1) L (on each axis from k lo_b - (k - 1) hi_L to k hi_b - (k - 1) lo_L),
+// which is b at k = 1 and whose ends move linearly with k. It meets `all` for k up to some
+// kMax (each end moving towards `all`'s far side bounds k), and as the clipped ends move
+// monotonically, the union's bounds are those of b and of the box at kMax, clipped. In double,
+// rounded outwards to float.
+Bounds3 footprint(const Bounds3& b, const Bounds3& light, const Bounds3& all) {
+  double kMax = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a) {
+    const double loSlope = double(b.lo[a]) - light.hi[a], hiSlope = double(b.hi[a]) - light.lo[a];
+    if (loSlope > 0.0) kMax = std::min(kMax, 1.0 + (double(all.hi[a]) - b.lo[a]) / loSlope);
+    if (hiSlope < 0.0) kMax = std::min(kMax, 1.0 + (double(all.lo[a]) - b.hi[a]) / hiSlope);
+  }
+  // A hair past kMax, so that rounding leaves the end that defines it at `all`'s side, not
+  // short of it (the clipping makes that exact).
+  kMax = 1.0 + (kMax - 1.0) * (1.0 + 1e-9);
+  Bounds3 f = b;
+  for (int a = 0; a < 3; ++a) {
+    const double loSlope = double(b.lo[a]) - light.hi[a], hiSlope = double(b.hi[a]) - light.lo[a];
+    if (loSlope < 0.0) {
+      const double lo = std::isinf(kMax) ? double(all.lo[a]) : std::max(double(all.lo[a]), b.lo[a] + (kMax - 1.0) * loSlope);
+      f.lo[a] = std::min(f.lo[a], floatDown(lo));
+    }
+    if (hiSlope > 0.0) {
+      const double hi = std::isinf(kMax) ? double(all.hi[a]) : std::min(double(all.hi[a]), b.hi[a] + (kMax - 1.0) * hiSlope);
+      f.hi[a] = std::max(f.hi[a], floatUp(hi));
+    }
+  }
+  return f;
+}
 
 namespace {
 
@@ -141,7 +205,9 @@ Bounds3 regionOf(const scene::Scene& scene, const scene::Light& light, bool& any
   for (const scene::Mesh& m : scene.meshes) bounds.push_back(meshBounds(m));
   const BoundsTree tree(bounds);
 
-  // Light points: the centre and its outline (a point light: itself).
+  // The light's box, for the footprints; its centre and outline, for where the rays to what a
+  // planar mesh shadows cross its plane (a point light: itself).
+  const Bounds3 lightBox = light.bounds();
   std::vector<glm::vec3> lightPts = light.outline(16);
   lightPts.push_back(light.position);
 
@@ -154,41 +220,43 @@ Bounds3 regionOf(const scene::Scene& scene, const scene::Light& light, bool& any
     const float lightTol = size + kRoundingRel * (own + lightMagnitude);
     // Behind a one-sided area light's plane, a mesh gets no light from it, so casts nothing.
     if (light.isArea() && extremeOf(bounds[i], light.direction, lightPlane, 1) <= lightTol) continue;
-    glm::vec3 n;
-    float d;
-    if (planeOf(scene.meshes[i], size + kRoundingRel * own, n, d)) {
-      float sl = glm::dot(n, light.position) - d;
-      int lightSide = sl > lightTol ? 1 : sl < -lightTol ? -1 : 0;
-      // Receiver-only: every other mesh on the light's side or in the plane, i.e. none reaching
-      // past the plane on the far side.
-      if (lightSide != 0 &&
-          !tree.anyPast(n, d, size + kRoundingRel * (own + sceneMagnitude), -lightSide, static_cast<int>(i)))
-        continue;
-    }
-    anyCaster = true;
-    region.extend(bounds[i]);
-    // Shadow footprint: rays from each light point through each corner, to the far side of
-    // the scene's bounds (the ray's exit from them).
-    for (int c = 0; c < 8; ++c) {
-      const Bounds3& b = bounds[i];
-      glm::vec3 corner((c & 1) ? b.hi.x : b.lo.x, (c & 2) ? b.hi.y : b.lo.y, (c & 4) ? b.hi.z : b.lo.z);
-      for (const glm::vec3& l : lightPts) {
-        glm::vec3 dir = corner - l;
-        if (glm::length(dir) <= 0.0f) continue;
-        float tExit = kInfinity;  // slab exit of corner + t * dir from `all`
-        for (int a = 0; a < 3; ++a) {
-          if (dir[a] > 0.0f) tExit = std::min(tExit, (all.hi[a] - corner[a]) / dir[a]);
-          if (dir[a] < 0.0f) tExit = std::min(tExit, (all.lo[a] - corner[a]) / dir[a]);
+    const Bounds3 shadow = footprint(bounds[i], lightBox, all);
+    Plane plane;
+    if (planeOf(scene.meshes[i], size + kRoundingRel * own, plane)) {
+      // The light's side, if all of it is on one side.
+      const float sc = glm::dot(plane.n, light.position) - plane.d, reach = light.extentAlong(plane.n);
+      const int lightSide = sc - reach > lightTol ? 1 : sc + reach < -lightTol ? -1 : 0;
+      if (lightSide != 0) {
+        // A planar mesh with the light off its plane shadows only what lies past the plane, and
+        // only within its footprint: the parts of the meshes reaching past it (none: a floor,
+        // a receiver only; a box sunk into a floor: its sunk half). Its views need those parts
+        // and the mesh's part in front of them: where the rays from the light to them cross
+        // the plane. Signed distances are taken positive past the plane.
+        const glm::vec3 n = -static_cast<float>(lightSide) * plane.n;
+        const HalfSpace past{n, plane.point};
+        const Bounds3 shadowed =
+            tree.pastParts(n, -static_cast<float>(lightSide) * plane.d, size + kRoundingRel * (own + sceneMagnitude),
+                           past, static_cast<int>(i), shadow);
+        if (shadowed.empty()) continue;
+        anyCaster = true;
+        region.extend(shadowed);
+        for (int c = 0; c < 8; ++c) {
+          const glm::vec3 r = shadowed.corner(c);
+          const float sr = glm::dot(n, r - plane.point);
+          for (const glm::vec3& l : lightPts) {
+            const float s = glm::dot(n, l - plane.point);  // < 0: the light's side
+            if (s < sr) region.extend(l + (r - l) * (s / (s - sr)));
+          }
         }
-        if (std::isfinite(tExit) && tExit > 0.0f) region.extend(corner + tExit * dir);
+        continue;
       }
     }
+    anyCaster = true;
+    region.extend(shadow);
   }
   if (!anyCaster) return all;
   // Never beyond the scene itself.
-  region.lo = glm::max(region.lo, all.lo);
-  region.hi = glm::min(region.hi, all.hi);
-  return region;
+  return region.intersected(all);
 }
 
 }  // namespace

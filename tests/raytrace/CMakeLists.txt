@@ -5,6 +5,9 @@ penumbra_add_test(raytrace_test
   SOURCES embree_scene_test.cpp reference_test.cpp image_tracer_test.cpp cbrt_test.cpp coherence_sampler_test.cpp
     light_cells_test.cpp shaft_test.cpp queue_sampler.cpp
   LIBS raytrace_test_scenes penumbra_raytrace penumbra_shadow LABELS unit)
+# shadow/shadow_region held to the double-precision tracer: no shadowed point outside it.
+penumbra_add_test(region_coverage_test SOURCES region_coverage_test.cpp
+  LIBS raytrace_test_scenes penumbra_shadow LABELS unit)
 penumbra_add_test(raytrace_stability_test SOURCES stability_test.cpp
   LIBS raytrace_test_scenes penumbra_raytrace LABELS unit)
 

@@ -92,6 +92,28 @@ TEST(StabilityRender, FloorBeyondTheViewsFarPlaneIsLit) {
   }
 }
 
+// A panel standing on the floor, a third of it below the floor's plane, lights a box 1 m
+// away. The floor hides that third from everything above it; when the region's one-side test
+// looked at the light's centre only, the floor was left out of the light's views and `lam`
+// and `accum` saw the whole panel (ATT 0.0085 and 0.0039 off raytrace on average; now about
+// 0.001).
+TEST(StabilityRender, ALightThroughTheFloorIsHiddenByIt) {
+  const scene::Scene s = scene::parseSceneFile(R"({"models": [{"shape": "plane", "size": [8, 8]},
+      {"shape": "box", "size": [0.4, 0.4, 0.4], "translation": [1.2, 0.2, 0]}],
+    "lights": [{"type": "rect", "position": [0, 0.1, 0], "direction": [1, 0, 0], "up": [0, 1, 0],
+                "size": [0.6, 0.6]}],
+    "camera": {"position": [-0.5, 1.6, 2.5], "target": [1.5, 0.2, 0], "fov_y_deg": 50}})",
+                                               "through.json");
+  const hc::Frame ref = hc::renderAny(s, settings(Method::kRaytrace), 320, 180);
+  for (Method m : {Method::kAccum, Method::kLam}) {
+    const hc::Frame f = hc::renderAny(s, settings(m), 320, 180);
+    const hc::Diff all = hc::diffImages(f.att, ref.att);
+    hc::report("stability", std::string("light through the floor, ") + hc::name(m) + ": mean |diff| against raytrace " +
+                                std::to_string(all.mean));
+    EXPECT_LE(all.mean, 0.002) << hc::name(m) << hc::diagnose(std::string("through_") + hc::name(m), f.att, ref.att);
+  }
+}
+
 TEST(StabilityRender, FarFromTheOrigin) {
   const scene::Scene easy = cubeScene(10.0, glm::dvec3(0.0));
   for (double far : {1e4, 1e5})

@@ -114,6 +114,47 @@ double bruteForce(const Light& l, const glm::dvec3& p, const glm::dvec3& n, int 
   return sum;
 }
 
+// extentAlong and bounds against the light's points: its outline walked densely (a rect's
+// sides, a disk's rim at 4096 angles) reaches them within float rounding and never passes.
+TEST(Light, ExtentAlongAndBoundsMatchTheLightsOutline) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  for (int trial = 0; trial < 40; ++trial) {
+    Light l = trial % 2 ? rectLight({0.3f + u(rng) * 0.2f, 1.1f}) : diskLight(0.7f);
+    l.direction = glm::normalize(glm::vec3(u(rng), -1.0f, u(rng)));
+    l.up = glm::vec3(u(rng), 0.3f, 1.0f);
+    ASSERT_TRUE(l.orthonormalize());
+    const glm::vec3 n = glm::normalize(glm::vec3(u(rng), u(rng), u(rng)));
+    std::vector<glm::vec3> rim;
+    for (int i = 0; i < 4096; ++i) {
+      const float a = 2.0f * kPi * i / 4096.0f, t = i / 4096.0f;
+      rim.push_back(l.type == LightType::kDisk
+                        ? l.position + l.radius * (std::cos(a) * l.right() + std::sin(a) * l.upOrtho())
+                        : l.pointAt({t, 0.0f}));
+      if (l.type == LightType::kRect)
+        for (glm::vec2 q : {glm::vec2(t, 1.0f), glm::vec2(0.0f, t), glm::vec2(1.0f, t)}) rim.push_back(l.pointAt(q));
+    }
+    if (l.type == LightType::kRect) rim.push_back(l.pointAt({1.0f, 1.0f}));
+    float reach = 0.0f;
+    Bounds3 box;
+    for (const glm::vec3& p : rim) {
+      reach = std::max(reach, std::abs(glm::dot(n, p - l.position)));
+      box.extend(p);
+    }
+    const float e = l.extentAlong(n);
+    EXPECT_NEAR(e, reach, 2e-6f) << "trial " << trial;
+    const Bounds3 b = l.bounds();
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_NEAR(b.lo[a], box.lo[a], 2e-6f) << "trial " << trial << " axis " << a;
+      EXPECT_NEAR(b.hi[a], box.hi[a], 2e-6f) << "trial " << trial << " axis " << a;
+    }
+  }
+  Light point = rectLight();
+  point.type = LightType::kPoint;
+  EXPECT_EQ(point.extentAlong({0, 1, 0}), 0.0f);
+  EXPECT_EQ(point.bounds().lo, point.position);
+}
+
 TEST(UnoccludedIrradiance, RectMatchesBruteForce) {
   Light l = rectLight({1.0f, 0.6f});
   struct Case { glm::vec3 p, n; };

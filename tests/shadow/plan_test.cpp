@@ -268,7 +268,8 @@ namespace penumbra::shadow {
 
 namespace {
 
-// The region as first written: every planar mesh tested against every other mesh (quadratic).
+// The region as first written: every planar mesh tested against every other mesh (quadratic),
+// with the same footprints (footprint, tested in tests/raytrace/region_coverage_test.cpp).
 // The reference the tree-based shadowRegion must match exactly.
 Bounds3 quadraticRegion(const scene::Scene& scene, const scene::Light& light) {
   const Bounds3 all = scene.bounds();
@@ -290,20 +291,24 @@ Bounds3 quadraticRegion(const scene::Scene& scene, const scene::Light& light) {
   }
   std::vector<glm::vec3> lightPts = light.outline(16);
   lightPts.push_back(light.position);
-  auto corner = [](const Bounds3& b, int i) {
-    return glm::vec3((i & 1) ? b.hi.x : b.lo.x, (i & 2) ? b.hi.y : b.lo.y, (i & 4) ? b.hi.z : b.lo.z);
-  };
   Bounds3 region;
   bool anyCaster = false;
   for (size_t i = 0; i < scene.meshes.size(); ++i) {
     if (bounds[i].empty()) continue;
     const scene::Mesh& m = scene.meshes[i];
     const float size = ownRel * bounds[i].diagonal(), tol = size + rel * mag(bounds[i]);
+    const float lightTol = size + rel * (mag(bounds[i]) + lightMag), otherTol = size + rel * (mag(bounds[i]) + sceneMag);
+    // Wholly behind a one-sided area light's plane: no light, no shadow.
+    float ahead = -kInfinity;
+    for (int c = 0; c < 8; ++c)
+      ahead = std::max(ahead, glm::dot(light.direction, bounds[i].corner(c)) - glm::dot(light.direction, light.position));
+    if (light.isArea() && ahead <= lightTol) continue;
+    const Bounds3 shadow = footprint(bounds[i], light.bounds(), all);
     bool planar = false;
-    glm::vec3 n;
+    glm::vec3 n, a;
     float d = 0.0f;
     for (size_t t = 0; t + 2 < m.indices.size() && !planar; t += 3) {
-      glm::vec3 a = m.positions[m.indices[t]];
+      a = m.positions[m.indices[t]];
       glm::vec3 cr = glm::cross(m.positions[m.indices[t + 1]] - a, m.positions[m.indices[t + 2]] - a);
       if (!(glm::length(cr) > 0.0f)) continue;
       n = cr / glm::length(cr);
@@ -313,42 +318,40 @@ Bounds3 quadraticRegion(const scene::Scene& scene, const scene::Light& light) {
       break;
     }
     if (planar) {
-      float sl = glm::dot(n, light.position) - d;
-      const float lightTol = size + rel * (mag(bounds[i]) + lightMag), otherTol = size + rel * (mag(bounds[i]) + sceneMag);
-      int lightSide = sl > lightTol ? 1 : sl < -lightTol ? -1 : 0;
-      bool receiverOnly = lightSide != 0;
-      for (size_t j = 0; j < scene.meshes.size() && receiverOnly; ++j) {
-        if (j == i || bounds[j].empty()) continue;
-        bool pos = false, neg = false;
-        for (int c = 0; c < 8; ++c) {
-          float s = glm::dot(n, corner(bounds[j], c)) - d;
-          pos |= s > otherTol;
-          neg |= s < -otherTol;
+      const float sc = glm::dot(n, light.position) - d, reach = light.extentAlong(n);
+      const int lightSide = sc - reach > lightTol ? 1 : sc + reach < -lightTol ? -1 : 0;
+      if (lightSide != 0) {
+        // Past the plane, within the footprint: every other mesh reaching past it, clipped.
+        const glm::vec3 nf = -static_cast<float>(lightSide) * n;
+        const float df = -static_cast<float>(lightSide) * d;
+        Bounds3 shadowed;
+        for (size_t j = 0; j < scene.meshes.size(); ++j) {
+          if (j == i || bounds[j].empty()) continue;
+          float e = -kInfinity;
+          for (int c = 0; c < 8; ++c) e = std::max(e, glm::dot(nf, bounds[j].corner(c)) - df);
+          const Bounds3 part = bounds[j].intersected(shadow);
+          if (e <= otherTol || part.empty()) continue;
+          for (const glm::vec3& p : clipBox(part, {{nf, a}})) shadowed.extend(p);
         }
-        receiverOnly = lightSide > 0 ? !neg : !pos;
+        if (shadowed.empty()) continue;
+        anyCaster = true;
+        region.extend(shadowed);
+        for (int c = 0; c < 8; ++c) {
+          const glm::vec3 r = shadowed.corner(c);
+          const float sr = glm::dot(nf, r - a);
+          for (const glm::vec3& l : lightPts) {
+            const float sl = glm::dot(nf, l - a);
+            if (sl < sr) region.extend(l + (r - l) * (sl / (sl - sr)));
+          }
+        }
+        continue;
       }
-      if (receiverOnly) continue;
     }
     anyCaster = true;
-    region.extend(bounds[i]);
-    for (int c = 0; c < 8; ++c) {
-      glm::vec3 k = corner(bounds[i], c);
-      for (const glm::vec3& l : lightPts) {
-        glm::vec3 dir = k - l;
-        if (glm::length(dir) <= 0.0f) continue;
-        float tExit = kInfinity;
-        for (int a = 0; a < 3; ++a) {
-          if (dir[a] > 0.0f) tExit = std::min(tExit, (all.hi[a] - k[a]) / dir[a]);
-          if (dir[a] < 0.0f) tExit = std::min(tExit, (all.lo[a] - k[a]) / dir[a]);
-        }
-        if (std::isfinite(tExit) && tExit > 0.0f) region.extend(k + tExit * dir);
-      }
-    }
+    region.extend(shadow);
   }
   if (!anyCaster) return all;
-  region.lo = glm::max(region.lo, all.lo);
-  region.hi = glm::min(region.hi, all.hi);
-  return region;
+  return region.intersected(all);
 }
 
 glm::mat4 placed(const glm::vec3& t, float tiltDeg = 0.0f, const glm::vec3& axis = {1, 0, 0}) {
@@ -366,8 +369,9 @@ TEST(ShadowRegion, MatchesTheQuadraticTestOnMixedScenes) {
     int meshes = 5 + trial;
     for (int k = 0; k < meshes; ++k) {
       glm::vec3 at(6.0f * u(rng), 1.5f + 1.5f * u(rng), 6.0f * u(rng));
-      switch (k % 4) {
+      switch (k % 5) {
         case 0: s.meshes.push_back(scene::makePlane(1.0f, 1.0f, placed({at.x, 0.0f, at.z}))); break;  // floor tile
+        case 3: s.meshes.push_back(scene::makeBox(glm::vec3(0.3f), placed({at.x, 0.1f * u(rng), at.z}))); break;  // sunk
         case 1: s.meshes.push_back(scene::makePlane(1.0f, 1.0f, placed(at))); break;                 // level shelf
         case 2: s.meshes.push_back(scene::makePlane(1.0f, 1.0f, placed(at, 40.0f * u(rng)))); break;  // tilted
         default: s.meshes.push_back(scene::makeBox(glm::vec3(0.3f), placed(at))); break;
