@@ -196,6 +196,8 @@ RenderPlan makePlan(const std::vector<scene::Light>& lights, const std::vector<L
         why << "): the shadow region reaches ";
         if (std::isinf(t)) why << "the light's plane";
         else why << std::lround(glm::degrees(std::atan(t))) << " degrees off its axis";
+        for (size_t m : region->crossedPlanes)
+          why << "; planar mesh " << m << " casts: the light reaches through its plane";
       }
       lp.facesWhy = why.str();
     }

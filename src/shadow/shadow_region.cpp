@@ -198,7 +198,8 @@ Bounds3 footprint(const Bounds3& b, const Bounds3& light, const Bounds3& all) {
 
 namespace {
 
-Bounds3 regionOf(const scene::Scene& scene, const scene::Light& light, bool& anyCaster) {
+Bounds3 regionOf(const scene::Scene& scene, const scene::Light& light, bool& anyCaster,
+                 std::vector<size_t>* crossedPlanes = nullptr) {
   const Bounds3 all = scene.bounds();
   const float sceneMagnitude = magnitude(all), lightMagnitude = magnitude(light.position);
   std::vector<Bounds3> bounds;
@@ -226,6 +227,7 @@ Bounds3 regionOf(const scene::Scene& scene, const scene::Light& light, bool& any
       // The light's side, if all of it is on one side.
       const float sc = glm::dot(plane.n, light.position) - plane.d, reach = light.extentAlong(plane.n);
       const int lightSide = sc - reach > lightTol ? 1 : sc + reach < -lightTol ? -1 : 0;
+      if (lightSide == 0 && crossedPlanes && std::abs(sc) > lightTol) crossedPlanes->push_back(i);
       if (lightSide != 0) {
         // A planar mesh with the light off its plane shadows only what lies past the plane, and
         // only within its footprint: the parts of the meshes reaching past it (none: a floor,
@@ -268,7 +270,7 @@ Bounds3 shadowRegion(const scene::Scene& scene, const scene::Light& light) {
 
 LightRegion lightRegion(const scene::Scene& scene, const scene::Light& light) {
   LightRegion r;
-  r.bounds = regionOf(scene, light, r.casters);
+  r.bounds = regionOf(scene, light, r.casters, &r.crossedPlanes);
   for (const scene::Mesh& m : scene.meshes) {
     Bounds3 b = meshBounds(m);
     b.lo = glm::max(b.lo, r.bounds.lo);

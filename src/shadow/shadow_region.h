@@ -33,6 +33,9 @@ struct LightRegion {
   Bounds3 bounds;
   std::vector<Bounds3> parts;
   bool casters = true;  // false: every mesh is receiver-only, so nothing shadows this light
+  // Planar meshes that cast because the light reaches through their plane (a panel partly
+  // below the floor: the floor hides that part); the plan names them.
+  std::vector<size_t> crossedPlanes;
 };
 // More than kMaxRegionParts meshes are merged into that many boxes, neighbours along the
 // region's longest axis.

@@ -230,6 +230,30 @@ TEST(ShadowRegion, SmallCastersOnABigGroundCastAndAFloorStaysAReceiver) {
   EXPECT_LT(r.extent().x, 5.0f) << "the tilted floor was taken for a caster";
 }
 
+// A panel standing on the floor, part of it below the floor's plane: the floor casts (it hides
+// that part from all above it), and the plan says so where it explains the hemicube. Raised
+// clear of the floor, the same panel leaves the floor a receiver and gets no such line.
+TEST(ShadowRegion, ALightThroughTheFloorMakesItACasterAndThePlanSaysWhy) {
+  for (float height : {0.1f, 0.5f}) {
+    scene::Scene s = floorAndBox(scene::LightType::kRect, 0.6f);
+    s.lights[0].position = {-2.0f, height, 0.0f};
+    s.lights[0].direction = {1, 0, 0};
+    s.lights[0].up = {0, 1, 0};
+    ASSERT_TRUE(s.lights[0].orthonormalize());
+    const LightRegion r = lightRegion(s, s.lights[0]);
+    const RenderPlan p = makePlan(s, ShadowSettings{});
+    ASSERT_EQ(p.lights.size(), 1u);
+    const bool named = p.lights[0].facesWhy.find("planar mesh 0 casts: the light reaches through its plane") != std::string::npos;
+    if (height < 0.3f) {
+      EXPECT_EQ(r.crossedPlanes, std::vector<size_t>{0});
+      EXPECT_TRUE(named) << p.lights[0].facesWhy;
+    } else {
+      EXPECT_TRUE(r.crossedPlanes.empty());
+      EXPECT_FALSE(named) << p.lights[0].facesWhy;
+    }
+  }
+}
+
 TEST(ShadowRegion, NoCasterMeansTheWholeScene) {
   scene::Scene s;
   s.meshes.push_back(scene::makePlane(10.0f, 10.0f));
