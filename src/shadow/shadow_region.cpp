@@ -233,7 +233,10 @@ Bounds3 regionOf(const scene::Scene& scene, const scene::Light& light, bool& any
         // only within its footprint: the parts of the meshes reaching past it (none: a floor,
         // a receiver only; a box sunk into a floor: its sunk half). Its views need those parts
         // and the mesh's part in front of them: where the rays from the light to them cross
-        // the plane. Signed distances are taken positive past the plane.
+        // the plane. Signed distances are taken positive past the plane. The crossings are
+        // taken from the vertices of the parts' box cut to the far side (a tilted plane leaves
+        // corners of the box on the light's side, whose rays cross nowhere near): central
+        // projection from a light point maps that convex cut to the hull of its vertices'.
         const glm::vec3 n = -static_cast<float>(lightSide) * plane.n;
         const HalfSpace past{n, plane.point};
         const Bounds3 shadowed =
@@ -242,8 +245,7 @@ Bounds3 regionOf(const scene::Scene& scene, const scene::Light& light, bool& any
         if (shadowed.empty()) continue;
         anyCaster = true;
         region.extend(shadowed);
-        for (int c = 0; c < 8; ++c) {
-          const glm::vec3 r = shadowed.corner(c);
+        for (const glm::vec3& r : clipBox(shadowed, {past})) {
           const float sr = glm::dot(n, r - plane.point);
           for (const glm::vec3& l : lightPts) {
             const float s = glm::dot(n, l - plane.point);  // < 0: the light's side

@@ -171,6 +171,31 @@ TEST(ShadowRegion, ABoxSunkIntoTheFloorKeepsTheRegionAtTheBox) {
   }
 }
 
+// A 2 m quad tilted 30 degrees with a box through it, on a floor (found by a red-team pass):
+// the crossings of the rays to the box's part past the quad were once taken from the corners
+// of that part's box, some of them on the light's side, and extrapolated along the plane to
+// the floor's far edges: the light got four hemicube faces (a 16x slower precompute) for
+// nothing. The region stays within the quad's and the box's own footprints, in one face.
+TEST(ShadowRegion, ATiltedQuadThroughABoxKeepsItsOneFace) {
+  scene::Scene s;
+  s.meshes.push_back(scene::makePlane(8.0f, 8.0f));
+  s.meshes.push_back(scene::makePlane(2.0f, 2.0f, at({0.0f, 0.8f, 0.0f}, 30.0f, {0, 0, 1})));
+  s.meshes.push_back(scene::makeBox({0.4f, 0.6f, 0.4f}, at({0.3f, 0.7f, 0.2f})));
+  s.lights.push_back(areaLight(scene::LightType::kRect, {0.2f, 3.0f, 0.0f}, 0.5f));
+  const Bounds3 region = shadowRegion(s, s.lights[0]);
+  Bounds3 own;
+  for (size_t i = 1; i < 3; ++i) {
+    Bounds3 b;
+    for (const glm::vec3& p : s.meshes[i].positions) b.extend(p);
+    own.extend(footprint(b, s.lights[0].bounds(), s.bounds()));
+  }
+  EXPECT_TRUE(glm::all(glm::greaterThanEqual(region.lo, own.lo - 1e-5f)) && glm::all(glm::lessThanEqual(region.hi, own.hi + 1e-5f)))
+      << "region z " << region.lo.z << " .. " << region.hi.z << ", footprints' z " << own.lo.z << " .. " << own.hi.z;
+  const RenderPlan p = makePlan(s, ShadowSettings{});
+  ASSERT_EQ(p.lights.size(), 1u);
+  EXPECT_EQ(p.lights[0].faces.size(), 1u) << p.lights[0].facesWhy;
+}
+
 TEST(ShadowRegion, HoldsEveryShadowedPointWhereAPlaneCastsPartOfItsFootprint) {
   for (scene::LightType type : {scene::LightType::kRect, scene::LightType::kDisk, scene::LightType::kPoint}) {
     const std::string kind = type == scene::LightType::kRect ? "rect" : type == scene::LightType::kDisk ? "disk" : "point";

@@ -360,8 +360,7 @@ Bounds3 quadraticRegion(const scene::Scene& scene, const scene::Light& light) {
         if (shadowed.empty()) continue;
         anyCaster = true;
         region.extend(shadowed);
-        for (int c = 0; c < 8; ++c) {
-          const glm::vec3 r = shadowed.corner(c);
+        for (const glm::vec3& r : clipBox(shadowed, {{nf, a}})) {
           const float sr = glm::dot(nf, r - a);
           for (const glm::vec3& l : lightPts) {
             const float sl = glm::dot(nf, l - a);
