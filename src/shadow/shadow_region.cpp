@@ -38,12 +38,15 @@ bool planeOf(const scene::Mesh& m, float tol, Plane& plane) {
   return false;
 }
 
-// The planar and one-side tests allow, for mesh i, 1e-5 of its own size (kOwnRel: a floor's
-// bumps, a box poking a hair through a slightly tilted floor) plus the float rounding of a
-// plane's signed distance n . p - d, a few ulps of the magnitudes involved (kRoundingRel, ~16
-// ulps). Never a fraction of the scene's size: small geometry stays a caster in a big scene
-// (with 1e-5 of the scene's size, as before, a 1 cm die on a 2 km ground was flat, and a coin
-// 1 cm above it lay in the ground's plane).
+// The planar test and the light's side allow, for mesh i, 1e-5 of its own size (kOwnRel: a
+// floor's bumps) plus the float rounding of a plane's signed distance n . p - d, a few ulps of
+// the magnitudes involved (kRoundingRel, ~16 ulps). Other meshes reach past its plane when
+// they do by more than rounding: what reaches past is all that a planar mesh adds, so a box
+// poking a hair through a slightly tilted floor costs a sliver, and a 0.5 m trench under a
+// 50 km ground quad (1e-5 of whose size is 1.1 m) is shadowed. Never a fraction of the
+// scene's size: small geometry stays a caster in a big scene (with 1e-5 of the scene's size,
+// as before, a 1 cm die on a 2 km ground was flat, and a coin 1 cm above it lay in the
+// ground's plane).
 constexpr float kOwnRel = 1e-5f, kRoundingRel = 1e-6f;
 
 // The largest coordinate magnitude of a point, and of a box's points.
@@ -240,7 +243,7 @@ Bounds3 regionOf(const scene::Scene& scene, const scene::Light& light, bool& any
         const glm::vec3 n = -static_cast<float>(lightSide) * plane.n;
         const HalfSpace past{n, plane.point};
         const Bounds3 shadowed =
-            tree.pastParts(n, -static_cast<float>(lightSide) * plane.d, size + kRoundingRel * (own + sceneMagnitude),
+            tree.pastParts(n, -static_cast<float>(lightSide) * plane.d, kRoundingRel * (own + sceneMagnitude),
                            past, static_cast<int>(i), shadow);
         if (shadowed.empty()) continue;
         anyCaster = true;

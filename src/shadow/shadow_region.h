@@ -13,7 +13,7 @@ namespace penumbra::shadow {
 // any point of the light past each of its corners to the far side of the scene's bounds. A
 // planar mesh (all vertices within 1e-5 of its own size, plus float rounding, of one plane)
 // with the whole light on one side of its plane (within the same) shadows only what lies past
-// that plane: its part of the region is the parts of other meshes reaching past the plane,
+// that plane (by more than float rounding): its part of the region is the parts of other meshes reaching past the plane,
 // within its footprint, and where the rays from the light to them cross it. With nothing past
 // (a floor) it is a receiver only; a box sunk into a floor adds its sunk half, not the floor.
 // Points outside the region are never shadowed by the light. A mesh wholly behind an area

@@ -206,9 +206,9 @@ TEST(ShadowRegion, FloorOutsideTheCastersShadowIsLeftOut) {
 
 // Small casters in a big scene (shadow_region.h: tolerances of each mesh's own size, never of
 // the scene's): a 1 cm die on a 10 km ground and a 1 cm coin 1 cm above it both cast, and the
-// ground does not; a floor tilted 0.01 degrees that a box pokes through by 20 micrometres is
-// still a receiver (what is hidden inside the floor is no shadow to render).
-TEST(ShadowRegion, SmallCastersOnABigGroundCastAndAFloorStaysAReceiver) {
+// ground does not; a floor tilted 0.01 degrees that a box pokes through by 20 micrometres adds
+// only that sliver of the box, and the region stays the box's.
+TEST(ShadowRegion, SmallCastersOnABigGroundCastAndAPiercedFloorAddsOnlyTheSliver) {
   scene::Light light = floorAndBox(scene::LightType::kRect).lights[0];
   light.position = {0.0f, 0.05f, 0.0f};
   light.size = {0.01f, 0.01f};
@@ -227,7 +227,7 @@ TEST(ShadowRegion, SmallCastersOnABigGroundCastAndAFloorStaysAReceiver) {
   s.meshes.push_back(scene::makeBox({0.2f, 0.2f, 0.2f}, glm::translate(glm::mat4(1.0f), {0, 0.1f, 0})));
   s.lights.push_back(floorAndBox(scene::LightType::kRect).lights[0]);
   const Bounds3 r = shadowRegion(s, s.lights[0]);
-  EXPECT_LT(r.extent().x, 5.0f) << "the tilted floor was taken for a caster";
+  EXPECT_LT(r.extent().x, 5.0f) << "the tilted floor's whole footprint is in the region";
 }
 
 // A panel standing on the floor, part of it below the floor's plane: the floor casts (it hides
@@ -321,7 +321,7 @@ Bounds3 quadraticRegion(const scene::Scene& scene, const scene::Light& light) {
     if (bounds[i].empty()) continue;
     const scene::Mesh& m = scene.meshes[i];
     const float size = ownRel * bounds[i].diagonal(), tol = size + rel * mag(bounds[i]);
-    const float lightTol = size + rel * (mag(bounds[i]) + lightMag), otherTol = size + rel * (mag(bounds[i]) + sceneMag);
+    const float lightTol = size + rel * (mag(bounds[i]) + lightMag), otherTol = rel * (mag(bounds[i]) + sceneMag);
     // Wholly behind a one-sided area light's plane: no light, no shadow.
     float ahead = -kInfinity;
     for (int c = 0; c < 8; ++c)
