@@ -277,10 +277,8 @@ LightRegion lightRegion(const scene::Scene& scene, const scene::Light& light) {
   LightRegion r;
   r.bounds = regionOf(scene, light, r.casters, &r.crossedPlanes);
   for (const scene::Mesh& m : scene.meshes) {
-    Bounds3 b = meshBounds(m);
-    b.lo = glm::max(b.lo, r.bounds.lo);
-    b.hi = glm::min(b.hi, r.bounds.hi);
-    if (glm::all(glm::lessThanEqual(b.lo, b.hi))) r.parts.push_back(b);
+    const Bounds3 b = meshBounds(m).intersected(r.bounds);
+    if (!b.empty()) r.parts.push_back(b);
   }
   // Many meshes (a million instances): merge neighbours along the region's longest axis into
   // kMaxRegionParts boxes, so fitting a face's views stays cheap.
