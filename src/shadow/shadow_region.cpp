@@ -12,13 +12,14 @@ namespace penumbra::shadow {
 
 namespace {
 
-// A plane through a mesh: unit normal n, offset d = n . point, and one of the mesh's vertices
-// on it (a point near the geometry, for signed distances that keep their precision far from
-// the origin).
+// A plane through a mesh: unit normal n, offset d = n . point, one of the mesh's vertices on
+// it (a point near the geometry, for signed distances that keep their precision far from the
+// origin), and the largest distance of a vertex from it (metres).
 struct Plane {
   glm::vec3 n;
   float d;
   glm::vec3 point;
+  float deviation = 0.0f;
 };
 
 // Fits a plane to the mesh (its first non-degenerate triangle) and checks every vertex.
@@ -31,17 +32,20 @@ bool planeOf(const scene::Mesh& m, float tol, Plane& plane) {
     plane.n = cr / len;
     plane.d = glm::dot(plane.n, a);
     plane.point = a;
-    for (const glm::vec3& p : m.positions)
-      if (std::abs(glm::dot(plane.n, p) - plane.d) > tol) return false;
+    plane.deviation = 0.0f;
+    for (const glm::vec3& p : m.positions) {
+      plane.deviation = std::max(plane.deviation, std::abs(glm::dot(plane.n, p) - plane.d));
+      if (plane.deviation > tol) return false;
+    }
     return true;
   }
   return false;
 }
 
-// The planar test and the light's side allow, for mesh i, 1e-5 of its own size (kOwnRel: a
-// floor's bumps) plus the float rounding of a plane's signed distance n . p - d, a few ulps of
-// the magnitudes involved (kRoundingRel, ~16 ulps). Other meshes reach past its plane when
-// they do by more than rounding: what reaches past is all that a planar mesh adds, so a box
+// The planar test allows, for mesh i, 1e-5 of its own size (kOwnRel: a floor's bumps) plus the
+// float rounding of a plane's signed distance n . p - d, a few ulps of the magnitudes involved
+// (kRoundingRel, ~16 ulps). The light is on one side when it is beyond the vertices' measured
+// deviation plus rounding. Other meshes reach past its plane when they do by more than rounding: what reaches past is all that a planar mesh adds, so a box
 // poking a hair through a slightly tilted floor costs a sliver, and a 0.5 m trench under a
 // 50 km ground quad (1e-5 of whose size is 1.1 m) is shadowed. Never a fraction of the
 // scene's size: small geometry stays a caster in a big scene (with 1e-5 of the scene's size,
@@ -227,10 +231,13 @@ Bounds3 regionOf(const scene::Scene& scene, const scene::Light& light, bool& any
     const Bounds3 shadow = footprint(bounds[i], lightBox, all);
     Plane plane;
     if (planeOf(scene.meshes[i], size + kRoundingRel * own, plane)) {
-      // The light's side, if all of it is on one side.
+      // The light's side, if all of it is on one side of the mesh's vertices: beyond their
+      // measured deviation from the plane, plus rounding (not the planar test's allowance: a
+      // light 0.3 m over a 50 km ground quad is above it).
+      const float sideTol = plane.deviation + kRoundingRel * (own + lightMagnitude);
       const float sc = glm::dot(plane.n, light.position) - plane.d, reach = light.extentAlong(plane.n);
-      const int lightSide = sc - reach > lightTol ? 1 : sc + reach < -lightTol ? -1 : 0;
-      if (lightSide == 0 && crossedPlanes && std::abs(sc) > lightTol) crossedPlanes->push_back(i);
+      const int lightSide = sc - reach > sideTol ? 1 : sc + reach < -sideTol ? -1 : 0;
+      if (lightSide == 0 && crossedPlanes && std::abs(sc) > sideTol) crossedPlanes->push_back(i);
       if (lightSide != 0) {
         // A planar mesh with the light off its plane shadows only what lies past the plane, and
         // only within its footprint: the parts of the meshes reaching past it (none: a floor,

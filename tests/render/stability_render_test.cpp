@@ -114,32 +114,46 @@ TEST(StabilityRender, ALightThroughTheFloorIsHiddenByIt) {
   }
 }
 
-// A 0.5 m trench under a 1 m gap between two ground quads, lit from the side through the gap:
-// the quads shade part of the trench floor the camera sees. With 50 km quads, 1e-5 of their
-// size (1.1 m) once counted the trench as in their plane: "nothing casts", and every method,
-// raytrace included, lit it all (18% of the pixels off by up to 1). Each method's image with
-// 50 km quads is its image with 1 km ones.
+// A 0.5 m trench under a 1 m gap between two ground quads, lit through the gap from above and
+// the side, and a 0.2 m one lit by a panel 0.3 m over the ground, grazing: the quads shade part
+// of the trench floor the camera sees. With 50 km quads, 1e-5 of their size (1.1 m) once
+// counted the deep trench as in their plane ("nothing casts": every method, raytrace
+// included, lit it all, 18% of the pixels off by up to 1) and the low panel as in it too (the
+// quads cast as a whole, the views spanned 100 km, and lam lit the trench: 74% off). Each
+// method's image with 50 km quads is its image with 1 km ones.
 TEST(StabilityRender, ATrenchUnderAHugeGroundIsShadowed) {
-  auto trench = [](int half) {
-    std::ostringstream j;
-    j << R"({"models": [{"shape": "plane", "size": [)" << 2 * half << ", " << 4 * half << R"(], "translation": [)" << -half
-      << R"(, 0, 0]}, {"shape": "plane", "size": [)" << 2 * half << ", " << 4 * half << R"(], "translation": [)" << half + 1
-      << R"(, 0, 0]}, {"shape": "plane", "size": [7, 10], "translation": [0.5, -0.5, 0]}],
-      "lights": [{"type": "rect", "position": [2.5, 3, 0], "direction": [0, -1, 0], "up": [0, 0, -1], "size": [0.6, 0.6]}],
-      "camera": {"position": [0.5, 2.5, 0.2], "target": [0.5, -0.5, 0], "fov_y_deg": 30}})";
-    return scene::parseSceneFile(j.str(), "trench.json");
+  struct Case {
+    const char* name;
+    float depth;
+    const char* light;
   };
-  const scene::Scene huge = trench(25000), small = trench(500);
-  for (Method m : {Method::kRaytrace, Method::kLam}) {
-    const hc::Frame a = hc::renderAny(huge, settings(m), 160, 120), b = hc::renderAny(small, settings(m), 160, 120);
-    const hc::Diff d = hc::diffImages(a.att, b.att);
-    int shaded = 0;
-    for (int y = 0; y < b.att.height(); ++y)
-      for (int x = 0; x < b.att.width(); ++x) shaded += b.att.at(x, y, 0) < 0.5f;
-    hc::report("stability", std::string("trench under 50 km quads, ") + hc::name(m) + ": mean |diff| against 1 km quads " +
-                                std::to_string(d.mean) + ", shaded pixels " + std::to_string(shaded));
-    EXPECT_GT(shaded, 160 * 120 / 20) << hc::name(m) << ": the trench floor should be partly shaded";
-    EXPECT_LE(d.mean, 0.01) << hc::name(m) << hc::diagnose(std::string("trench_") + hc::name(m), a.att, b.att);
+  const Case cases[] = {
+      {"light above", 0.5f, R"("position": [2.5, 3, 0], "direction": [0, -1, 0], "up": [0, 0, -1], "size": [0.6, 0.6])"},
+      {"low panel", 0.2f, R"("position": [-3, 0.3, 0], "direction": [1, -0.1, 0], "up": [0, 1, 0], "size": [0.2, 0.2])"}};
+  for (const Case& c : cases) {
+    auto trench = [&](int half) {
+      std::ostringstream j;
+      j << R"({"models": [{"shape": "plane", "size": [)" << 2 * half << ", " << 4 * half << R"(], "translation": [)" << -half
+        << R"(, 0, 0]}, {"shape": "plane", "size": [)" << 2 * half << ", " << 4 * half << R"(], "translation": [)" << half + 1
+        << R"(, 0, 0]}, {"shape": "plane", "size": [7, 10], "translation": [0.5, )" << -c.depth << R"(, 0]}],
+        "lights": [{"type": "rect", )" << c.light << R"(}],
+        "camera": {"position": [0.5, 2.5, 0.2], "target": [0.5, -0.5, 0], "fov_y_deg": 30}})";
+      return scene::parseSceneFile(j.str(), "trench.json");
+    };
+    const scene::Scene huge = trench(25000), small = trench(500);
+    for (Method m : {Method::kRaytrace, Method::kLam}) {
+      const hc::Frame a = hc::renderAny(huge, settings(m), 160, 120), b = hc::renderAny(small, settings(m), 160, 120);
+      const hc::Diff d = hc::diffImages(a.att, b.att);
+      int shaded = 0;
+      for (int y = 0; y < b.att.height(); ++y)
+        for (int x = 0; x < b.att.width(); ++x) shaded += b.att.at(x, y, 0) < 0.5f;
+      hc::report("stability", std::string("trench under 50 km quads, ") + c.name + ", " + hc::name(m) +
+                                  ": mean |diff| against 1 km quads " + std::to_string(d.mean) + ", shaded pixels " +
+                                  std::to_string(shaded));
+      EXPECT_GT(shaded, 160 * 120 / 20) << c.name << ", " << hc::name(m) << ": the trench floor should be partly shaded";
+      EXPECT_LE(d.mean, 0.01) << c.name << ", " << hc::name(m)
+                              << hc::diagnose(std::string("trench_") + hc::name(m), a.att, b.att);
+    }
   }
 }
 

@@ -330,20 +330,22 @@ Bounds3 quadraticRegion(const scene::Scene& scene, const scene::Light& light) {
     const Bounds3 shadow = footprint(bounds[i], light.bounds(), all);
     bool planar = false;
     glm::vec3 n, a;
-    float d = 0.0f;
+    float d = 0.0f, deviation = 0.0f;
     for (size_t t = 0; t + 2 < m.indices.size() && !planar; t += 3) {
       a = m.positions[m.indices[t]];
       glm::vec3 cr = glm::cross(m.positions[m.indices[t + 1]] - a, m.positions[m.indices[t + 2]] - a);
       if (!(glm::length(cr) > 0.0f)) continue;
       n = cr / glm::length(cr);
       d = glm::dot(n, a);
-      planar = std::all_of(m.positions.begin(), m.positions.end(),
-                           [&](const glm::vec3& p) { return std::abs(glm::dot(n, p) - d) <= tol; });
+      for (const glm::vec3& p : m.positions) deviation = std::max(deviation, std::abs(glm::dot(n, p) - d));
+      planar = deviation <= tol;
       break;
     }
     if (planar) {
+      // The light's side: beyond the vertices' measured deviation plus rounding.
+      const float sideTol = deviation + rel * (mag(bounds[i]) + lightMag);
       const float sc = glm::dot(n, light.position) - d, reach = light.extentAlong(n);
-      const int lightSide = sc - reach > lightTol ? 1 : sc + reach < -lightTol ? -1 : 0;
+      const int lightSide = sc - reach > sideTol ? 1 : sc + reach < -sideTol ? -1 : 0;
       if (lightSide != 0) {
         // Past the plane, within the footprint: every other mesh reaching past it, clipped.
         const glm::vec3 nf = -static_cast<float>(lightSide) * n;
