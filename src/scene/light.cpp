@@ -102,6 +102,18 @@ std::vector<glm::vec3> Light::outline(int segments) const {
   return out;
 }
 
+std::vector<glm::vec3> Light::hull(int segments) const {
+  if (type != LightType::kDisk) return outline();
+  std::vector<glm::vec3> out;
+  const glm::vec3 r = right(), u = upOrtho();
+  const float reach = radius / std::cos(kPi / segments);
+  for (int i = 0; i < segments; ++i) {
+    const float a = 2.0f * kPi * i / segments;
+    out.push_back(position + reach * (std::cos(a) * r + std::sin(a) * u));
+  }
+  return out;
+}
+
 bool Light::orthonormalize() {
   float len = glm::length(direction);
   if (!(len > 0.0f) || !std::isfinite(len)) return false;

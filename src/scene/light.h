@@ -57,6 +57,9 @@ struct Light {
   // tests/scene/light_test.cpp against a double-precision integral of the disk). A disk's
   // irradiance does not use it (diskIrradianceVector, diskSegmentIrradiance).
   std::vector<glm::vec3> outline(int segments = kDiskOutlineVertices) const;
+  // A convex polygon holding the whole light, world space: a rect's corners, a disk's
+  // circumscribed `segments`-gon (radius / cos(pi / segments)), a point light itself.
+  std::vector<glm::vec3> hull(int segments) const;
   static constexpr int kDiskOutlineVertices = 32;
   // Makes direction unit length and up orthogonal to it; false if either is degenerate.
   bool orthonormalize();

@@ -213,11 +213,10 @@ Bounds3 regionOf(const scene::Scene& scene, const scene::Light& light, bool& any
   for (const scene::Mesh& m : scene.meshes) bounds.push_back(meshBounds(m));
   const BoundsTree tree(bounds);
 
-  // The light's box, for the footprints; its centre and outline, for where the rays to what a
+  // The light's box, for the footprints; a polygon holding it, for where the rays to what a
   // planar mesh shadows cross its plane (a point light: itself).
   const Bounds3 lightBox = light.bounds();
-  std::vector<glm::vec3> lightPts = light.outline(16);
-  lightPts.push_back(light.position);
+  const std::vector<glm::vec3> lightPts = light.hull(16);
 
   Bounds3 region;
   anyCaster = false;

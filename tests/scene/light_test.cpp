@@ -114,9 +114,9 @@ double bruteForce(const Light& l, const glm::dvec3& p, const glm::dvec3& n, int 
   return sum;
 }
 
-// extentAlong and bounds against the light's points: its outline walked densely (a rect's
+// extentAlong, bounds and hull against the light's points: its outline walked densely (a rect's
 // sides, a disk's rim at 4096 angles) reaches them within float rounding and never passes.
-TEST(Light, ExtentAlongAndBoundsMatchTheLightsOutline) {
+TEST(Light, ExtentAlongBoundsAndHullMatchTheLightsOutline) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<float> u(-1.0f, 1.0f);
   for (int trial = 0; trial < 40; ++trial) {
@@ -143,6 +143,12 @@ TEST(Light, ExtentAlongAndBoundsMatchTheLightsOutline) {
     }
     const float e = l.extentAlong(n);
     EXPECT_NEAR(e, reach, 2e-6f) << "trial " << trial;
+    // The hull holds the light (its support reaches the rim's along every n) and hugs it (a
+    // disk's circumscribed 16-gon: at most 1 / cos(pi / 16) of the rim's reach).
+    float hullReach = 0.0f;
+    for (const glm::vec3& v : l.hull(16)) hullReach = std::max(hullReach, std::abs(glm::dot(n, v - l.position)));
+    EXPECT_GE(hullReach, reach - 2e-6f) << "trial " << trial;
+    EXPECT_LE(hullReach, reach / std::cos(kPi / 16.0f) + 2e-6f) << "trial " << trial;
     const Bounds3 b = l.bounds();
     for (int a = 0; a < 3; ++a) {
       EXPECT_NEAR(b.lo[a], box.lo[a], 2e-6f) << "trial " << trial << " axis " << a;

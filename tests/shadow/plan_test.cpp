@@ -313,8 +313,7 @@ Bounds3 quadraticRegion(const scene::Scene& scene, const scene::Light& light) {
     for (const glm::vec3& p : m.positions) b.extend(p);
     bounds.push_back(b);
   }
-  std::vector<glm::vec3> lightPts = light.outline(16);
-  lightPts.push_back(light.position);
+  const std::vector<glm::vec3> lightPts = light.hull(16);
   Bounds3 region;
   bool anyCaster = false;
   for (size_t i = 0; i < scene.meshes.size(); ++i) {
