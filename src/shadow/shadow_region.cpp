@@ -87,14 +87,14 @@ class BoundsTree {
     build(0, 0, order_.size());
   }
 
-  // What a planar mesh in the plane dot(n, p) = d can shadow when the light is on its negative
-  // side: the bounds of the parts past the plane (on the positive side of `past`, the same
-  // plane through a point near the mesh) of every box but `skip` reaching more than tol past
-  // it (dot(n, c) - d > tol at a corner), each cut to `within`. Empty if none. Exactly the test
+  // What a planar mesh in the plane `past` (normal n, through a point near the mesh; d = its
+  // offset n . p) can shadow when the light is on its negative side: the bounds of the parts
+  // on its positive side of every box but `skip` reaching more than tol past it
+  // (dot(n, c) - d > tol at a corner), each cut to `within`. Empty if none. Exactly the test
   // of every box in turn: subtrees reaching nowhere past or outside `within` are skipped, and
   // one wholly past and inside `within` is taken whole (its boxes' bounds).
-  Bounds3 pastParts(const glm::vec3& n, float d, float tol, const HalfSpace& past, int skip,
-                    const Bounds3& within) const {
+  Bounds3 pastParts(const HalfSpace& past, float d, float tol, int skip, const Bounds3& within) const {
+    const glm::vec3& n = past.normal;
     Bounds3 out;
     if (nodes_.empty()) return out;
     std::vector<int> stack = {0};
@@ -249,8 +249,8 @@ Bounds3 regionOf(const scene::Scene& scene, const scene::Light& light, bool& any
         const glm::vec3 n = -static_cast<float>(lightSide) * plane.n;
         const HalfSpace past{n, plane.point};
         const Bounds3 shadowed =
-            tree.pastParts(n, -static_cast<float>(lightSide) * plane.d, kRoundingRel * (own + sceneMagnitude),
-                           past, static_cast<int>(i), shadow);
+            tree.pastParts(past, -static_cast<float>(lightSide) * plane.d, kRoundingRel * (own + sceneMagnitude),
+                           static_cast<int>(i), shadow);
         if (shadowed.empty()) continue;
         anyCaster = true;
         region.extend(shadowed);
