@@ -12,6 +12,41 @@ vec3 offsetReceiver(LightViewGpu v, vec3 p, vec3 n) {
   return p + n * (kNormalOffsetTexels * texelFootprint(v, viewDepth(v, p)));
 }
 
+// The receiver-plane depth test (the sample views of `lam` and `accum`). A depth map stores
+// each texel's surface at the texel's centre ray, but the receiver lies up to half a texel
+// away. The normal offset above covers that gap for the receiver's own surface by lifting it
+// one footprint, which at grazing incidence (a light sample a few degrees above a floor)
+// shortens every shadow by footprint / tan(elevation): metres, on a large light. Instead the
+// receiver's tangent plane is carried to the texel's centre ray: on a plane, 1 / view depth is
+// affine in the view's NDC, so the receiver point and two points on its plane, projected,
+// give the plane's depth along any ray. The threshold is the nearer of that depth and the
+// receiver's own: a floor's texel holding the floor itself passes at any slope, an occluder
+// in front of both fails, and a texel whose centre ray meets another surface before the
+// plane (a wall's foot, where the ray hits the floor first) cannot darken a receiver that the
+// surface is not in front of.
+// c0: (NDC, 1 / view depth) of the receiver point; d1, d2: the same of two points on its
+// plane minus c0. Returns the plane's view depth along the ray through NDC `centre`, or 0
+// where that ray does not meet the plane in front of the view.
+float planeDepthAt(vec3 c0, vec3 d1, vec3 d2, vec2 centre) {
+  float det = d1.x * d2.y - d1.y * d2.x;
+  if (det == 0.0) return 0.0;  // the plane seen edge-on
+  vec2 g = vec2(d1.z * d2.y - d2.z * d1.y, d2.z * d1.x - d1.z * d2.x) / det;  // d(1 / depth) / d(NDC)
+  float u = c0.z + dot(g, centre - c0.xy);
+  return u > 0.0 ? 1.0 / u : 0.0;
+}
+
+// Two tangent directions of the plane with unit normal n, of length `span`.
+void planeTangents(vec3 n, float span, out vec3 t1, out vec3 t2) {
+  t1 = normalize(cross(n, abs(n.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0)));
+  t2 = cross(n, t1) * span;
+  t1 *= span;
+}
+
+// The tangent points' distance from the receiver, as a fraction of its view depth: the plane
+// is exact at any span, and a twentieth keeps them well in front of the view (w > 0) while
+// their projected offsets stay far above float rounding.
+const float kPlaneSpan = 0.05;
+
 // True when p is in front of view v's eye and inside its window: the test that picks which of
 // a light's faces holds a point (each face's centre view covers the directions it owns).
 bool inWindow(LightViewGpu v, vec3 p) {
@@ -45,9 +80,28 @@ float sampleWeight(vec3 eye, vec3 p, vec3 n, vec3 lightDir) {
 }
 
 // The sample test for any view (a side face's, whose eyes are off its view plane): 0 when
-// v's eye is below the receiver's tangent plane (p, n), else litFromView at the receiver
-// offset by kNormalOffsetTexels footprints.
+// v's eye is below the receiver's tangent plane (p, n), else the receiver-plane test in the
+// texel p falls in (planeDepthAt), or litFromView at the receiver offset by
+// kNormalOffsetTexels footprints where the texel's centre ray misses the plane. The tangent
+// points' offsets are projected as directions (w = 0): far from the origin their world
+// coordinates would cancel.
 float viewLit(LightViewGpu v, sampler2DArray maps, int layer, vec3 p, vec3 n, float biasRel) {
   if (dot(n, v.eye.xyz - p) <= 0.0) return 0.0;
-  return litFromView(v, maps, layer, offsetReceiver(v, p, n), biasRel);
+  vec4 c = v.viewProj * vec4(p, 1.0);
+  if (c.w <= 0.0) return 1.0;
+  vec2 ndc = c.xy / c.w;
+  if (any(greaterThan(abs(ndc), vec2(1.0)))) return 1.0;
+  float res = v.params.w;
+  ivec2 texel = min(ivec2((0.5 * ndc + 0.5) * res), ivec2(int(res) - 1));
+  vec3 t1, t2;
+  planeTangents(n, kPlaneSpan * c.w, t1, t2);
+  vec4 a = c + v.viewProj * vec4(t1, 0.0), b = c + v.viewProj * vec4(t2, 0.0);
+  vec3 c0 = vec3(ndc, 1.0 / c.w);
+  float plane = planeDepthAt(c0, vec3(a.xy / a.w, 1.0 / a.w) - c0, vec3(b.xy / b.w, 1.0 / b.w) - c0,
+                             (vec2(texel) + 0.5) / res * 2.0 - 1.0);
+  if (plane <= 0.0 || a.w <= 0.0 || b.w <= 0.0) return litFromView(v, maps, layer, offsetReceiver(v, p, n), biasRel);
+  float z = texelFetch(maps, ivec3(texel, layer), 0).r;
+  if (z <= 0.0) return 1.0;  // cleared: nothing between the view and the far plane
+  float stored = linearDepthRz(z, v.params.x, v.params.y);
+  return min(plane, c.w) <= stored * (1.0 + biasRel) ? 1.0 : 0.0;
 }

@@ -18,38 +18,52 @@ float sampleDepthThreshold(float d, float biasRel) {
 }
 
 // A receiver in the centre's view space: its surface point pc, unit normal nc (of the side
-// the camera sees), the point qc offset off the surface for the depth test, and qc's depth
-// threshold (sampleDepthThreshold).
+// the camera sees), two tangent vectors t1, t2 of its plane (planeTangents), the point qc
+// offset off the surface for the depth test where the receiver-plane test has no answer, and
+// qc's depth threshold (sampleDepthThreshold); biasRel as given.
 struct SampleReceiver {
   vec3 pc;
   vec3 nc;
+  vec3 t1;
+  vec3 t2;
   vec3 qc;
   float zThr;
+  float biasRel;
 };
 
 SampleReceiver sampleReceiver(vec3 p, vec3 n, float offsetMetres, float biasRel) {
   SampleReceiver r;
   r.pc = (uSampleFrame * vec4(p, 1.0)).xyz;
   r.nc = mat3(uSampleFrame) * n;
+  planeTangents(r.nc, kPlaneSpan * -r.pc.z, r.t1, r.t2);
   r.qc = r.pc + r.nc * offsetMetres;
   r.zThr = sampleDepthThreshold(-r.qc.z, biasRel);
+  r.biasRel = biasRel;
   return r;
 }
 
-// 1 when view i's eye is above the receiver's tangent plane and the receiver is nearer to
-// view i than the surface stored in layer `layer` of `maps`. A sample below the horizon is
-// blocked by the receiver's own surface, as a ray to it would be. Outside the view: lit; where
-// the map holds nothing (cleared: 0) lit too, also for a receiver beyond the far plane, whose
-// threshold is negative (litFromView's rule: a tilted light's window sees floor behind the
-// shadow region, and that floor came out shadowed).
+// (NDC, 1 / view depth) in sample view sh of a point x in the centre's view space.
+vec3 sampleClip(vec4 sh, vec3 x) {
+  float w = -x.z;
+  return vec3(uSampleProj.xy * (x.xy - sh.xy) / w - sh.zw, 1.0 / w);
+}
+
+// 1 when view i's eye is above the receiver's tangent plane and no surface stored in layer
+// `layer` of `maps` lies in front of the receiver by the receiver-plane test (planeDepthAt in
+// light_views.glsl; the offset receiver qc where the texel's centre ray misses the plane). A
+// sample below the horizon is blocked by the receiver's own surface, as a ray to it would be.
+// Outside the view: lit; where the map holds nothing (cleared: 0) lit too, also for a
+// receiver beyond the far plane, whose threshold is negative (litFromView's rule: a tilted
+// light's window sees floor behind the shadow region, and that floor came out shadowed).
 float sampleLit(int i, SampleReceiver r, sampler2DArray maps, int layer) {
   vec4 sh = uSampleShear[i];
   if (dot(r.nc, vec3(sh.xy, 0.0) - r.pc) <= 0.0) return 0.0;
-  vec3 qc = r.qc;
-  float zThr = r.zThr;
-  vec2 ndc = uSampleProj.xy * (qc.xy - sh.xy) / (-qc.z) - sh.zw;
-  if (any(greaterThan(abs(ndc), vec2(1.0)))) return 1.0;
-  ivec2 t = min(ivec2((0.5 * ndc + 0.5) * uSampleRes), ivec2(int(uSampleRes) - 1));
+  vec3 c0 = sampleClip(sh, r.pc);
+  if (any(greaterThan(abs(c0.xy), vec2(1.0)))) return 1.0;
+  ivec2 t = min(ivec2((0.5 * c0.xy + 0.5) * uSampleRes), ivec2(int(uSampleRes) - 1));
   float z = texelFetch(maps, ivec3(t, layer), 0).r;
+  float plane = planeDepthAt(c0, sampleClip(sh, r.pc + r.t1) - c0, sampleClip(sh, r.pc + r.t2) - c0,
+                             (vec2(t) + 0.5) / uSampleRes * 2.0 - 1.0);
+  float zThr = plane > 0.0 ? sampleDepthThreshold(min(plane, -r.pc.z), r.biasRel) : r.zThr;
   return z <= 0.0 || z <= zThr ? 1.0 : 0.0;
 }

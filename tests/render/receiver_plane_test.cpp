@@ -1,0 +1,106 @@
+// The sample views' receiver-plane depth test (shaders/light_views.glsl planeDepthAt): `accum`
+// and `lam` against raytrace on the scenes where the normal offset it replaced leaked light
+// into contact shadows (the room's foot of the walls, the engine's crevices, a huge light's
+// grazing samples). A leak is a bias toward light: the tests hold the mean error and its sign.
+#include <gtest/gtest.h>
+
+#include "hard_cases_common.h"
+#include "scene/load.h"
+#include "scene/scene_file.h"
+
+namespace penumbra::test {
+namespace {
+
+using shadow::Method;
+
+struct Errors {
+  double mean = 0.0;    // mean |ATT - raytrace's| over the covered pixels
+  double signed_ = 0.0; // mean ATT - raytrace's: > 0 where light leaks
+};
+
+Errors against(const hc::Frame& f, const hc::Frame& ref) {
+  Errors e;
+  int n = 0;
+  for (int y = 0; y < ref.att.height(); ++y)
+    for (int x = 0; x < ref.att.width(); ++x) {
+      if (ref.att.at(x, y, 1) == 0.0f) continue;
+      const double d = double(f.att.at(x, y, 0)) - ref.att.at(x, y, 0);
+      e.mean += std::abs(d);
+      e.signed_ += d;
+      ++n;
+    }
+  EXPECT_GT(n, ref.att.width() * ref.att.height() / 4);
+  e.mean /= n;
+  e.signed_ /= n;
+  return e;
+}
+
+struct Limit {
+  const char* scene;
+  Method method;
+  double mean, bias;  // largest mean |error| and |signed error|
+};
+
+}  // namespace
+
+// 160 x 90, N = 64 at 512^2, raytrace K = 16. With the normal offset (one texel footprint off
+// the surface, the rule before), on this machine: room accum 0.0016 mean, +0.0010 signed, lam
+// 0.0017, +0.0010; default accum 0.0081, lam 0.0144. With the receiver-plane test: room 0.0010
+// and 0.0009, signed 0.0000; default 0.0038 and 0.0106. The limits sit between.
+TEST(ReceiverPlane, ContactShadowsDoNotLeak) {
+  const Limit limits[] = {{"room", Method::kAccum, 0.0013, 0.0005},
+                          {"room", Method::kLam, 0.0013, 0.0005},
+                          {"default", Method::kAccum, 0.0055, 0.0030},
+                          {"default", Method::kLam, 0.0125, 0.0080}};
+  const int w = 160, h = 90;
+  std::string loaded;
+  scene::Scene s;
+  hc::Frame ref;
+  for (const Limit& l : limits) {
+    if (loaded != l.scene) {
+      s = scene::loadScene(std::string(PENUMBRA_SOURCE_DIR) + "/scenes/" + l.scene + ".json");
+      shadow::ShadowSettings r = hc::settingsFor(Method::kRaytrace);
+      r.lightCells = 16;
+      ref = hc::renderAny(s, r, w, h);
+      loaded = l.scene;
+    }
+    shadow::ShadowSettings set = hc::settingsFor(l.method);
+    set.lightSamples = 64;
+    set.lamSize = 512;
+    set.keepSamples = true;
+    const hc::Frame f = hc::renderAny(s, set, w, h);
+    const Errors e = against(f, ref);
+    hc::report("receiver-plane", std::string(l.scene) + " " + hc::name(l.method) + ": mean |diff| against raytrace " +
+                                     std::to_string(e.mean) + ", signed " + std::to_string(e.signed_));
+    EXPECT_LE(e.mean, l.mean) << l.scene << " " << hc::name(l.method)
+                              << hc::diagnose(std::string("plane_") + l.scene + "_" + hc::name(l.method), f.att, ref.att);
+    EXPECT_LE(std::abs(e.signed_), l.bias) << l.scene << " " << hc::name(l.method);
+  }
+}
+
+// A 30 m light 1.5 m above a floor with a 0.4 m box (five hemicube faces; docs/findings/
+// huge_light_close.json is the 100 m version): its samples far out see the floor a few degrees
+// up, where one footprint of offset shortened the box's shadows by metres. Before: accum and
+// lam 0.0357 and 0.0356 mean, +0.0347 and +0.0348 signed; now 0.0305 and 0.0303, +0.0247.
+TEST(ReceiverPlane, AHugeLightsGrazingSamplesLeakLess) {
+  const scene::Scene s = scene::parseSceneFile(R"({"models": [{"shape": "plane", "size": [12, 12]},
+      {"shape": "box", "size": [0.4, 0.4, 0.4], "translation": [0, 0.2, 0]}],
+    "lights": [{"type": "rect", "position": [0, 1.5, 0], "direction": [0, -1, 0], "up": [0, 0, -1], "size": [30, 30]}],
+    "camera": {"position": [2.5, 2.0, 2.5], "target": [0.3, 0, 0], "fov_y_deg": 50}})",
+                                               "huge.json");
+  shadow::ShadowSettings r = hc::settingsFor(Method::kRaytrace);
+  r.lightCells = 16;
+  const hc::Frame ref = hc::renderAny(s, r, 160, 120);
+  for (Method m : {Method::kAccum, Method::kLam}) {
+    shadow::ShadowSettings set = hc::settingsFor(m);
+    set.lightSamples = 64;
+    const hc::Frame f = hc::renderAny(s, set, 160, 120);
+    const Errors e = against(f, ref);
+    hc::report("receiver-plane", std::string("30 m light ") + hc::name(m) + ": mean |diff| against raytrace " +
+                                     std::to_string(e.mean) + ", signed " + std::to_string(e.signed_));
+    EXPECT_LE(e.signed_, 0.030) << hc::name(m) << hc::diagnose(std::string("plane_huge_") + hc::name(m), f.att, ref.att);
+    EXPECT_LE(e.mean, 0.033) << hc::name(m);
+  }
+}
+
+}  // namespace penumbra::test
