@@ -54,20 +54,34 @@ bool inWindow(LightViewGpu v, vec3 p) {
   return c.w > 0.0 && all(lessThanEqual(abs(c.xy), vec2(c.w)));
 }
 
+// Where x projects in view v: its clip position c and the texel of v's map it falls in;
+// false when x is behind the eye or outside the window (unshadowed).
+bool viewTexel(LightViewGpu v, vec3 x, out vec4 c, out ivec2 texel) {
+  c = v.viewProj * vec4(x, 1.0);
+  if (c.w <= 0.0) return false;
+  vec2 ndc = c.xy / c.w;
+  if (any(greaterThan(abs(ndc), vec2(1.0)))) return false;
+  float res = v.params.w;
+  texel = min(ivec2((0.5 * ndc + 0.5) * res), ivec2(int(res) - 1));
+  return true;
+}
+
+// View depth (metres) of the surface texel t of layer `layer` of `maps` holds; 0 where the map
+// is cleared (nothing between the view and the far plane).
+float storedDepth(LightViewGpu v, sampler2DArray maps, int layer, ivec2 t) {
+  float z = texelFetch(maps, ivec3(t, layer), 0).r;
+  return z <= 0.0 ? 0.0 : linearDepthRz(z, v.params.x, v.params.y);
+}
+
 // 1 when the (offset) receiver q is nearer to view v than the surface stored in layer
 // `layer` of `maps`; 0 when behind it. Points outside the view's window are unshadowed.
 // biasRel: depth tolerance as a fraction of view depth.
 float litFromView(LightViewGpu v, sampler2DArray maps, int layer, vec3 q, float biasRel) {
-  vec4 c = v.viewProj * vec4(q, 1.0);
-  if (c.w <= 0.0) return 1.0;
-  vec2 ndc = c.xy / c.w;
-  if (any(greaterThan(abs(ndc), vec2(1.0)))) return 1.0;
-  float res = v.params.w;
-  ivec2 texel = min(ivec2((0.5 * ndc + 0.5) * res), ivec2(int(res) - 1));
-  float z = texelFetch(maps, ivec3(texel, layer), 0).r;
-  if (z <= 0.0) return 1.0;  // cleared: nothing between the view and the far plane
-  float stored = linearDepthRz(z, v.params.x, v.params.y);
-  return c.w <= stored * (1.0 + biasRel) ? 1.0 : 0.0;  // c.w = view depth of q
+  vec4 c;
+  ivec2 texel;
+  if (!viewTexel(v, q, c, texel)) return 1.0;
+  float stored = storedDepth(v, maps, layer, texel);
+  return stored == 0.0 || c.w <= stored * (1.0 + biasRel) ? 1.0 : 0.0;  // c.w = view depth of q
 }
 
 // Irradiance weight of a light sample at `eye` (the light's normal lightDir) for a receiver
@@ -87,21 +101,16 @@ float sampleWeight(vec3 eye, vec3 p, vec3 n, vec3 lightDir) {
 // coordinates would cancel.
 float viewLit(LightViewGpu v, sampler2DArray maps, int layer, vec3 p, vec3 n, float biasRel) {
   if (dot(n, v.eye.xyz - p) <= 0.0) return 0.0;
-  vec4 c = v.viewProj * vec4(p, 1.0);
-  if (c.w <= 0.0) return 1.0;
-  vec2 ndc = c.xy / c.w;
-  if (any(greaterThan(abs(ndc), vec2(1.0)))) return 1.0;
-  float res = v.params.w;
-  ivec2 texel = min(ivec2((0.5 * ndc + 0.5) * res), ivec2(int(res) - 1));
+  vec4 c;
+  ivec2 texel;
+  if (!viewTexel(v, p, c, texel)) return 1.0;
   vec3 t1, t2;
   planeTangents(n, kPlaneSpan * c.w, t1, t2);
   vec4 a = c + v.viewProj * vec4(t1, 0.0), b = c + v.viewProj * vec4(t2, 0.0);
-  vec3 c0 = vec3(ndc, 1.0 / c.w);
+  vec3 c0 = vec3(c.xy / c.w, 1.0 / c.w);
   float plane = planeDepthAt(c0, vec3(a.xy / a.w, 1.0 / a.w) - c0, vec3(b.xy / b.w, 1.0 / b.w) - c0,
-                             (vec2(texel) + 0.5) / res * 2.0 - 1.0);
+                             (vec2(texel) + 0.5) / v.params.w * 2.0 - 1.0);
   if (plane <= 0.0 || a.w <= 0.0 || b.w <= 0.0) return litFromView(v, maps, layer, offsetReceiver(v, p, n), biasRel);
-  float z = texelFetch(maps, ivec3(texel, layer), 0).r;
-  if (z <= 0.0) return 1.0;  // cleared: nothing between the view and the far plane
-  float stored = linearDepthRz(z, v.params.x, v.params.y);
-  return min(plane, c.w) <= stored * (1.0 + biasRel) ? 1.0 : 0.0;
+  float stored = storedDepth(v, maps, layer, texel);
+  return stored == 0.0 || min(plane, c.w) <= stored * (1.0 + biasRel) ? 1.0 : 0.0;
 }

@@ -43,10 +43,9 @@ float pcssShadow(int slot, vec3 p, vec3 n, LightGpu L) {
   // Receiver-plane depth: each tap compares against the depth q's tangent plane has at that
   // texel, not q's own (a wall seen obliquely is not its own blocker). 1 / depth is affine in
   // the map's uv on a plane; its gradient from two points along the tangents.
-  vec3 t1 = normalize(abs(n.x) < 0.9 ? cross(n, vec3(1, 0, 0)) : cross(n, vec3(0, 1, 0)));
-  vec3 t2 = cross(n, t1);
-  float step = texelFootprint(v, dq);
-  vec4 c1 = v.viewProj * vec4(q + t1 * step, 1.0), c2 = v.viewProj * vec4(q + t2 * step, 1.0);
+  vec3 t1, t2;
+  planeTangents(n, texelFootprint(v, dq), t1, t2);
+  vec4 c1 = v.viewProj * vec4(q + t1, 1.0), c2 = v.viewProj * vec4(q + t2, 1.0);
   mat2 J = mat2(0.5 * c1.xy / c1.w + 0.5 - uv, 0.5 * c2.xy / c2.w + 0.5 - uv);
   vec2 dw = vec2(1.0 / c1.w - 1.0 / dq, 1.0 / c2.w - 1.0 / dq);
   vec2 gradW = abs(determinant(J)) > 1e-12 && c1.w > 0.0 && c2.w > 0.0 ? dw * inverse(J) : vec2(0.0);

@@ -34,13 +34,12 @@ int hardFace(int slot, int faces, vec3 p) {
   return -1;
 }
 
-// A point in no face is unshadowed.
+// A point in no face is unshadowed; in a face, the receiver-plane test (viewLit).
 float hardShadow(int slot, int faces, vec3 p, vec3 n, vec3 eye, float biasRel) {
   if (dot(n, eye - p) <= 0.0) return 0.0;
   int f = hardFace(slot, faces, p);
   if (f < 0) return 1.0;
-  LightViewGpu v = hardViews[f];
-  return litFromView(v, uHardMaps, f, offsetReceiver(v, p, n), biasRel);
+  return viewLit(hardViews[f], uHardMaps, f, p, n, biasRel);
 }
 
 float shadowFactor(int l, vec3 p, vec3 n, LightGpu L, ivec2 px) {

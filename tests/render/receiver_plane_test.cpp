@@ -1,7 +1,8 @@
-// The sample views' receiver-plane depth test (shaders/light_views.glsl planeDepthAt): `accum`
-// and `lam` against raytrace on the scenes where the normal offset it replaced leaked light
-// into contact shadows (the room's foot of the walls, the engine's crevices, a huge light's
-// grazing samples). A leak is a bias toward light: the tests hold the mean error and its sign.
+// The receiver-plane depth test of the sample views and hard maps (shaders/light_views.glsl
+// planeDepthAt): `accum`, `lam` and `hard` against raytrace on the scenes where the normal
+// offset it replaced leaked light into contact shadows (the room's foot of the walls, the
+// engine's crevices, a huge light's grazing samples) or shrank hard shadows. A leak is a bias
+// toward light: the tests hold the mean error and its sign.
 #include <gtest/gtest.h>
 
 #include "hard_cases_common.h"
@@ -100,6 +101,35 @@ TEST(ReceiverPlane, AHugeLightsGrazingSamplesLeakLess) {
                                      std::to_string(e.mean) + ", signed " + std::to_string(e.signed_));
     EXPECT_LE(e.signed_, 0.030) << hc::name(m) << hc::diagnose(std::string("plane_huge_") + hc::name(m), f.att, ref.att);
     EXPECT_LE(e.mean, 0.033) << hc::name(m);
+  }
+}
+
+// `hard` is the shadow of the light's centre: against raytrace of the same scene with a 2 mm
+// light there, traced as a soft light with one cell (320 x 180). With the normal offset, on
+// this machine: contact 0.0014 mean, room 0.0012 (the shadows shrunk, +0.0008 and +0.0010
+// signed); with the receiver-plane test 0.0007 and 0.0006.
+TEST(ReceiverPlane, HardShadowsKeepTheirSize) {
+  struct Case {
+    const char* scene;
+    double mean, bias;
+  };
+  for (const Case& c : {Case{"contact", 0.0010, 0.0005}, Case{"room", 0.0009, 0.0005}}) {
+    scene::Scene s = scene::loadScene(std::string(PENUMBRA_SOURCE_DIR) + "/scenes/" + c.scene + ".json");
+    scene::Light& light = s.lights.at(0);
+    light.size = glm::vec2(0.002f);
+    light.radius = 0.001f;
+    shadow::ShadowSettings r = hc::settingsFor(Method::kRaytrace);
+    r.lightCells = 1;
+    r.lightModes[0] = scene::ShadowMode::kSoft;
+    const hc::Frame ref = hc::renderAny(s, r, 320, 180);
+    shadow::ShadowSettings h = hc::settingsFor(Method::kHard);
+    h.lightModes[0] = scene::ShadowMode::kHard;
+    const hc::Frame f = hc::renderAny(s, h, 320, 180);
+    const Errors e = against(f, ref);
+    hc::report("receiver-plane", std::string(c.scene) + " hard, 2 mm light: mean |diff| against raytrace " +
+                                     std::to_string(e.mean) + ", signed " + std::to_string(e.signed_));
+    EXPECT_LE(e.mean, c.mean) << c.scene << hc::diagnose(std::string("plane_hard_") + c.scene, f.att, ref.att);
+    EXPECT_LE(std::abs(e.signed_), c.bias) << c.scene;
   }
 }
 
