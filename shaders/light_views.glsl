@@ -12,7 +12,8 @@ vec3 offsetReceiver(LightViewGpu v, vec3 p, vec3 n) {
   return p + n * (kNormalOffsetTexels * texelFootprint(v, viewDepth(v, p)));
 }
 
-// The receiver-plane depth test (the sample views of `lam` and `accum`). A depth map stores
+// The receiver-plane depth test (the sample views of `lam` and `accum`, the maps of `hard`;
+// PCSS filters with its own, shaders/pcss.glsl). A depth map stores
 // each texel's surface at the texel's centre ray, but the receiver lies up to half a texel
 // away. The normal offset above covers that gap for the receiver's own surface by lifting it
 // one footprint, which at grazing incidence (a light sample a few degrees above a floor)
