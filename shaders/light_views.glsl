@@ -25,13 +25,25 @@ vec3 offsetReceiver(LightViewGpu v, vec3 p, vec3 n) {
 // in front of both fails, and a texel whose centre ray meets another surface before the
 // plane (a wall's foot, where the ray hits the floor first) cannot darken a receiver that the
 // surface is not in front of.
+// The gradient g of 1 / depth over image coordinates on a plane, from two of its points'
+// offsets d1, d2 from a third (xy: image coordinates, z: 1 / depth), so that
+// dot(g, d.xy) = d.z for both; false where the plane is seen edge-on (parallel offsets).
+bool planeGradient(vec3 d1, vec3 d2, out vec2 g) {
+  float det = d1.x * d2.y - d1.y * d2.x;
+  if (det == 0.0) return false;
+  g = vec2(d1.z * d2.y - d2.z * d1.y, d2.z * d1.x - d1.z * d2.x) / det;
+  return true;
+}
+
+// (NDC, 1 / view depth) of clip position c (c.w > 0).
+vec3 ndcAndInverseDepth(vec4 c) { return vec3(c.xy / c.w, 1.0 / c.w); }
+
 // c0: (NDC, 1 / view depth) of the receiver point; d1, d2: the same of two points on its
 // plane minus c0. Returns the plane's view depth along the ray through NDC `centre`, or 0
 // where that ray does not meet the plane in front of the view.
 float planeDepthAt(vec3 c0, vec3 d1, vec3 d2, vec2 centre) {
-  float det = d1.x * d2.y - d1.y * d2.x;
-  if (det == 0.0) return 0.0;  // the plane seen edge-on
-  vec2 g = vec2(d1.z * d2.y - d2.z * d1.y, d2.z * d1.x - d1.z * d2.x) / det;  // d(1 / depth) / d(NDC)
+  vec2 g;  // d(1 / depth) / d(NDC)
+  if (!planeGradient(d1, d2, g)) return 0.0;
   float u = c0.z + dot(g, centre - c0.xy);
   return u > 0.0 ? 1.0 / u : 0.0;
 }
@@ -108,10 +120,12 @@ float viewLit(LightViewGpu v, sampler2DArray maps, int layer, vec3 p, vec3 n, fl
   vec3 t1, t2;
   planeTangents(n, kPlaneSpan * c.w, t1, t2);
   vec4 a = c + v.viewProj * vec4(t1, 0.0), b = c + v.viewProj * vec4(t2, 0.0);
-  vec3 c0 = vec3(c.xy / c.w, 1.0 / c.w);
-  float plane = planeDepthAt(c0, vec3(a.xy / a.w, 1.0 / a.w) - c0, vec3(b.xy / b.w, 1.0 / b.w) - c0,
-                             (vec2(texel) + 0.5) / v.params.w * 2.0 - 1.0);
-  if (plane <= 0.0 || a.w <= 0.0 || b.w <= 0.0) return litFromView(v, maps, layer, offsetReceiver(v, p, n), biasRel);
+  vec3 c0 = ndcAndInverseDepth(c);
+  float plane = a.w > 0.0 && b.w > 0.0
+                    ? planeDepthAt(c0, ndcAndInverseDepth(a) - c0, ndcAndInverseDepth(b) - c0,
+                                   (vec2(texel) + 0.5) / v.params.w * 2.0 - 1.0)
+                    : 0.0;
+  if (plane <= 0.0) return litFromView(v, maps, layer, offsetReceiver(v, p, n), biasRel);
   float stored = storedDepth(v, maps, layer, texel);
   return stored == 0.0 || min(plane, c.w) <= stored * (1.0 + biasRel) ? 1.0 : 0.0;
 }

@@ -48,7 +48,10 @@ float pcssShadow(int slot, vec3 p, vec3 n, LightGpu L) {
   vec4 c1 = v.viewProj * vec4(q + t1, 1.0), c2 = v.viewProj * vec4(q + t2, 1.0);
   mat2 J = mat2(0.5 * c1.xy / c1.w + 0.5 - uv, 0.5 * c2.xy / c2.w + 0.5 - uv);
   vec2 dw = vec2(1.0 / c1.w - 1.0 / dq, 1.0 / c2.w - 1.0 / dq);
-  vec2 gradW = abs(determinant(J)) > 1e-12 && c1.w > 0.0 && c2.w > 0.0 ? dw * inverse(J) : vec2(0.0);
+  vec2 gradW = vec2(0.0);
+  if (!(abs(determinant(J)) > 1e-12 && c1.w > 0.0 && c2.w > 0.0) ||
+      !planeGradient(vec3(J[0], dw.x), vec3(J[1], dw.y), gradW))
+    gradW = vec2(0.0);
 
   // 1. Blocker search: the light's extent seen from q, on the near plane, in texels (radius).
   float searchTexels = min(0.5 * L.shade.y * (dq - v.params.x) / (dq * v.params.x) / texelAngle,

@@ -92,10 +92,7 @@ std::vector<glm::vec3> Light::outline(int segments) const {
   } else if (type == LightType::kDisk) {
     const double n = segments;
     const float equalArea = static_cast<float>(std::sqrt(2.0 * M_PI / (n * std::sin(2.0 * M_PI / n))));
-    for (int i = 0; i < segments; ++i) {
-      float a = -2.0f * kPi * i / segments;
-      out.push_back(position + radius * equalArea * (std::cos(a) * r + std::sin(a) * u));
-    }
+    out = diskPolygon(segments, radius * equalArea);
   } else {
     out.push_back(position);
   }
@@ -104,11 +101,14 @@ std::vector<glm::vec3> Light::outline(int segments) const {
 
 std::vector<glm::vec3> Light::hull(int segments) const {
   if (type != LightType::kDisk) return outline();
+  return diskPolygon(segments, radius / std::cos(kPi / segments));
+}
+
+std::vector<glm::vec3> Light::diskPolygon(int segments, float reach) const {
   std::vector<glm::vec3> out;
   const glm::vec3 r = right(), u = upOrtho();
-  const float reach = radius / std::cos(kPi / segments);
   for (int i = 0; i < segments; ++i) {
-    const float a = 2.0f * kPi * i / segments;
+    float a = -2.0f * kPi * i / segments;
     out.push_back(position + reach * (std::cos(a) * r + std::sin(a) * u));
   }
   return out;

@@ -63,6 +63,11 @@ struct Light {
   static constexpr int kDiskOutlineVertices = 32;
   // Makes direction unit length and up orthogonal to it; false if either is degenerate.
   bool orthonormalize();
+
+ private:
+  // A regular `segments`-gon in the light's plane, `reach` metres from its centre to each
+  // vertex, counter-clockwise seen from the emitting side (outline's and hull's disk).
+  std::vector<glm::vec3> diskPolygon(int segments, float reach) const;
 };
 
 // N points on the light, stratified (correlated multi-jitter; N = 1 is the centre exactly),
