@@ -45,13 +45,14 @@ vec3 depthGrey(int f, float d) {
 vec4 lamTexel(vec3 p, vec3 n) {
   int f = lamFace(p);
   if (f == uLamFaces) return vec4(-2.0, 0.0, 0.0, 0.0);
-  LightViewGpu v = lamCentre(f);
+  LamFace F = lamFaceAt(f);
+  LightViewGpu v = F.centre;
   vec4 c = v.viewProj * vec4(p, 1.0);
   vec2 ndc = c.xy / c.w;
   int res = int(v.params.w);
   ivec2 q = clamp(ivec2((0.5 * ndc + 0.5) * float(res)), ivec2(0), ivec2(res - 1));
   float att;
-  int match = lamMatch(f, q, (uLamView[f] * vec4(p, 1.0)).xyz, mat3(uLamView[f]) * n, lamTolerance(v, c.w), att);
+  int match = lamMatch(F, q, (v.view * vec4(p, 1.0)).xyz, mat3(v.view) * n, lamTolerance(v, c.w), att);
   int count = lamLayerCount(f, q);
   float depthK = uLayer < count ? lamEntry(f, q, uLayer).depth : 0.0;
   return vec4(float(match), float(count), depthK, float(f));

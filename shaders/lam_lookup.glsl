@@ -85,12 +85,13 @@ struct LamEntry {
   bool last;    // the texel's last entry
 };
 
-LamEntry lamEntry(int f, ivec2 q, int k) {
-  uvec2 e = texelFetch(uLam, ivec3(q, f * uLamSlices + k), 0).xy;
+LamEntry lamEntryAt(int slice, ivec2 q) {
+  uvec2 e = texelFetch(uLam, ivec3(q, slice), 0).xy;
   float depth = uintBitsToFloat(e.x);
   return LamEntry(abs(depth), float(e.y >> 16) / 65535.0,
                   octDecode(vec2((e.y >> 8) & 255u, e.y & 255u) / 255.0 * 2.0 - 1.0), depth < 0.0);
 }
+LamEntry lamEntry(int f, ivec2 q, int k) { return lamEntryAt(f * uLamSlices + k, q); }
 
 // Number of entries texel q of face f holds.
 int lamLayerCount(int f, ivec2 q) {
@@ -102,19 +103,36 @@ int lamLayerCount(int f, ivec2 q) {
   return uLamLayers[f];
 }
 
-// The layer of texel q whose surfel plane passes nearest a point at view-space pv with
-// normal nv, within tol (metres), facing the same way; -1 if none. Sets att to its value.
-int lamMatch(int f, ivec2 q, vec3 pv, vec3 nv, float tol, out float att) {
-  int res = int(uLamParams[f].w);
-  vec4 proj = uLamProj[f];
+// Face f's centre view.
+LightViewGpu lamCentre(int f) { return LightViewGpu(uLamViewProj[f], uLamView[f], uLamParams[f], uLamEye); }
+
+// Face f's centre view and layer parameters, read once per pixel: llvmpipe reads a uniform
+// array at an index that varies between pixels as a gather, every time it is read.
+struct LamFace {
+  LightViewGpu centre;
+  vec4 proj;   // P00, P11, P20, P21 of the centre view's projection
+  int layers;  // layers in use
+  int slice0;  // the face's first slice of uLam
+};
+LamFace lamFaceAt(int f) {
+#if defined(LAM_FACES) && LAM_FACES == 1
+  f = 0;  // the one face (every caller's f is < uLamFaces): constant indices fold
+#endif
+  return LamFace(lamCentre(f), uLamProj[f], uLamLayers[f], f * uLamSlices);
+}
+
+// The layer of texel q of face F whose surfel plane passes nearest a point at view-space pv
+// with normal nv, within tol (metres), facing the same way; -1 if none. Sets att to its value.
+int lamMatch(LamFace F, ivec2 q, vec3 pv, vec3 nv, float tol, out float att) {
+  int res = int(F.centre.params.w);
   // The texel's centre ray in view space, scaled to unit depth.
   vec2 qn = (vec2(q) + 0.5) / float(res) * 2.0 - 1.0;
-  vec3 ray = vec3((qn.x + proj.z) / proj.x, (qn.y + proj.w) / proj.y, -1.0);
+  vec3 ray = vec3((qn.x + F.proj.z) / F.proj.x, (qn.y + F.proj.w) / F.proj.y, -1.0);
   int match = -1;
   float bestErr = tol;
   att = 0.0;
-  for (int k = 0; k < uLamLayers[f]; ++k) {
-    LamEntry e = lamEntry(f, q, k);
+  for (int k = 0; k < F.layers; ++k) {
+    LamEntry e = lamEntryAt(F.slice0 + k, q);
     if (e.depth == 0.0) break;
     float err = abs(dot(e.normal, pv - ray * e.depth));
     if (dot(e.normal, nv) >= 0.2 && err < bestErr) {  // not a surface facing another way
@@ -131,14 +149,15 @@ int lamMatch(int f, ivec2 q, vec3 pv, vec3 nv, float tol, out float att) {
 // ~footprint^2 / radius, far below half a footprint).
 float lamTolerance(LightViewGpu v, float d) { return d * uLamEpsRel + 0.5 * texelFootprint(v, d); }
 
-// Face f's centre view.
-LightViewGpu lamCentre(int f) { return LightViewGpu(uLamViewProj[f], uLamView[f], uLamParams[f], uLamEye); }
-
 // The first face whose centre view holds p; uLamFaces if none.
 int lamFace(vec3 p) {
+#if defined(LAM_FACES) && LAM_FACES == 1
+  return inWindow(lamCentre(0), p) ? 0 : 1;  // the one face: no loop for llvmpipe to run masked
+#else
   int f = 0;
   while (f < uLamFaces && !inWindow(lamCentre(f), p)) ++f;
   return f;
+#endif
 }
 
 // The LAM's own answer at p in face f = lamFace(p) < uLamFaces (n: the seen side's normal):
@@ -146,11 +165,12 @@ int lamFace(vec3 p) {
 // (lamFallbackShadow).
 bool lamLookup(int f, vec3 p, vec3 n, out float att) {
   att = 0.0;
-  LightViewGpu v = lamCentre(f);
+  LamFace F = lamFaceAt(f);
+  LightViewGpu v = F.centre;
   vec4 c = v.viewProj * vec4(p, 1.0);
   vec2 ndc = c.xy / c.w;
-  vec3 pv = (uLamView[f] * vec4(p, 1.0)).xyz;
-  vec3 nv = mat3(uLamView[f]) * n;
+  vec3 pv = (v.view * vec4(p, 1.0)).xyz;
+  vec3 nv = mat3(v.view) * n;
   float tol = lamTolerance(v, c.w);
 
   int res = int(v.params.w);
@@ -163,7 +183,7 @@ bool lamLookup(int f, vec3 p, vec3 n, out float att) {
     ivec2 q = clamp(i0 + o, ivec2(0), ivec2(res - 1));
     float w = (o.x == 1 ? fr.x : 1.0 - fr.x) * (o.y == 1 ? fr.y : 1.0 - fr.y);
     float a;
-    if (lamMatch(f, q, pv, nv, tol, a) >= 0) {
+    if (lamMatch(F, q, pv, nv, tol, a) >= 0) {
       sum += w * a;
       wsum += w;
     }
