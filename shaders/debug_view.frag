@@ -53,8 +53,8 @@ vec4 lamTexel(vec3 p, vec3 n) {
   ivec2 q = clamp(ivec2((0.5 * ndc + 0.5) * float(res)), ivec2(0), ivec2(res - 1));
   float att;
   int match = lamMatch(F, q, (v.view * vec4(p, 1.0)).xyz, mat3(v.view) * n, lamTolerance(v, c.w), att);
-  int count = lamLayerCount(f, q);
-  float depthK = uLayer < count ? lamEntry(f, q, uLayer).depth : 0.0;
+  int count = lamLayerCount(F, q);
+  float depthK = uLayer < count ? lamEntryAt(F.slice0 + uLayer, q).depth : 0.0;
   return vec4(float(match), float(count), depthK, float(f));
 }
 
@@ -62,8 +62,9 @@ void main() {
   if (uMode == 3 || uMode == 4) {  // the LAM layer itself, the light centre's view (face 0)
     int res = int(uLamParams[0].w);
     ivec2 q = clamp(ivec2(vUv * float(res)), ivec2(0), ivec2(res - 1));
-    bool present = uLayer < lamLayerCount(0, q);
-    LamEntry e = lamEntry(0, q, min(uLayer, uLamLayers[0] - 1));
+    LamFace F = lamFaceAt(0);
+    bool present = uLayer < lamLayerCount(F, q);
+    LamEntry e = lamEntryAt(F.slice0 + min(uLayer, F.layers - 1), q);
     vec3 c = !present ? vec3(0.05, 0.05, 0.2) : uMode == 3 ? vec3(e.att) : depthGrey(0, e.depth);
     outColor = vec4(c, 1.0);
     return;

@@ -91,17 +91,6 @@ LamEntry lamEntryAt(int slice, ivec2 q) {
   return LamEntry(abs(depth), float(e.y >> 16) / 65535.0,
                   octDecode(vec2((e.y >> 8) & 255u, e.y & 255u) / 255.0 * 2.0 - 1.0), depth < 0.0);
 }
-LamEntry lamEntry(int f, ivec2 q, int k) { return lamEntryAt(f * uLamSlices + k, q); }
-
-// Number of entries texel q of face f holds.
-int lamLayerCount(int f, ivec2 q) {
-  for (int k = 0; k < uLamLayers[f]; ++k) {
-    LamEntry e = lamEntry(f, q, k);
-    if (e.depth == 0.0) return k;
-    if (e.last) return k + 1;
-  }
-  return uLamLayers[f];
-}
 
 // Face f's centre view.
 LightViewGpu lamCentre(int f) { return LightViewGpu(uLamViewProj[f], uLamView[f], uLamParams[f], uLamEye); }
@@ -119,6 +108,16 @@ LamFace lamFaceAt(int f) {
   f = 0;  // the one face (every caller's f is < uLamFaces): constant indices fold
 #endif
   return LamFace(lamCentre(f), uLamProj[f], uLamLayers[f], f * uLamSlices);
+}
+
+// Number of entries texel q of face F holds.
+int lamLayerCount(LamFace F, ivec2 q) {
+  for (int k = 0; k < F.layers; ++k) {
+    LamEntry e = lamEntryAt(F.slice0 + k, q);
+    if (e.depth == 0.0) return k;
+    if (e.last) return k + 1;
+  }
+  return F.layers;
 }
 
 // The layer of texel q of face F whose surfel plane passes nearest a point at view-space pv
