@@ -36,6 +36,8 @@ uniform vec4 uLamParams[MAX_LIGHT_FACES];  // near, far, texelAngle, resolution
 uniform vec4 uLamProj[MAX_LIGHT_FACES];    // P00, P11, P20, P21 of each centre view's projection
 uniform int uLamLayers[MAX_LIGHT_FACES];   // layers in use per face
 uniform vec4 uLamEye;      // light centre
+uniform mat3 uLamLightAxes;     // the light's right, up and emitting direction (unit columns)
+uniform vec3 uLamHorizonExtent; // metres: how far face 0's resident eyes reach from uLamEye along each
 uniform float uLamEpsRel;  // layer epsilon as a fraction of the centre-view depth
 layout(binding = BIND_TEX_LAM_FALLBACK) uniform sampler2DArray uLamFallback;  // the resident sample views
 // A uniform block, not a storage buffer: llvmpipe reads a uniform block at a uniform index
@@ -70,11 +72,21 @@ float lamDirect(vec3 p, vec3 n, int f) {
 }
 
 // Outside every face: the fraction of face 0's resident sample points above p's horizon.
+// Where the light's centre is farther from p's tangent plane than any of those points reaches
+// towards it (over the light's axes, each axis's extent times |n . axis|: 0 along the emitting
+// direction of a flat light), by a margin far above float rounding, every point lies on the
+// centre's side and the count is 1 or 0 without the loop, whose every iteration llvmpipe
+// would run in each group of pixels that meets it. That is nearly every pixel outside every
+// face: a receiver the light straddles casts, so its faces cover it (shadow/shadow_region.h).
 float lamHorizon(vec3 p, vec3 n) {
+  float s = dot(n, uLamEye.xyz - p);
+  float reach = dot(abs(n * uLamLightAxes), uLamHorizonExtent);
+  float margin = 1e-5 * (distance(uLamEye.xyz, p) + uLamHorizonExtent.x + uLamHorizonExtent.y + uLamHorizonExtent.z);
+  if (abs(s) > reach + margin) return s > 0.0 ? 1.0 : 0.0;
   int count = uLamFallbackCount[0];
   float above = 0.0;
   for (int j = 0; j < count; ++j) above += dot(n, lamFallback[j].eye.xyz - p) > 0.0 ? 1.0 : 0.0;
-  return count > 0 ? above / float(count) : (dot(n, uLamEye.xyz - p) > 0.0 ? 1.0 : 0.0);
+  return count > 0 ? above / float(count) : (s > 0.0 ? 1.0 : 0.0);
 }
 
 // One packed LAM entry (lam_finalize.comp), decoded.

@@ -154,6 +154,9 @@ Program::~Program() {
 void Program::set(const char* n, const glm::vec2& v) const { glProgramUniform2fv(id_, location(n), 1, glm::value_ptr(v)); }
 void Program::set(const char* n, const glm::vec3& v) const { glProgramUniform3fv(id_, location(n), 1, glm::value_ptr(v)); }
 void Program::set(const char* n, const glm::vec4& v) const { glProgramUniform4fv(id_, location(n), 1, glm::value_ptr(v)); }
+void Program::set(const char* n, const glm::mat3& v) const {
+  glProgramUniformMatrix3fv(id_, location(n), 1, GL_FALSE, glm::value_ptr(v));
+}
 void Program::set(const char* n, const glm::mat4& v) const {
   glProgramUniformMatrix4fv(id_, location(n), 1, GL_FALSE, glm::value_ptr(v));
 }

@@ -274,6 +274,14 @@ void Lam::bindForDisplay(const gpu::Program& p) const {
     set("uLamFallbackCount", faces_[f].fallbackDone);
   }
   p.set("uLamEye", glm::vec4(light_.position, 1.0f));
+  // lamHorizonDecided's bound: how far face 0's resident eyes (the points lamHorizon counts)
+  // reach from the light's centre along each of the light's axes.
+  const glm::mat3 axes(light_.right(), light_.upOrtho(), light_.direction);
+  glm::vec3 extent(0.0f);
+  for (int i = 0; i < faces_[0].fallbackDone; ++i)
+    extent = glm::max(extent, glm::abs((faces_[0].views[faces_[0].fallback[i]].eye - light_.position) * axes));
+  p.set("uLamLightAxes", axes);
+  p.set("uLamHorizonExtent", extent);
   p.set("uLamEpsRel", config_.epsilonRel);
   glBindTextureUnit(BIND_TEX_LAM_FALLBACK, fallbackMaps_.id());
   glBindBufferBase(GL_UNIFORM_BUFFER, BIND_UBO_LAM_RESIDENT, fallbackUbo_.id());

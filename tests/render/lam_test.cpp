@@ -302,3 +302,51 @@ TEST(LamFallback, CountsExactlyThePixelsNoLayerHolds) {
 }
 
 }  // namespace penumbra::test
+
+namespace penumbra::test {
+
+// Outside every face the LAM's factor is the fraction of its resident sample points above the
+// receiver's horizon (lamHorizon): one plane test where the light's centre is farther from the
+// tangent plane than the points reach along the light's axes, the count elsewhere. A floor
+// under a 1 m rect light tilted 60 degrees from it, its lower edge `gap` metres above the floor
+// (on it, the floor would cast: shadow/shadow_region.h), with only a caster below the floor: nothing visible is shadowed and the whole light
+// is above every floor point's horizon, so the factor is exactly 1 on the floor in front of the
+// light (behind its plane, where it emits nothing, the factor is 0). The centre is >= 0.434 m from
+// the floor's plane, the resident points (inside the light, not on its edge) reach less far
+// towards it, so the plane test answers. (A receiver the light straddles casts, so a face
+// covers it: the count is for faces' edges.)
+TEST(LamHorizon, OutsideEveryFaceTheWholeLightAboveTheFloorLightsIt) {
+  constexpr int kSize = 96;
+  ensureContext();
+  for (float gap : {1e-3f, 0.05f}) {
+    scene::Scene s;
+    s.meshes.push_back(groundPlane(8.0f));
+    addCasterBelow(s);
+    scene::Light l = downRectLight(1.0f, 0.0f);
+    l.direction = glm::vec3(0.0f, -0.5f, std::sqrt(0.75f));
+    l.up = glm::vec3(0.0f, std::sqrt(0.75f), 0.5f);
+    ASSERT_TRUE(l.orthonormalize());
+    l.position.y = 0.5f * (std::abs(l.right().y) + std::abs(l.upOrtho().y)) + gap;
+    s.lights.push_back(l);
+    s.camera = topDownCamera(6.0f, 3.5f);
+    shadow::ShadowSettings st;
+    st.method = shadow::Method::kLam;
+    st.lightSamples = 16;
+    render::Renderer r(s);
+    r.setSettings(st);
+    r.renderFrame(s.camera, kSize, kSize);
+    const Image shadow = r.readShadow(), pos = r.readPositions();
+    int floor = 0, wrong = 0;
+    for (int y = 0; y < kSize; ++y)
+      for (int x = 0; x < kSize; ++x) {
+        const glm::vec3 p(pos.at(x, y, 0), pos.at(x, y, 1), pos.at(x, y, 2));
+        if (pos.at(x, y, 3) == 0.0f || glm::dot(l.direction, p - l.position) < 0.01f) continue;  // lit side only
+        ++floor;
+        wrong += shadow.at(x, y, 0) != 1.0f;
+      }
+    ASSERT_GT(floor, kSize * kSize / 3) << "gap " << gap;
+    EXPECT_EQ(wrong, 0) << "gap " << gap << ": " << writeDiagnostic("lam_horizon_outside_faces", shadow);
+  }
+}
+
+}  // namespace penumbra::test
