@@ -37,7 +37,7 @@ uniform vec4 uLamProj[MAX_LIGHT_FACES];    // P00, P11, P20, P21 of each centre 
 uniform int uLamLayers[MAX_LIGHT_FACES];   // layers in use per face
 uniform vec4 uLamEye;      // light centre
 uniform mat3 uLamLightAxes;     // the light's right, up and emitting direction (unit columns)
-uniform vec3 uLamHorizonExtent; // metres: how far face 0's resident eyes reach from uLamEye along each
+uniform vec3 uLamHorizonExtent; // metres: how far face 0's resident eyes reach from uLamEye along each axis
 uniform float uLamEpsRel;  // layer epsilon as a fraction of the centre-view depth
 layout(binding = BIND_TEX_LAM_FALLBACK) uniform sampler2DArray uLamFallback;  // the resident sample views
 // A uniform block, not a storage buffer: llvmpipe reads a uniform block at a uniform index

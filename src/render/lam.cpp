@@ -274,7 +274,7 @@ void Lam::bindForDisplay(const gpu::Program& p) const {
     set("uLamFallbackCount", faces_[f].fallbackDone);
   }
   p.set("uLamEye", glm::vec4(light_.position, 1.0f));
-  // lamHorizonDecided's bound: how far face 0's resident eyes (the points lamHorizon counts)
+  // lamHorizon's plane test: how far face 0's resident eyes (the points its loop counts)
   // reach from the light's centre along each of the light's axes.
   const glm::mat3 axes(light_.right(), light_.upOrtho(), light_.direction);
   glm::vec3 extent(0.0f);
