@@ -51,7 +51,7 @@ std::vector<int> stratifiedSubset(int n, uint32_t seed) {
 }  // namespace
 
 Lam::Lam(const scene::Light& light, const Bounds3& region, const LamConfig& config)
-    : config_(config), light_(light) {
+    : config_(config), light_(light), lightAxes_(light.right(), light.upOrtho(), light.direction) {
   const int r = config.resolution, layers = config.maxLayers;
   samples_ = scene::lightSamples(light, config.samples, config.seed);
   std::vector<shadow::LightFace> faces = config.faces;
@@ -209,6 +209,8 @@ bool Lam::build(const GpuScene& scene, int maxViews) {
         glCopyImageSubData(batch_->texture(), GL_TEXTURE_2D_ARRAY, 0, 0, 0, f.fallback[f.fallbackDone] - first,
                            fallbackMaps_.id(), GL_TEXTURE_2D_ARRAY, 0, 0, 0, f.fallbackFirst + f.fallbackDone,
                            f.resolution, f.resolution, 1);
+        if (index == 0)  // lamHorizon's points: how far they reach along the light's axes
+          horizonExtent_ = glm::max(horizonExtent_, glm::abs((f.views[f.fallback[f.fallbackDone]].eye - light_.position) * lightAxes_));
         ++f.fallbackDone;
       }
     });
@@ -274,14 +276,8 @@ void Lam::bindForDisplay(const gpu::Program& p) const {
     set("uLamFallbackCount", faces_[f].fallbackDone);
   }
   p.set("uLamEye", glm::vec4(light_.position, 1.0f));
-  // lamHorizon's plane test: how far face 0's resident eyes (the points its loop counts)
-  // reach from the light's centre along each of the light's axes.
-  const glm::mat3 axes(light_.right(), light_.upOrtho(), light_.direction);
-  glm::vec3 extent(0.0f);
-  for (int i = 0; i < faces_[0].fallbackDone; ++i)
-    extent = glm::max(extent, glm::abs((faces_[0].views[faces_[0].fallback[i]].eye - light_.position) * axes));
-  p.set("uLamLightAxes", axes);
-  p.set("uLamHorizonExtent", extent);
+  p.set("uLamLightAxes", lightAxes_);
+  p.set("uLamHorizonExtent", horizonExtent_);
   p.set("uLamEpsRel", config_.epsilonRel);
   glBindTextureUnit(BIND_TEX_LAM_FALLBACK, fallbackMaps_.id());
   glBindBufferBase(GL_UNIFORM_BUFFER, BIND_UBO_LAM_RESIDENT, fallbackUbo_.id());
