@@ -2,16 +2,21 @@
 #include "core/ray_offset.h"
 
 #include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
 
 namespace penumbra {
 
-namespace {
+float nextFloatUp(float v) {
+  if (!std::isfinite(v)) return std::nextafter(v, kInfinity);
+  if (v == 0.0f) return std::numeric_limits<float>::denorm_min();  // from +0 and -0 alike
+  const uint32_t bits = std::bit_cast<uint32_t>(v);
+  return std::bit_cast<float>(v > 0.0f ? bits + 1 : bits - 1);
+}
 
-// The float after / before v (towards +inf / -inf).
-float nextUp(float v) { return std::nextafter(v, kInfinity); }
-float nextDown(float v) { return std::nextafter(v, -kInfinity); }
-
-}  // namespace
+float nextFloatDown(float v) { return -nextFloatUp(-v); }
 
 std::optional<TriangleCrossing> crossTrianglePlane(const glm::vec3& v0, const glm::vec3& v1, const glm::vec3& v2,
                                                    const glm::dvec3& origin, const glm::dvec3& dir) {
@@ -64,7 +69,7 @@ glm::vec3 offsetRayOrigin(const glm::vec3& p, const glm::vec3& error, const glm:
     // plane; and never into the denormals, which tracers flush to 0.
     if (offset[i] == 0.0f && n[i] == 0.0f) continue;
     const bool up = offset[i] > 0.0f || (offset[i] == 0.0f && n[i] > 0.0f);
-    po[i] = up ? nextUp(po[i]) : nextDown(po[i]);
+    po[i] = up ? nextFloatUp(po[i]) : nextFloatDown(po[i]);
     if (std::abs(po[i]) < std::numeric_limits<float>::min()) po[i] = (up ? 1.0f : -1.0f) * std::numeric_limits<float>::min();
   }
   return po;

@@ -12,6 +12,11 @@ namespace penumbra {
 inline constexpr float kFloatRoundoff = 0x1p-24f;
 inline constexpr float gammaBound(int n) { return (n * kFloatRoundoff) / (1.0f - n * kFloatRoundoff); }
 
+// The float after / before v (towards +inf / -inf), as std::nextafter gives it: one step of
+// the bits for finite v, with no libm call (pbrt's NextFloatUp / NextFloatDown).
+float nextFloatUp(float v);
+float nextFloatDown(float v);
+
 // A point on a surface (metres) and a per-component bound on |stored - exact| (metres, >= 0):
 // the exact point lies in the box p +- error.
 struct SurfacePoint {

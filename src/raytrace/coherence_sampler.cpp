@@ -10,36 +10,43 @@ namespace penumbra::raytrace {
 
 namespace {
 
+// The strided candidate subsets the coherent scan rotates through from pixel to pixel, as
+// rows of cell bits: the border ring's phases and the boundary cells' phases. Built once per
+// light and shared by every tile's sampler.
+struct CandidateMasks {
+  CandidateMasks(int c, const CoherenceSettings& settings) {
+    // The border ring in walking order (bottom row, right column, top row reversed, left column
+    // reversed), so that a strided subset is spread evenly around the light; one mask per phase.
+    std::vector<int> ring;
+    if (c == 1) {
+      ring.push_back(0);
+    } else {
+      for (int x = 0; x < c; ++x) ring.push_back(x);
+      for (int y = 1; y < c; ++y) ring.push_back(c - 1 + c * y);
+      for (int x = c - 2; x >= 0; --x) ring.push_back(x + c * (c - 1));
+      for (int y = c - 2; y >= 1; --y) ring.push_back(c * y);
+    }
+    const int stride = settings.borderRule == BorderRule::kAll ? 1 : std::max(1, settings.borderStride);
+    border.assign(stride, std::vector<CellRow>(c, 0));
+    for (size_t k = 0; k < ring.size(); ++k) border[k % stride][ring[k] / c] |= CellRow(1) << (ring[k] % c);
+    // Boundary subsets: cells with (x + y + phase) % stride == 0.
+    const int bs = std::max(1, settings.boundaryStride);
+    boundary.assign(bs, std::vector<CellRow>(c, 0));
+    for (int phase = 0; phase < bs; ++phase)
+      for (int y = 0; y < c; ++y)
+        for (int x = 0; x < c; ++x)
+          if ((x + y + phase) % bs == 0) boundary[phase][y] |= CellRow(1) << x;
+  }
+  std::vector<std::vector<CellRow>> border, boundary;
+};
+
 // Scratch for one worker's run of pixels (a row or a tile). Visibility images are C rows of
 // cell bits (cell_bits.h), so prediction, boundaries and masks are a few word operations.
 class PixelSampler {
  public:
-  PixelSampler(const ShadowTracer& tracer, const LightCells& cells, const CoherenceSettings& settings)
-      : tracer_(tracer), cells_(cells), c_(cells.cells()), n_(cells.count()), vis_(c_), pred_(c_), traced_(c_),
-        above_(c_), wave_(c_), seen_(c_), contradicted_(c_), occ_(n_), targets_(n_) {
-    // The border ring in walking order (bottom row, right column, top row reversed, left column
-    // reversed), so that a strided subset is spread evenly around the light; one mask per phase.
-    std::vector<int> ring;
-    if (c_ == 1) {
-      ring.push_back(0);
-    } else {
-      for (int x = 0; x < c_; ++x) ring.push_back(x);
-      for (int y = 1; y < c_; ++y) ring.push_back(c_ - 1 + c_ * y);
-      for (int x = c_ - 2; x >= 0; --x) ring.push_back(x + c_ * (c_ - 1));
-      for (int y = c_ - 2; y >= 1; --y) ring.push_back(c_ * y);
-    }
-    const int stride = settings.borderRule == BorderRule::kAll ? 1 : std::max(1, settings.borderStride);
-    borderMasks_.assign(stride, std::vector<CellRow>(c_, 0));
-    for (size_t k = 0; k < ring.size(); ++k)
-      borderMasks_[k % stride][ring[k] / c_] |= CellRow(1) << (ring[k] % c_);
-    // Boundary subsets: cells with (x + y + phase) % stride == 0.
-    const int bs = std::max(1, settings.boundaryStride);
-    boundaryMasks_.assign(bs, std::vector<CellRow>(c_, 0));
-    for (int phase = 0; phase < bs; ++phase)
-      for (int y = 0; y < c_; ++y)
-        for (int x = 0; x < c_; ++x)
-          if ((x + y + phase) % bs == 0) boundaryMasks_[phase][y] |= CellRow(1) << x;
-  }
+  PixelSampler(const ShadowTracer& tracer, const LightCells& cells, const CandidateMasks& masks)
+      : tracer_(tracer), cells_(cells), masks_(masks), c_(cells.cells()), n_(cells.count()), vis_(c_), pred_(c_),
+        traced_(c_), above_(c_), wave_(c_), seen_(c_), contradicted_(c_), occ_(n_), targets_(n_) {}
 
   // The receiver the next full() or coherent() samples: its surface point and seen-side normal
   // (cells on or below its tangent plane are blocked by the receiver itself, with no ray) and
@@ -80,8 +87,8 @@ class PixelSampler {
     vis_ = pred_;
     std::fill(traced_.begin(), traced_.end(), 0);
     // 2. Candidates: the disagreeing cells, border cells by rule, boundary cells by stride.
-    const std::vector<CellRow>& border = borderMasks_[step % borderMasks_.size()];
-    const std::vector<CellRow>& subset = boundaryMasks_[step % boundaryMasks_.size()];
+    const std::vector<CellRow>& border = masks_.border[step % masks_.border.size()];
+    const std::vector<CellRow>& subset = masks_.boundary[step % masks_.boundary.size()];
     for (int y = 0; y < c_; ++y) wave[y] |= border[y] | (boundaryRow(pred_.data(), c_, y) & subset[y]);
     // 3. Trace the candidates as one batch, then propagate contradictions in waves: the
     // untraced 8-neighbours of a wave's contradicted cells are the next wave, until one is
@@ -134,6 +141,7 @@ class PixelSampler {
 
   const ShadowTracer& tracer_;
   const LightCells& cells_;
+  const CandidateMasks& masks_;
   const int c_, n_;
   // Rows of cell bits: visibility, prediction, cells traced so far, the cells above the
   // receiver's plane, the current wave, what it saw and which of its cells were contradicted.
@@ -141,7 +149,6 @@ class PixelSampler {
   std::vector<uint8_t> occ_;
   std::vector<glm::vec3> targets_;  // one batch's light points
   glm::vec3 origin_{0.0f};
-  std::vector<std::vector<CellRow>> borderMasks_, boundaryMasks_;
 };
 
 }  // namespace
@@ -158,6 +165,7 @@ void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Rece
   std::vector<int> rays(receivers.pixelCount(), -1);  // -1: not shaded
   std::atomic<int64_t> unblocked{0};  // shaded pixels answered by shaft culling
 
+  const CandidateMasks masks(cells.cells(), settings);
   auto covered = [&](int x, int y) { return receivers.covered[receivers.index(x, y)] != 0; };
   // One lit pixel's outputs from its visibility image and ray count.
   auto write = [&](int x, int y, const CellRow* vis, int n) {
@@ -180,7 +188,7 @@ void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Rece
     // Brute force: every cell, parallel over rows.
     parallelForWithProgress(h, [&](int y) {
       if (!receivers.traced(y)) return;
-      PixelSampler sampler(tracer, cells, settings);
+      PixelSampler sampler(tracer, cells, masks);
       for (int x = 0; x < w; ++x) {
         if (!covered(x, y)) continue;
         size_t k = receivers.index(x, y);
@@ -234,7 +242,7 @@ void sampleLight(const ShadowTracer& tracer, const LightCells& cells, const Rece
       const int x1 = std::min(x0 + t, w), y1 = std::min(y0 + t, h);
       const int tw = x1 - x0;
       const size_t n = static_cast<size_t>(cells.cells());  // words per visibility image
-      PixelSampler sampler(tracer, cells, settings);
+      PixelSampler sampler(tracer, cells, masks);
       // The shadow rays' origins of the tile's valid pixels, once for the shaft and the scan.
       std::vector<glm::vec3> rayOrigins(static_cast<size_t>(tw) * (y1 - y0));
       auto originAt = [&](int x, int y) -> glm::vec3& { return rayOrigins[(y - y0) * tw + (x - x0)]; };

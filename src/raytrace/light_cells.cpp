@@ -86,11 +86,39 @@ bool cpuHasAvx2() {
 }
 #endif
 
-std::atomic<bool> wideSums{true};
+#if defined(__x86_64__) && defined(__GNUC__)
+#define PENUMBRA_POPCNT_COUNT 1
+// The set bits of `count` rows with the POPCNT instruction, where the CPU has it (the build
+// targets baseline x86-64, where std::popcount is a dozen instructions a word: 6% of CBRT's
+// tracing work on boxes went to summarize's count).
+__attribute__((target("popcnt"))) int countCellsPopcnt(const CellRow* rows, int count) {
+  int n = 0;
+  for (int y = 0; y < count; ++y) n += __builtin_popcountll(rows[y]);
+  return n;
+}
+
+bool cpuHasPopcnt() {
+  static const bool has = __builtin_cpu_supports("popcnt");
+  return has;
+}
+#endif
+
+// false: the baseline paths only (LightCells::useCpuExtensions).
+std::atomic<bool> cpuExtensions{true};
+
+// The set bits of `count` rows of cell bits.
+int countCells(const CellRow* rows, int count) {
+#if defined(PENUMBRA_POPCNT_COUNT)
+  if (cpuHasPopcnt() && cpuExtensions.load(std::memory_order_relaxed)) return countCellsPopcnt(rows, count);
+#endif
+  int n = 0;
+  for (int y = 0; y < count; ++y) n += cellCount(rows[y]);
+  return n;
+}
 
 }  // namespace
 
-void LightCells::useWideVectors(bool enable) { wideSums = enable; }
+void LightCells::useCpuExtensions(bool enable) { cpuExtensions = enable; }
 
 LightCells::LightCells(const scene::Light& light, int cells, uint32_t seed) : light_(light), cells_(cells) {
   if (cells < 1 || cells > 64) throw InputError("light cells per side must be in [1, 64]");
@@ -167,8 +195,7 @@ void LightCells::aboveRows(const glm::vec3& p, const glm::vec3& n, CellRow* abov
 }
 
 LightCells::Summary LightCells::summarize(const glm::vec3& p, const glm::vec3& n, const CellRow* visible) const {
-  int visibleCount = 0;
-  for (int y = 0; y < cells_; ++y) visibleCount += cellCount(visible[y]);
+  const int visibleCount = countCells(visible, cells_);
   Summary s;
   s.attenuation = static_cast<float>(visibleCount) / static_cast<float>(count());
   // Weights w_c = cos_i cos_l / r^2 with d = cell point - p: cos_i = n.d / r and, every cell
@@ -180,7 +207,7 @@ LightCells::Summary LightCells::summarize(const glm::vec3& p, const glm::vec3& n
   const bool uniform = visibleCount == 0 || visibleCount == count();
   alignas(16) float sumW[kSumLanes] = {}, sumWV[kSumLanes] = {};
 #if defined(PENUMBRA_AVX2_SUMS)
-  if (cpuHasAvx2() && wideSums.load(std::memory_order_relaxed)) {
+  if (cpuHasAvx2() && cpuExtensions.load(std::memory_order_relaxed)) {
     partialSumsAvx2(xs_.data(), ys_.data(), zs_.data(), stride_, cells_, p, n, visible, uniform, sumW, sumWV);
   } else
 #endif

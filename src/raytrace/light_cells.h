@@ -46,9 +46,11 @@ class LightCells {
   Summary summarize(const glm::vec3& p, const glm::vec3& n, const CellRow* visible) const;
 
   static constexpr int kSumLanes = 16;
-  // summarize's sums go eight cells at a time where the CPU has AVX2, else four (SSE2): the
-  // same bits either way. false forces the four-wide loop (tests hold both to one formula).
-  static void useWideVectors(bool enable);
+  // summarize's sums go eight cells at a time where the CPU has AVX2, else four (SSE2), and
+  // its count of visible cells uses POPCNT where the CPU has it: the same results either way.
+  // false forces the baseline paths, the four-wide loop and the plain bit count (tests hold
+  // both to one formula).
+  static void useCpuExtensions(bool enable);
   // The fixed reduction of summarize's partial sums: lane k of four groups of four is
   // (s[k] + s[k + 8]) + (s[k + 4] + s[k + 12]), then (l0 + l2) + (l1 + l3).
   static float sumLanes(const float* s) {

@@ -4,6 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
 #include <random>
 
 namespace penumbra {
@@ -47,6 +51,26 @@ RandomTriangle randomTriangle(std::mt19937& rng) {
   if (a + c > 1.0) { a = 1.0 - a; c = 1.0 - c; }
   t.b = glm::dvec3(1.0 - a - c, a, c);
   return t;
+}
+
+// nextFloatUp / nextFloatDown are std::nextafter towards +-inf, bit for bit: at zeros of both
+// signs, denormals, the normal range's ends, infinities, and 200,000 random bit patterns (NaN
+// patterns compare as NaN).
+TEST(RayOffset, NextFloatStepsAreNextafters) {
+  const float inf = std::numeric_limits<float>::infinity();
+  auto same = [](float a, float b) { return std::bit_cast<uint32_t>(a) == std::bit_cast<uint32_t>(b) || (a != a && b != b); };
+  std::vector<float> values = {0.0f, -0.0f, std::numeric_limits<float>::denorm_min(), -std::numeric_limits<float>::denorm_min(),
+                               std::numeric_limits<float>::min(), -std::numeric_limits<float>::min(),
+                               std::numeric_limits<float>::max(), -std::numeric_limits<float>::max(), inf, -inf,
+                               1.0f, -1.0f, 2e4f, -2e4f, std::numeric_limits<float>::quiet_NaN()};
+  std::mt19937 rng(7);
+  for (int i = 0; i < 200000; ++i) values.push_back(std::bit_cast<float>(static_cast<uint32_t>(rng())));
+  int wrong = 0;
+  for (float v : values) {
+    if (!same(nextFloatUp(v), std::nextafter(v, inf))) ++wrong;
+    if (!same(nextFloatDown(v), std::nextafter(v, -inf))) ++wrong;
+  }
+  EXPECT_EQ(wrong, 0);
 }
 
 TEST(RayOffset, CrossingOfAKnownPlane) {

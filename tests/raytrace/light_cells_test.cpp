@@ -1,4 +1,4 @@
-// LightCells' vectorized per-cell loops against the plain formulas they compute: bit for bit.
+// LightCells' vectorized per-cell loops and bit counts against the plain formulas they compute: bit for bit.
 #include "raytrace/light_cells.h"
 
 #include <gtest/gtest.h>
@@ -39,7 +39,7 @@ TEST(LightCells, VectorizedLoopsMatchThePlainFormulas) {
   for (int cellsPerSide : {1, 3, 4, 7, 16, 33, 64}) {
     LightCells cells(testing::rectLight({0.0f, 2.5f, 0.0f}, {2.0f, 2.0f}), cellsPerSide, 1);
     const int c = cellsPerSide;
-    int mismatchedAbove = 0, mismatchedRatio = 0;
+    int mismatchedAbove = 0, mismatchedRatio = 0, mismatchedAttenuation = 0;
     for (int trial = 0; trial < 500; ++trial) {
       // Receivers under the light and up to its plane, normals every way (many cells grazing).
       const glm::vec3 p(2.0f * u(rng), 1.25f + 1.25f * u(rng), 2.0f * u(rng));
@@ -56,14 +56,21 @@ TEST(LightCells, VectorizedLoopsMatchThePlainFormulas) {
       if (trial % 7 == 1) std::fill(visible.begin(), visible.end(), rowMask(c));
       if (trial % 7 == 2) std::fill(visible.begin(), visible.end(), 0);
       const float plain = plainIrradianceRatio(cells, p, n, visible.data());
-      for (bool wide : {true, false}) {  // eight-wide (AVX2, where the CPU has it) and four-wide
-        LightCells::useWideVectors(wide);
-        mismatchedRatio += cells.summarize(p, n, visible.data()).irradianceRatio != plain;
+      int visibleCount = 0;
+      for (int k = 0; k < cells.count(); ++k) visibleCount += cellBit(visible.data(), c, k);
+      const float plainAttenuation = static_cast<float>(visibleCount) / static_cast<float>(cells.count());
+      // With the CPU's extensions (AVX2 sums and POPCNT, where it has them) and without.
+      for (bool extensions : {true, false}) {
+        LightCells::useCpuExtensions(extensions);
+        const LightCells::Summary s = cells.summarize(p, n, visible.data());
+        mismatchedRatio += s.irradianceRatio != plain;
+        mismatchedAttenuation += s.attenuation != plainAttenuation;
       }
-      LightCells::useWideVectors(true);
+      LightCells::useCpuExtensions(true);
     }
     EXPECT_EQ(mismatchedAbove, 0) << c << " cells per side";
     EXPECT_EQ(mismatchedRatio, 0) << c << " cells per side";
+    EXPECT_EQ(mismatchedAttenuation, 0) << c << " cells per side";
   }
 }
 
