@@ -89,8 +89,8 @@ bool cpuHasAvx2() {
 #if defined(__x86_64__) && defined(__GNUC__)
 #define PENUMBRA_POPCNT_COUNT 1
 // The set bits of `count` rows with the POPCNT instruction, where the CPU has it (the build
-// targets baseline x86-64, where std::popcount is a dozen instructions a word: 6% of CBRT's
-// tracing work on boxes went to summarize's count).
+// targets baseline x86-64, where std::popcount is a dozen instructions a word: the count took
+// 9% of the coherence sampler's instructions on boxes).
 __attribute__((target("popcnt"))) int countCellsPopcnt(const CellRow* rows, int count) {
   int n = 0;
   for (int y = 0; y < count; ++y) n += __builtin_popcountll(rows[y]);
