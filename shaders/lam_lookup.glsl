@@ -37,7 +37,7 @@ uniform vec4 uLamProj[MAX_LIGHT_FACES];    // P00, P11, P20, P21 of each centre 
 uniform int uLamLayers[MAX_LIGHT_FACES];   // layers in use per face
 uniform vec4 uLamEye;      // light centre
 uniform mat3 uLamLightAxes;     // the light's right, up and emitting direction (unit columns)
-uniform vec3 uLamHorizonExtent; // metres: how far face 0's resident eyes reach from uLamEye along each axis
+uniform vec3 uLamHorizonExtent; // metres: how far the light reaches from uLamEye along each axis (so every resident eye)
 uniform float uLamEpsRel;  // layer epsilon as a fraction of the centre-view depth
 layout(binding = BIND_TEX_LAM_FALLBACK) uniform sampler2DArray uLamFallback;  // the resident sample views
 // A uniform block, not a storage buffer: llvmpipe reads a uniform block at a uniform index
@@ -72,7 +72,7 @@ float lamDirect(vec3 p, vec3 n, int f) {
 }
 
 // Outside every face: the fraction of face 0's resident sample points above p's horizon.
-// Where the light's centre is farther from p's tangent plane than any of those points reaches
+// Where the light's centre is farther from p's tangent plane than any point of the light reaches
 // towards it (over the light's axes, each axis's extent times |n . axis|: 0 along the emitting
 // direction of a flat light), by a margin far above float rounding, every point lies on the
 // centre's side and the count is 1 or 0 without the loop, whose every iteration llvmpipe

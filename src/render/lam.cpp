@@ -51,7 +51,11 @@ std::vector<int> stratifiedSubset(int n, uint32_t seed) {
 }  // namespace
 
 Lam::Lam(const scene::Light& light, const Bounds3& region, const LamConfig& config)
-    : config_(config), light_(light), lightAxes_(light.right(), light.upOrtho(), light.direction) {
+    : config_(config),
+      light_(light),
+      lightAxes_(light.right(), light.upOrtho(), light.direction),
+      horizonExtent_(light.extentAlong(light.right()), light.extentAlong(light.upOrtho()),
+                     light.extentAlong(light.direction)) {
   const int r = config.resolution, layers = config.maxLayers;
   samples_ = scene::lightSamples(light, config.samples, config.seed);
   std::vector<shadow::LightFace> faces = config.faces;
@@ -209,8 +213,6 @@ bool Lam::build(const GpuScene& scene, int maxViews) {
         glCopyImageSubData(batch_->texture(), GL_TEXTURE_2D_ARRAY, 0, 0, 0, f.fallback[f.fallbackDone] - first,
                            fallbackMaps_.id(), GL_TEXTURE_2D_ARRAY, 0, 0, 0, f.fallbackFirst + f.fallbackDone,
                            f.resolution, f.resolution, 1);
-        if (index == 0)  // lamHorizon's points: how far they reach along the light's axes
-          horizonExtent_ = glm::max(horizonExtent_, glm::abs((f.views[f.fallback[f.fallbackDone]].eye - light_.position) * lightAxes_));
         ++f.fallbackDone;
       }
     });

@@ -111,10 +111,10 @@ class Lam {
   std::vector<glm::vec3> samples_;
   std::vector<Face> faces_;
   // lamHorizon's plane test (shaders/lam_lookup.glsl): the light's right, up and emitting
-  // direction, and how far face 0's resident eyes built so far reach from its centre along
-  // each (metres), grown as they are copied.
+  // direction, and how far the light reaches from its centre along each (metres,
+  // Light::extentAlong), which bounds every resident eye (they are points of the light).
   glm::mat3 lightAxes_;
-  glm::vec3 horizonExtent_{0.0f};
+  glm::vec3 horizonExtent_;
   gpu::Texture fallbackMaps_;  // DEPTH32F array: every face's resident views
   gpu::Buffer fallbackUbo_;    // their LightViewGpu, same order (BIND_UBO_LAM_RESIDENT's block)
   std::unique_ptr<DepthViews> batch_;
