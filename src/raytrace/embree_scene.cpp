@@ -20,6 +20,7 @@ struct EmbreeScene::Impl {
   // Copies of what shadingNormal() and surfacePoint() need, per mesh.
   std::vector<std::vector<glm::vec3>> positions, normals;
   std::vector<std::vector<uint32_t>> indices;
+  std::vector<char> doubleSided;  // per mesh: Mesh::doubleSided
   std::once_flag occludersBuilt;
   std::unique_ptr<OccluderBvh> occluders;
 
@@ -50,8 +51,10 @@ EmbreeScene::EmbreeScene(const std::vector<scene::Mesh>& meshes) : impl_(std::ma
   m.positions.resize(meshes.size());
   m.normals.resize(meshes.size());
   m.indices.resize(meshes.size());
+  m.doubleSided.resize(meshes.size());
   for (size_t mi = 0; mi < meshes.size(); ++mi) {
     const scene::Mesh& mesh = meshes[mi];
+    m.doubleSided[mi] = mesh.doubleSided;
     for (const glm::vec3& p : mesh.positions) m.bounds.extend(p);
     if (mesh.triangleCount() == 0) continue;
     for (uint32_t i : mesh.indices) PENUMBRA_CHECK(i < mesh.positions.size(), "mesh index out of range");
@@ -121,6 +124,19 @@ bool EmbreeScene::intersect(const glm::vec3& o, const glm::vec3& d, float tnear,
   hit.mesh = impl_->geometryToMesh[rh.hit.geomID];
   hit.triangle = static_cast<int>(rh.hit.primID);
   return true;
+}
+
+bool EmbreeScene::intersectSeen(const glm::vec3& o, const glm::vec3& d, float tnear, float tfar, Hit& hit) const {
+  for (int passed = 0; passed <= kMaxBackFacesPassed; ++passed) {
+    if (!intersect(o, d, tnear, tfar, hit)) return false;
+    if (hit.mesh < 0 || impl_->doubleSided[hit.mesh]) return true;
+    // The triangle's own winding decides its front: counter-clockwise seen from the eye.
+    glm::vec3 v0, v1, v2;
+    triangle(hit.mesh, hit.triangle, v0, v1, v2);
+    if (glm::dot(glm::cross(v1 - v0, v2 - v0), d) <= 0.0f) return true;
+    tnear = nextFloatUp(hit.t);  // a back face of a single-sided mesh: go on beyond it
+  }
+  return false;
 }
 
 glm::vec3 EmbreeScene::shadingNormal(const Hit& hit) const {

@@ -12,7 +12,8 @@ namespace penumbra::raytrace {
 
 // RAII over an RTCDevice and a committed RTCScene with one triangle geometry per Mesh (meshes
 // without triangles are skipped), built with RTC_SCENE_FLAG_ROBUST. Every query is const and
-// thread-safe. Units: metres, world space. Triangles are two-sided for every query.
+// thread-safe. Units: metres, world space. Triangles are two-sided for every query but
+// intersectSeen().
 class EmbreeScene {
  public:
   explicit EmbreeScene(const scene::Scene& scene);
@@ -36,6 +37,11 @@ class EmbreeScene {
   };
   // Nearest hit on origin + t * direction, t in (tnear, tfar); false if none.
   bool intersect(const glm::vec3& origin, const glm::vec3& direction, float tnear, float tfar, Hit& hit) const;
+  // The nearest hit a camera sees: as intersect(), but passing through the back faces
+  // (clockwise seen along the ray) of single-sided meshes (scene::Mesh::doubleSided false), as
+  // the rasteriser culls them; false past kMaxBackFacesPassed of them in a row.
+  bool intersectSeen(const glm::vec3& origin, const glm::vec3& direction, float tnear, float tfar, Hit& hit) const;
+  static constexpr int kMaxBackFacesPassed = 256;
   // Interpolated vertex normal at a hit (the geometric normal when the mesh has none).
   glm::vec3 shadingNormal(const Hit& hit) const;
   // The vertices of a hit's triangle (mesh, triangle as in Hit).

@@ -33,7 +33,7 @@ Receivers primaryHits(const EmbreeScene& scene, const scene::Camera& camera, int
       const CameraRay ray = cameraRay(camera, width, height, i, j);
       const glm::vec3 dir(ray.dir);
       EmbreeScene::Hit hit;
-      if (!scene.intersect(glm::vec3(ray.origin), dir, 0.0f, kInfinity, hit)) continue;
+      if (!scene.intersectSeen(glm::vec3(ray.origin), dir, 0.0f, kInfinity, hit)) continue;
       size_t k = r.index(i, j);
       SurfacePoint sp = scene.surfacePoint(hit, ray.origin, ray.dir);
       r.position[k] = sp.p;
@@ -56,7 +56,7 @@ void refineReceivers(const EmbreeScene& scene, const scene::Camera& camera, Rece
       r.error[k] = conservativeError(r.position[k]);
       const CameraRay ray = cameraRay(camera, r.width, r.height, i, j);
       EmbreeScene::Hit hit;
-      if (!scene.intersect(glm::vec3(ray.origin), glm::vec3(ray.dir), 0.0f, kInfinity, hit)) continue;
+      if (!scene.intersectSeen(glm::vec3(ray.origin), glm::vec3(ray.dir), 0.0f, kInfinity, hit)) continue;
       SurfacePoint sp = scene.surfacePoint(hit, ray.origin, ray.dir);
       const double dist = glm::length(glm::dvec3(r.position[k]) - ray.origin);
       if (glm::length(glm::dvec3(sp.p) - glm::dvec3(r.position[k])) > tolerance * dist) continue;

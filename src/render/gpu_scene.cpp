@@ -24,6 +24,7 @@ GpuScene::GpuScene(const scene::Scene& scene) : bounds_(scene.bounds()) {
     d.baseVertex = static_cast<GLint>(vertices.size());
     d.baseColor = glm::vec4(1.0f);
     d.texture = -1;
+    d.cullBackFaces = !m.doubleSided;
     if (m.material >= 0 && m.material < static_cast<int>(scene.materials.size())) {
       const scene::Material& mat = scene.materials[m.material];
       d.baseColor = mat.baseColorFactor;
@@ -87,7 +88,13 @@ void GpuScene::drawAll() const {
 
 void GpuScene::drawShaded(const gpu::Program& untextured, const gpu::Program& textured) const {
   glBindVertexArray(vao_.id());
+  glCullFace(GL_BACK);  // front faces counter-clockwise, GL's default
+  bool culling = false;
   for (const Draw& d : draws_) {
+    if (d.cullBackFaces != culling) {
+      culling = d.cullBackFaces;
+      culling ? glEnable(GL_CULL_FACE) : glDisable(GL_CULL_FACE);
+    }
     bool tex = d.texture >= 0 && d.texture < static_cast<int>(textures_.size()) && textures_[d.texture];
     const gpu::Program& prog = tex ? textured : untextured;
     prog.use();
@@ -96,6 +103,7 @@ void GpuScene::drawShaded(const gpu::Program& untextured, const gpu::Program& te
     glDrawElementsBaseVertex(GL_TRIANGLES, d.count, GL_UNSIGNED_INT,
                              reinterpret_cast<const void*>(d.firstIndex * sizeof(uint32_t)), d.baseVertex);
   }
+  glDisable(GL_CULL_FACE);
 }
 
 }  // namespace penumbra::render

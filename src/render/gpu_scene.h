@@ -16,10 +16,11 @@ class GpuScene {
 
   // Draws every mesh, setting uBaseColor and binding its texture at unit 0; meshes whose
   // material has a texture use `textured`, the rest `untextured` (both already configured
-  // with their view uniforms).
+  // with their view uniforms). Single-sided meshes (Mesh::doubleSided false) are drawn with
+  // their back faces culled, as the camera sees them.
   void drawShaded(const gpu::Program& untextured, const gpu::Program& textured) const;
   // Draws every mesh with one program and no material state (depth views, peeling): one
-  // glMultiDrawElementsBaseVertex.
+  // glMultiDrawElementsBaseVertex, both sides of every triangle (shadows are two-sided).
   void drawAll() const;
 
   bool hasTextures() const { return !textures_.empty(); }
@@ -33,6 +34,7 @@ class GpuScene {
     GLint baseVertex;
     glm::vec4 baseColor;
     int texture;  // index into textures_, or -1
+    bool cullBackFaces;  // !Mesh::doubleSided
   };
   gpu::VertexArray vao_;
   gpu::Buffer vertices_;

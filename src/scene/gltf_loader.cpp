@@ -314,6 +314,8 @@ class Flattener {
       makeFlat(mesh);
     }
     mesh.material = material(prim.material, hasUvs);
+    // glTF's default material (no material given) is single-sided too.
+    mesh.doubleSided = prim.material >= 0 && model_.materials[prim.material].doubleSided;
     scene_.meshes.push_back(std::move(mesh));
   }
 

@@ -31,6 +31,10 @@ struct Mesh {
   std::vector<glm::vec2> uvs;        // glTF convention: (0, 0) at the texture's top-left
   std::vector<uint32_t> indices;
   int material = -1;  // index into Scene::materials, or -1 for the default material
+  // false: the camera sees only the front (counter-clockwise) side, as glTF asks of a material
+  // whose doubleSided is false (its default); the rasteriser culls the back faces and camera
+  // rays pass through them. Shadows are cast by both sides either way.
+  bool doubleSided = true;
 
   size_t triangleCount() const { return indices.size() / 3; }
 };

@@ -143,6 +143,21 @@ TEST_F(GltfValidation, RepairsAndConversions) {
   EXPECT_TRUE(s.textures.empty());
 }
 
+TEST_F(GltfValidation, DoubleSidedFollowsTheMaterialAndDefaultsToOneSide) {
+  // glTF: a material is single-sided unless doubleSided is true; so is the default material.
+  EXPECT_FALSE(load(box_).meshes.at(0).doubleSided);
+  json two = box_;
+  two["materials"][0]["doubleSided"] = true;
+  EXPECT_TRUE(load(two).meshes.at(0).doubleSided);
+  json one = box_;
+  one["materials"][0]["doubleSided"] = false;
+  EXPECT_FALSE(load(one).meshes.at(0).doubleSided);
+  json none = box_;
+  none["meshes"][0]["primitives"][0].erase("material");
+  EXPECT_FALSE(load(none).meshes.at(0).doubleSided);
+  EXPECT_CONTAINS(errorAfter([](json& d) { d["materials"][0]["doubleSided"] = 1; }), "doubleSided");
+}
+
 TEST_F(GltfValidation, SixteenBitGreyTextureBecomesRgba8) {
   Image grey(2, 2, {"Y"});
   const float v[4] = {0.0f, 0.25f, 0.5f, 1.0f};
