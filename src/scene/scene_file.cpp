@@ -203,9 +203,10 @@ void readModel(const Reader& r, const json& o, const std::string& at, Scene& sce
   if (isPath && isShape) r.fail(at, "has both \"path\" and \"shape\"");
   if (!isPath && !isShape) r.fail(at, "needs \"path\" (a glTF file) or \"shape\" (\"plane\" or \"box\")");
   if (isPath)
-    r.keys(o, at, {"path", "matrix", "scale", "rotation_deg", "translation"}, {"size", "color"}, "a glTF model");
+    r.keys(o, at, {"path", "matrix", "scale", "rotation_deg", "translation", "double_sided"}, {"size", "color"},
+           "a glTF model");
   else
-    r.keys(o, at, {"shape", "size", "color", "matrix", "scale", "rotation_deg", "translation"});
+    r.keys(o, at, {"shape", "size", "color", "matrix", "scale", "rotation_deg", "translation", "double_sided"});
   glm::mat4 m = readPlacement(r, o, at);
   size_t first = scene.meshes.size();
   if (isShape) {
@@ -220,6 +221,11 @@ void readModel(const Reader& r, const json& o, const std::string& at, Scene& sce
     } catch (const InputError& e) {
       throw InputError(std::string(e.what()) + " (" + at + " of " + r.path() + ")");
     }
+  }
+  // "double_sided" overrides the shapes' default (true) and the glTF materials' doubleSided.
+  if (auto it = o.find("double_sided"); it != o.end()) {
+    const bool two = r.boolean(*it, sub(at, "double_sided"));
+    for (size_t i = first; i < scene.meshes.size(); ++i) scene.meshes[i].doubleSided = two;
   }
   for (size_t i = first; i < scene.meshes.size(); ++i) {
     const Mesh& mesh = scene.meshes[i];

@@ -341,3 +341,24 @@ TEST(SceneFileLights, ShadowModeIsReadAndCheckedPerLight) {
                   "lights[0].shadow_mode: unknown mode \"blurry\" (expected auto, soft, hard or off)");
 }
 }  // namespace penumbra::scene
+
+namespace penumbra::scene {
+namespace {
+
+TEST(SceneFile, DoubleSidedOverridesTheModelsDefault) {
+  // Shapes are double-sided, a glTF model follows its materials (BoxTextured's: one side), and
+  // "double_sided" sets every mesh of its model.
+  const std::string box = test::boxTexturedPath();
+  const Scene s = parseSceneFile(sceneText(std::string("[") + kBox + R"(, {"shape": "plane", "size": [1, 1], "double_sided": false},
+      {"path": ")" + box + R"("}, {"path": ")" + box + R"(", "double_sided": true}])"), kPath);
+  ASSERT_EQ(s.meshes.size(), 4u);
+  EXPECT_TRUE(s.meshes[0].doubleSided);
+  EXPECT_FALSE(s.meshes[1].doubleSided);
+  EXPECT_FALSE(s.meshes[2].doubleSided);
+  EXPECT_TRUE(s.meshes[3].doubleSided);
+  EXPECT_EQ(errorOf(sceneText(R"([{"shape": "box", "size": [1, 1, 1], "double_sided": 1}])")),
+            kPath + ": models[0].double_sided: expected true or false, got number");
+}
+
+}  // namespace
+}  // namespace penumbra::scene
