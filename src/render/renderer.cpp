@@ -129,7 +129,7 @@ void Renderer::setLight(int i, const scene::Light& light) {
 }
 
 shadow::PlanView Renderer::planViewOf(const scene::Camera& camera, int width, int height) const {
-  glm::vec2 nf = scene_.nearFar(camera.position);
+  const glm::vec2 nf = scene::nearFar(gpuScene_->bounds(), camera.position);  // bounds kept, not rescanned
   glm::mat4 viewProj = reversedZPerspective(camera.fovY, float(width) / float(height), nf.x, nf.y) * camera.view();
   return shadow::planView(camera, width, height, viewProj);
 }

@@ -110,8 +110,7 @@ Camera Scene::framingCamera() const {
   return cam;
 }
 
-glm::vec2 Scene::nearFar(const glm::vec3& eye) const {
-  Bounds3 b = bounds();
+glm::vec2 nearFar(const Bounds3& b, const glm::vec3& eye) {
   float radius = std::max(0.5f * b.diagonal(), 1e-6f);
   float dist = glm::length(eye - b.centre());
   float farPlane = dist + radius * 1.01f;

@@ -80,9 +80,11 @@ struct Scene {
   Bounds3 bounds() const;
   // A camera looking at the bounds from above and in front, framing them.
   Camera framingCamera() const;
-  // Near and far planes (metres) for a camera at `eye`, covering the bounds with margin.
-  glm::vec2 nearFar(const glm::vec3& eye) const;
 };
+
+// Near and far planes (metres) for a camera at `eye`, covering `bounds` (a scene's bounds())
+// with margin.
+glm::vec2 nearFar(const Bounds3& bounds, const glm::vec3& eye);
 
 // Limits past which a value is hostile or broken rather than big (docs/scene-format.md).
 constexpr double kMaxCoordinate = 1e12;  // metres: |x| of every position, light size and radius
