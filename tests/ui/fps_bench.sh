@@ -8,6 +8,8 @@
 #             precompute and rebuilds progressively (the rebuild budget per frame)
 #   idle      nothing changes: the last image and the panels are drawn again
 # Usage: tests/ui/fps_bench.sh [scene.json ...]   (default: scenes/default.json scenes/boxes.json)
+#   PHASES="orbit slider" runs only those phases (default: all four); PENUMBRA=binary picks the
+#   build, so two builds compare side by side in interleaved calls.
 # Needs xvfb-run, xdotool, python3. Prints per scene and phase the frame intervals (count x
 # median) over all frames, the frames that drew the 3-D view with a complete LAM, the frames
 # that rebuilt it, and the idle ones (no input arrived in the frame: nothing changed), each with
@@ -91,9 +93,11 @@ EOF
 }
 
 echo "penumbra view, 1280x720, panels open, LAM N=64 512^2 (defaults); $(nproc) CPU cores"
+PHASES=${PHASES:-orbit orbit-full slider idle}
+wanted() { [[ " $PHASES " == *" $1 "* ]]; }
 for s in "${scenes[@]}"; do
-  phase "$s" orbit ""
-  phase "$s" orbit-full "--set adaptive-resolution=false"
-  phase "$s" slider ""
-  phase "$s" idle ""
+  if wanted orbit; then phase "$s" orbit ""; fi
+  if wanted orbit-full; then phase "$s" orbit-full "--set adaptive-resolution=false"; fi
+  if wanted slider; then phase "$s" slider ""; fi
+  if wanted idle; then phase "$s" idle ""; fi
 done
