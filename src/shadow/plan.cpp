@@ -281,8 +281,13 @@ std::string formatPlan(const RenderPlan& plan, const scene::Scene& scene, const 
     << " meshes, " << scene.lights.size() << " lights)\n";
   o << "method: " << methodName(plan.method) << "\n";
   o << "passes:\n";
+  const auto singleSided = std::count_if(scene.meshes.begin(), scene.meshes.end(),
+                                         [](const scene::Mesh& m) { return !m.doubleSided; });
   o << "  gbuffer      every frame   position, normal, albedo of what the camera sees"
-    << (plan.texturedMaterials ? " (textured materials sample their texture)" : " (no textures sampled)") << "\n";
+    << (plan.texturedMaterials ? " (textured materials sample their texture)" : " (no textures sampled)");
+  if (singleSided > 0)
+    o << "; back faces culled on " << singleSided << " of " << scene.meshes.size() << " meshes (single-sided)";
+  o << "\n";
   for (size_t i = 0; i < plan.lights.size(); ++i) {
     const LightPlan& lp = plan.lights[i];
     o << "  light " << i << "      " << passName(lp.pass) << ": " << lp.why;

@@ -40,6 +40,15 @@ TEST(Plan, AreaLightGetsALam) {
   EXPECT_EQ(p.lights[0].samples, 64);
 }
 
+TEST(Plan, TheGbufferLineSaysWhichMeshesAreSingleSided) {
+  scene::Scene s = floorAndBox(scene::LightType::kRect);
+  const ShadowSettings st;
+  EXPECT_EQ(formatPlan(makePlan(s, st), s, st).find("back faces culled"), std::string::npos);
+  s.meshes[1].doubleSided = false;
+  EXPECT_NE(formatPlan(makePlan(s, st), s, st).find("; back faces culled on 1 of 2 meshes (single-sided)\n"),
+            std::string::npos);
+}
+
 TEST(Plan, PointLightGetsOneShadowMapAndNoLam) {
   RenderPlan p = makePlan(floorAndBox(scene::LightType::kPoint), ShadowSettings{});
   EXPECT_EQ(p.lights[0].pass, ShadowPass::kHardMap);
