@@ -130,10 +130,8 @@ bool EmbreeScene::intersectSeen(const glm::vec3& o, const glm::vec3& d, float tn
   for (int passed = 0; passed <= kMaxBackFacesPassed; ++passed) {
     if (!intersect(o, d, tnear, tfar, hit)) return false;
     if (hit.mesh < 0 || impl_->doubleSided[hit.mesh]) return true;
-    // The triangle's own winding decides its front: counter-clockwise seen from the eye.
-    glm::vec3 v0, v1, v2;
-    triangle(hit.mesh, hit.triangle, v0, v1, v2);
-    if (glm::dot(glm::cross(v1 - v0, v2 - v0), d) <= 0.0f) return true;
+    // The front is the counter-clockwise side, where the right-hand geometric normal points.
+    if (glm::dot(hit.geometricNormal, d) <= 0.0f) return true;
     tnear = nextFloatUp(hit.t);  // a back face of a single-sided mesh: go on beyond it
   }
   return false;
