@@ -261,6 +261,8 @@ void Viewer::writeStats() const {
                 {"at_this_view", info_.still.atThisView}, {"error_valid", stillErrorValid_},
                 {"error_mean", info_.still.errorMean}, {"error_max", info_.still.errorMax}};
   j["bench"] = {{"running", bench_.running()}, {"status", benchStatus_}, {"rows", bench_.results().rows.size()}};
+  j["triangles"] = r.triangleCount();
+  j["triangles_drawn"] = r.trianglesDrawn();  // the last frame's G-buffer: fewer while moving
   j["screenshots"] = screenshots_;
   j["stills_saved"] = stillsSaved_;
   nlohmann::json w = nlohmann::json::object();

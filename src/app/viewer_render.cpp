@@ -72,12 +72,17 @@ void Viewer::renderView(int fw, int fh) {
   const int rw = std::max(16, static_cast<int>(std::lround(fw * scale)));
   const int rh = std::max(16, static_cast<int>(std::lround(fh * scale)));
   if (rw != r.frameWidth() || rh != r.frameHeight()) renderDirty_ = true;
+  // Moving, as the resolution, the geometry may be coarser: by under half a pixel.
+  const float detail = s.view != ui::ViewMode::kError && adapting() ? 0.5f : 0.0f;
+  if (detail != r.geometryDetail()) renderDirty_ = true;  // at rest: the full meshes again
+  r.setGeometryDetail(detail);
   info_.renderMs = 0.0;
   info_.viewRendered = renderDirty_;
   if (!renderDirty_) return;
   Stopwatch clock;
   r.renderFrame(state_.camera, rw, rh);
   info_.renderMs = clock.elapsedMs();
+  info_.trianglesDrawn = r.trianglesDrawn();
   renderDirty_ = false;
   stillErrorStale_ = true;
 }

@@ -1,6 +1,8 @@
 // GpuScene: upload and draw.
 #include "render/gpu_scene.h"
+#include "core/error.h"
 #include "gpu/bindings.h"
+#include "scene/lod.h"
 
 namespace penumbra::render {
 
@@ -30,6 +32,7 @@ GpuScene::GpuScene(const scene::Scene& scene) : bounds_(scene.bounds()) {
       d.baseColor = mat.baseColorFactor;
       d.texture = mat.baseColorTexture;
     }
+    for (const glm::vec3& p : m.positions) d.bounds.extend(p);
     for (size_t i = 0; i < m.positions.size(); ++i) {
       Vertex v{m.positions[i], i < m.normals.size() ? m.normals[i] : glm::vec3(0, 1, 0),
                i < m.uvs.size() ? m.uvs[i] : glm::vec2(0.0f)};
@@ -86,10 +89,33 @@ void GpuScene::drawAll() const {
                                 static_cast<GLsizei>(draws_.size()), baseVertices_.data());
 }
 
-void GpuScene::drawShaded(const gpu::Program& untextured, const gpu::Program& textured) const {
+void GpuScene::buildLods(const scene::Scene& scene) {
+  if (lodsBuilt_) return;
+  lodsBuilt_ = true;
+  // The full meshes' indices again (as the constructor laid them out), then every level.
+  std::vector<uint32_t> indices;
+  for (const scene::Mesh& m : scene.meshes) indices.insert(indices.end(), m.indices.begin(), m.indices.end());
+  size_t d = 0;
+  for (const scene::Mesh& m : scene.meshes) {
+    if (m.indices.empty()) continue;
+    PENUMBRA_CHECK(d < draws_.size() && draws_[d].count == static_cast<GLsizei>(m.indices.size()),
+                   "GpuScene::buildLods: not the scene it was made from");
+    for (const scene::LodLevel& l : scene::buildLods(m, scene::lodTargetsFor(m))) {
+      draws_[d].lods.push_back({indices.size(), static_cast<GLsizei>(l.indices.size())});
+      draws_[d].lodErrors.push_back(l.errorM);
+      indices.insert(indices.end(), l.indices.begin(), l.indices.end());
+    }
+    ++d;
+  }
+  indices_ = gpu::createBuffer(static_cast<GLsizeiptr>(indices.size() * sizeof(uint32_t)), indices.data(), 0);
+  glVertexArrayElementBuffer(vao_.id(), indices_.id());
+}
+
+size_t GpuScene::drawShaded(const gpu::Program& untextured, const gpu::Program& textured, const DrawDetail& detail) const {
   glBindVertexArray(vao_.id());
   glCullFace(GL_BACK);  // front faces counter-clockwise, GL's default
   bool culling = false;
+  size_t drawn = 0;
   for (const Draw& d : draws_) {
     if (d.cullBackFaces != culling) {
       culling = d.cullBackFaces;
@@ -100,10 +126,20 @@ void GpuScene::drawShaded(const gpu::Program& untextured, const gpu::Program& te
     prog.use();
     glProgramUniform4fv(prog.id(), prog.location("uBaseColor"), 1, &d.baseColor[0]);
     if (tex) glBindTextureUnit(BIND_TEX_PASS_INPUT, textures_[d.texture].id());
-    glDrawElementsBaseVertex(GL_TRIANGLES, d.count, GL_UNSIGNED_INT,
-                             reinterpret_cast<const void*>(d.firstIndex * sizeof(uint32_t)), d.baseVertex);
+    size_t first = d.firstIndex;
+    GLsizei count = d.count;
+    if (detail.errorPerMetre > 0.0f && !d.lods.empty()) {
+      // The nearest point of the mesh's bounds to the eye: no vertex is nearer.
+      const glm::vec3 nearest = glm::clamp(detail.eye, d.bounds.lo, d.bounds.hi);
+      const int level = scene::pickLod(d.lodErrors, detail.errorPerMetre * glm::distance(detail.eye, nearest));
+      if (level >= 0) first = d.lods[level].firstIndex, count = d.lods[level].count;
+    }
+    glDrawElementsBaseVertex(GL_TRIANGLES, count, GL_UNSIGNED_INT,
+                             reinterpret_cast<const void*>(first * sizeof(uint32_t)), d.baseVertex);
+    drawn += static_cast<size_t>(count) / 3;
   }
   glDisable(GL_CULL_FACE);
+  return drawn;
 }
 
 }  // namespace penumbra::render

@@ -519,8 +519,16 @@ void Renderer::renderFrame(const scene::Camera& camera, int width, int height) {
     p->set("uViewProj", view_.viewProj);
     p->set("uEye", camera.position);
   }
+  DrawDetail detail;
+  if (detailPixels_ > 0.0f) {
+    gpuScene_->buildLods(scene_);  // once
+    // A pixel's footprint per metre of distance, at the frame's height.
+    detail.eye = camera.position;
+    detail.errorPerMetre = detailPixels_ * 2.0f * std::tan(0.5f * camera.fovY) / static_cast<float>(height);
+  }
   glEnable(GL_FRAMEBUFFER_SRGB);  // encode albedo into its sRGB target
-  gpuScene_->drawShaded(gbufferProgram_, gbufferTexturedProgram_.id() ? gbufferTexturedProgram_ : gbufferProgram_);
+  trianglesDrawn_ = gpuScene_->drawShaded(
+      gbufferProgram_, gbufferTexturedProgram_.id() ? gbufferTexturedProgram_ : gbufferProgram_, detail);
   logPass("gbuffer");
   glDisable(GL_FRAMEBUFFER_SRGB);
 

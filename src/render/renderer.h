@@ -72,6 +72,17 @@ class Renderer {
   // is one the camera's move has just added (one view voted: precompute() builds the rest).
   void renderFrame(const scene::Camera& camera, int width, int height);
 
+  // How coarse the G-buffer's geometry may be: 0 (the default, every still and headless
+  // frame) draws every mesh in full; p > 0 lets each mesh be drawn at its coarsest level of
+  // detail (scene/lod.h) whose error, seen from the camera at the frame's height in pixels,
+  // is at most p pixels (the previewer passes 0.5 while moving). Light views, the LAM and the
+  // ray tracers always use the full meshes. The levels are built on the first frame that may
+  // use them.
+  void setGeometryDetail(float pixels) { detailPixels_ = pixels; }
+  float geometryDetail() const { return detailPixels_; }
+  // Triangles the last frame's G-buffer pass drew (at most triangleCount()).
+  size_t trianglesDrawn() const { return trianglesDrawn_; }
+
   // The per-pixel path's floor: the G-buffer's targets, clears and draw calls and one shade
   // pass into the shade targets, as a shadowless frame at width x height, with a fragment
   // shader that writes constants (shaders/floor.frag). What a frame costs above it is the
@@ -172,6 +183,8 @@ class Renderer {
   std::vector<scene::Light> lights_;
   shadow::ShadowSettings settings_;
   std::unique_ptr<GpuScene> gpuScene_;
+  float detailPixels_ = 0.0f;  // setGeometryDetail
+  size_t trianglesDrawn_ = 0;
   std::vector<shadow::LightRegion> regions_;  // per light: what its views cover
   std::vector<int> lightVersion_;             // per light: setLight calls (the hard maps' key)
   int precomputeStarts_ = 0;

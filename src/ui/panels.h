@@ -55,6 +55,7 @@ struct FrameInfo {
   std::string scenePath;
   std::string loadError;      // the last failed open or reload, empty if none
   size_t triangles = 0;
+  size_t trianglesDrawn = 0;  // by the last frame's G-buffer: fewer while moving (levels of detail)
   glm::dvec3 sceneOrigin{0.0};  // world coordinates of the scene's local origin (scene::Scene::origin)
   double frameMs = 0.0;       // interval since the previous frame
   double workMs = 0.0;        // CPU time of this frame's work, swap excluded

@@ -24,7 +24,7 @@ void drawPerformancePanel(const FrameInfo& info) {
     ImGui::Text("memory: LAM %.1f MiB, fallback %.1f, build %.1f", info.lamBytes / 1048576.0,
                 info.fallbackBytes / 1048576.0, info.scratchBytes / 1048576.0);
   }
-  ImGui::Text("epsilon %.5f m, %zu triangles", info.epsilonMetres, info.triangles);
+  ImGui::Text("epsilon %.5f m, %zu of %zu triangles drawn", info.epsilonMetres, info.trianglesDrawn, info.triangles);
 }
 
 }  // namespace penumbra::ui

@@ -11,7 +11,7 @@ add_dependencies(render_test penumbra_shaders)
 # coincident surfaces, depth complexity, thin occluders, degenerate lights, determinism.
 penumbra_add_test(hard_cases_test
   SOURCES render_fixture.cpp hard_cases_common.cpp hard_cases_test.cpp hard_cases_cpu_test.cpp scenes_accuracy_test.cpp
-    horizon_test.cpp receiver_plane_test.cpp single_sided_test.cpp
+    horizon_test.cpp receiver_plane_test.cpp single_sided_test.cpp geometry_detail_test.cpp
   LIBS penumbra_render penumbra_platform penumbra_shadow penumbra_raytrace
   LABELS render)
 add_dependencies(hard_cases_test penumbra_shaders)

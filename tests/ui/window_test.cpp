@@ -178,6 +178,25 @@ TEST_F(WindowTest, MovingTheCameraRunsNoPrecomputeChangingNAndTheLightDo) {
   EXPECT_EQ(v.quit(), 0);
 }
 
+// Moving, the engine is drawn at its levels of detail (under half a pixel off), and at rest in
+// full again (Renderer::setGeometryDetail).
+TEST_F(WindowTest, WalkingThroughTheEngineDrawsFewerTrianglesAndAtRestAllOfThem) {
+  Viewer v(*x_, scene("default.json"), "--width 800 --height 600 --set light-samples=4 --set lam-size=128");
+  ASSERT_TRUE(v.hasWindow());
+  ASSERT_TRUE(v.waitFor(lamComplete, kLamWaitS));
+  ASSERT_TRUE(v.waitFrames(3, 20));
+  const size_t all = v.stats()["triangles"].get<size_t>();
+  EXPECT_GT(all, 100000u);
+  EXPECT_EQ(v.stats()["triangles_drawn"].get<size_t>(), all) << "at rest: every triangle";
+  v.xdo("keydown s");  // walk back: every frame moves
+  const bool fewer = v.waitFor([&](const Json& j) { return j["triangles_drawn"].get<size_t>() < all * 3 / 4; }, 20);
+  v.xdo("keyup s");
+  EXPECT_TRUE(fewer) << "moving drew " << v.stats()["triangles_drawn"] << " of " << all;
+  EXPECT_TRUE(v.waitFor([&](const Json& j) { return j["triangles_drawn"].get<size_t>() == all; }, 20))
+      << "at rest again: " << v.stats()["triangles_drawn"];
+  EXPECT_EQ(v.quit(), 0);
+}
+
 // The room: the previewer builds the ceiling panel's five hemicube faces and walks through the
 // room with its soft shadows, no precompute re-run by the walk.
 TEST_F(WindowTest, TheRoomBuildsItsFacesAndWalksWithoutAPrecompute) {
