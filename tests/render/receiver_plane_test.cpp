@@ -104,6 +104,29 @@ TEST(ReceiverPlane, AHugeLightsGrazingSamplesLeakLess) {
   }
 }
 
+// docs/findings/graze_close_2.json: a 0.2 x 0.1 m light 2 degrees up, 2 m from a 0.3 m box on a
+// 40 m floor, its lowest 3 cm below the floor's plane (four hemicube faces). The receiver-plane
+// test made it worse (README, "Epsilon and bias"): a floor texel spans tens of centimetres
+// there, and where its centre ray meets the floor just in front of the box the receiver's own
+// plane passes for floor the box hides. Measured: 0.0065 with the normal offset alone, 0.0084
+// with the receiver-plane test (160 x 120, N = 64, both methods). The bound holds it from
+// getting worse than that.
+TEST(ReceiverPlane, AGrazingLightBesideABoxStaysWithinItsDocumentedError) {
+  const scene::Scene s = scene::loadScene(std::string(PENUMBRA_SOURCE_DIR) + "/docs/findings/graze_close_2.json");
+  shadow::ShadowSettings r = hc::settingsFor(Method::kRaytrace);
+  r.lightCells = 16;
+  const hc::Frame ref = hc::renderAny(s, r, 160, 120);
+  for (Method m : {Method::kAccum, Method::kLam}) {
+    shadow::ShadowSettings set = hc::settingsFor(m);
+    set.lightSamples = 64;
+    const hc::Frame f = hc::renderAny(s, set, 160, 120);
+    const Errors e = against(f, ref);
+    hc::report("receiver-plane", std::string("graze_close_2 ") + hc::name(m) + ": mean |diff| against raytrace " +
+                                     std::to_string(e.mean) + ", signed " + std::to_string(e.signed_));
+    EXPECT_LE(e.mean, 0.0095) << hc::name(m) << hc::diagnose(std::string("plane_graze_") + hc::name(m), f.att, ref.att);
+  }
+}
+
 // `hard` is the shadow of the light's centre: against raytrace of the same scene with a 2 mm
 // light there, traced as a soft light with one cell (320 x 180). With the normal offset, on
 // this machine: contact 0.0014 mean, room 0.0012 (the shadows shrunk, +0.0008 and +0.0010
