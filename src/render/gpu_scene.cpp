@@ -100,7 +100,7 @@ void GpuScene::buildLods(const scene::Scene& scene) {
     if (m.indices.empty()) continue;
     PENUMBRA_CHECK(d < draws_.size() && draws_[d].count == static_cast<GLsizei>(m.indices.size()),
                    "GpuScene::buildLods: not the scene it was made from");
-    for (const scene::LodLevel& l : scene::buildLods(m, scene::lodTargetsFor(m))) {
+    for (const scene::LodLevel& l : scene::buildLods(m)) {
       draws_[d].lods.push_back({indices.size(), static_cast<GLsizei>(l.indices.size())});
       draws_[d].lodErrors.push_back(l.errorM);
       indices.insert(indices.end(), l.indices.begin(), l.indices.end());

@@ -1,7 +1,7 @@
 // Levels of detail by meshoptimizer's simplifier.
 #include "scene/lod.h"
 
-#include <algorithm>
+#include <iterator>
 #include <meshoptimizer.h>
 
 namespace penumbra::scene {
@@ -14,13 +14,7 @@ namespace {
 constexpr float kEstimateToError = 3.0f;
 }  // namespace
 
-std::vector<float> lodTargetsFor(const Mesh& mesh) {
-  if (mesh.positions.empty()) return {};
-  const float extent = meshopt_simplifyScale(&mesh.positions[0].x, mesh.positions.size(), sizeof(glm::vec3));
-  return {extent / 1024.0f, extent / 256.0f, extent / 64.0f};
-}
-
-std::vector<LodLevel> buildLods(const Mesh& mesh, const std::vector<float>& targetsM) {
+std::vector<LodLevel> buildLods(const Mesh& mesh) {
   std::vector<LodLevel> levels;
   if (mesh.indices.size() < 3 || mesh.positions.empty()) return levels;
   const float* positions = &mesh.positions[0].x;
@@ -28,12 +22,14 @@ std::vector<LodLevel> buildLods(const Mesh& mesh, const std::vector<float>& targ
   // meshoptimizer's errors are relative to this extent.
   const float scale = meshopt_simplifyScale(positions, count, sizeof(glm::vec3));
   if (!(scale > 0.0f)) return levels;
+  constexpr float kFractions[] = {1.0f / 1024.0f, 1.0f / 256.0f, 1.0f / 64.0f};
+  levels.reserve(std::size(kFractions));  // `previous` points into it
   const std::vector<uint32_t>* previous = &mesh.indices;
-  for (float target : targetsM) {
+  for (float fraction : kFractions) {
     std::vector<uint32_t> out(previous->size());
     float relError = 0.0f;
     out.resize(meshopt_simplify(out.data(), previous->data(), previous->size(), positions, count,
-                                sizeof(glm::vec3), 0, target / scale, 0, &relError));
+                                sizeof(glm::vec3), 0, fraction, 0, &relError));
     if (out.empty() || out.size() * 5 > previous->size() * 4) continue;
     // Each level starts from the one before, so its error is at most the sum of theirs.
     const float before = levels.empty() ? 0.0f : levels.back().errorM;

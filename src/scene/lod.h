@@ -17,14 +17,11 @@ struct LodLevel {
 };
 
 // The levels of `mesh` coarser than it, finest first, each simplified from the one before
-// towards the target errors `targetsM` (metres, ascending) with meshoptimizer (edge
-// collapses that keep the mesh's borders, seams and topology). A level that keeps more than
-// 80% of the previous one's triangles is left out: drawing it saves too little. Empty for a
-// mesh that does not simplify (a box, a quad).
-std::vector<LodLevel> buildLods(const Mesh& mesh, const std::vector<float>& targetsM);
-
-// The targets buildLods is given for a mesh: 1/1024, 1/256 and 1/64 of its largest extent.
-std::vector<float> lodTargetsFor(const Mesh& mesh);
+// with meshoptimizer (edge collapses that keep the mesh's borders, seams and topology) towards
+// 1/1024, 1/256 and 1/64 of the mesh's largest extent. A level that keeps more than 80% of
+// the previous one's triangles is left out: drawing it saves too little. Empty for a mesh
+// that does not simplify (a box, a quad).
+std::vector<LodLevel> buildLods(const Mesh& mesh);
 
 // The coarsest of the levels with errors `errorsM` (metres, ascending) whose error is at most
 // maxErrorM; -1 for the full mesh (maxErrorM below every level's, or no levels).

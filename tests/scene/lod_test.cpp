@@ -143,7 +143,7 @@ size_t openEdges(const Mesh& m, const std::vector<uint32_t>& indices) {
 }
 
 void expectLevelsHold(const Mesh& m, const char* what) {
-  const std::vector<LodLevel> levels = buildLods(m, lodTargetsFor(m));
+  const std::vector<LodLevel> levels = buildLods(m);
   ASSERT_FALSE(levels.empty()) << what << ": a finely cut mesh simplifies";
   size_t before = m.triangleCount();
   float errorBefore = 0.0f;
@@ -174,8 +174,8 @@ TEST(Lod, EachLevelsSurfaceLiesWithinItsStatedErrorOfACylinderWithHardEdges) {
 }
 
 TEST(Lod, FlatShapesHaveNoCoarserLevels) {
-  EXPECT_TRUE(buildLods(makeBox({1, 2, 3}), lodTargetsFor(makeBox({1, 2, 3}))).empty());
-  EXPECT_TRUE(buildLods(makePlane(6, 6), lodTargetsFor(makePlane(6, 6))).empty());
+  EXPECT_TRUE(buildLods(makeBox({1, 2, 3})).empty());
+  EXPECT_TRUE(buildLods(makePlane(6, 6)).empty());
 }
 
 TEST(Lod, PickTakesTheCoarsestLevelWithinTheError) {
@@ -192,7 +192,7 @@ TEST(Lod, TheEngineKeepsItsVerticesAndLosesMostTrianglesAtItsCoarsestLevels) {
   const Scene s = loadSceneFile(test::sceneFile("default.json"));
   size_t full = 0, coarsest = 0;
   for (const Mesh& m : s.meshes) {
-    const std::vector<LodLevel> levels = buildLods(m, lodTargetsFor(m));
+    const std::vector<LodLevel> levels = buildLods(m);
     full += m.triangleCount();
     coarsest += levels.empty() ? m.triangleCount() : levels.back().indices.size() / 3;
     std::set<uint32_t> used(m.indices.begin(), m.indices.end());
@@ -214,7 +214,7 @@ TEST(Lod, TheEnginesMeshesLevelsLieWithinTheirStatedErrors) {
   ASSERT_GE(meshes.size(), 3u);
   for (int i = 0; i < 3; ++i) {
     const Mesh& m = *meshes[i];
-    for (const LodLevel& l : buildLods(m, lodTargetsFor(m))) {
+    for (const LodLevel& l : buildLods(m)) {
       const double measured = trueError(m, l.indices);
       std::printf("[lod] engine mesh %s: %zu -> %zu triangles, stated %.5f m, measured %.5f m\n", m.name.c_str(),
                   m.triangleCount(), l.indices.size() / 3, l.errorM, measured);
