@@ -5,6 +5,8 @@
 // toward light: the tests hold the mean error and its sign.
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include "hard_cases_common.h"
 #include "scene/load.h"
 #include "scene/scene_file.h"
@@ -79,6 +81,24 @@ TEST(ReceiverPlane, ContactShadowsDoNotLeak) {
   }
 }
 
+// `accum` and `lam` (N = 64) against `raytrace` (K = 16) on `s` at 160 x 120, each reported as
+// `what` and handed to `check` with its errors, its frame and the reference's.
+void forSampledMethods(const scene::Scene& s, const std::string& what,
+                       const std::function<void(Method, const Errors&, const hc::Frame&, const hc::Frame&)>& check) {
+  shadow::ShadowSettings r = hc::settingsFor(Method::kRaytrace);
+  r.lightCells = 16;
+  const hc::Frame ref = hc::renderAny(s, r, 160, 120);
+  for (Method m : {Method::kAccum, Method::kLam}) {
+    shadow::ShadowSettings set = hc::settingsFor(m);
+    set.lightSamples = 64;
+    const hc::Frame f = hc::renderAny(s, set, 160, 120);
+    const Errors e = against(f, ref);
+    hc::report("receiver-plane", what + " " + hc::name(m) + ": mean |diff| against raytrace " +
+                                     std::to_string(e.mean) + ", signed " + std::to_string(e.signed_));
+    check(m, e, f, ref);
+  }
+}
+
 // A 30 m light 1.5 m above a floor with a 0.4 m box (five hemicube faces; docs/findings/
 // huge_light_close.json is the 100 m version): its samples far out see the floor a few degrees
 // up, where one footprint of offset shortened the box's shadows by metres. Before: accum and
@@ -89,19 +109,10 @@ TEST(ReceiverPlane, AHugeLightsGrazingSamplesLeakLess) {
     "lights": [{"type": "rect", "position": [0, 1.5, 0], "direction": [0, -1, 0], "up": [0, 0, -1], "size": [30, 30]}],
     "camera": {"position": [2.5, 2.0, 2.5], "target": [0.3, 0, 0], "fov_y_deg": 50}})",
                                                "huge.json");
-  shadow::ShadowSettings r = hc::settingsFor(Method::kRaytrace);
-  r.lightCells = 16;
-  const hc::Frame ref = hc::renderAny(s, r, 160, 120);
-  for (Method m : {Method::kAccum, Method::kLam}) {
-    shadow::ShadowSettings set = hc::settingsFor(m);
-    set.lightSamples = 64;
-    const hc::Frame f = hc::renderAny(s, set, 160, 120);
-    const Errors e = against(f, ref);
-    hc::report("receiver-plane", std::string("30 m light ") + hc::name(m) + ": mean |diff| against raytrace " +
-                                     std::to_string(e.mean) + ", signed " + std::to_string(e.signed_));
+  forSampledMethods(s, "30 m light", [](Method m, const Errors& e, const hc::Frame& f, const hc::Frame& ref) {
     EXPECT_LE(e.signed_, 0.030) << hc::name(m) << hc::diagnose(std::string("plane_huge_") + hc::name(m), f.att, ref.att);
     EXPECT_LE(e.mean, 0.033) << hc::name(m);
-  }
+  });
 }
 
 // docs/findings/graze_close_2.json: a 0.2 x 0.1 m light 2 degrees up, 2 m from a 0.3 m box on a
@@ -113,18 +124,9 @@ TEST(ReceiverPlane, AHugeLightsGrazingSamplesLeakLess) {
 // getting worse than that.
 TEST(ReceiverPlane, AGrazingLightBesideABoxStaysWithinItsDocumentedError) {
   const scene::Scene s = scene::loadScene(std::string(PENUMBRA_SOURCE_DIR) + "/docs/findings/graze_close_2.json");
-  shadow::ShadowSettings r = hc::settingsFor(Method::kRaytrace);
-  r.lightCells = 16;
-  const hc::Frame ref = hc::renderAny(s, r, 160, 120);
-  for (Method m : {Method::kAccum, Method::kLam}) {
-    shadow::ShadowSettings set = hc::settingsFor(m);
-    set.lightSamples = 64;
-    const hc::Frame f = hc::renderAny(s, set, 160, 120);
-    const Errors e = against(f, ref);
-    hc::report("receiver-plane", std::string("graze_close_2 ") + hc::name(m) + ": mean |diff| against raytrace " +
-                                     std::to_string(e.mean) + ", signed " + std::to_string(e.signed_));
+  forSampledMethods(s, "graze_close_2", [](Method m, const Errors& e, const hc::Frame& f, const hc::Frame& ref) {
     EXPECT_LE(e.mean, 0.0095) << hc::name(m) << hc::diagnose(std::string("plane_graze_") + hc::name(m), f.att, ref.att);
-  }
+  });
 }
 
 // `hard` is the shadow of the light's centre: against raytrace of the same scene with a 2 mm
