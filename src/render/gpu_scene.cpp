@@ -92,22 +92,28 @@ void GpuScene::drawAll() const {
 void GpuScene::buildLods(const scene::Scene& scene) {
   if (lodsBuilt_) return;
   lodsBuilt_ = true;
-  // The full meshes' indices again (as the constructor laid them out), then every level.
-  std::vector<uint32_t> indices;
-  for (const scene::Mesh& m : scene.meshes) indices.insert(indices.end(), m.indices.begin(), m.indices.end());
+  // The levels go after the full meshes' indices, which stay where the draws find them.
+  const size_t full = draws_.empty() ? 0 : draws_.back().firstIndex + draws_.back().count;
+  std::vector<uint32_t> levels;
   size_t d = 0;
   for (const scene::Mesh& m : scene.meshes) {
     if (m.indices.empty()) continue;
     PENUMBRA_CHECK(d < draws_.size() && draws_[d].count == static_cast<GLsizei>(m.indices.size()),
                    "GpuScene::buildLods: not the scene it was made from");
     for (const scene::LodLevel& l : scene::buildLods(m)) {
-      draws_[d].lods.push_back({indices.size(), static_cast<GLsizei>(l.indices.size())});
+      draws_[d].lods.push_back({full + levels.size(), static_cast<GLsizei>(l.indices.size())});
       draws_[d].lodErrors.push_back(l.errorM);
-      indices.insert(indices.end(), l.indices.begin(), l.indices.end());
+      levels.insert(levels.end(), l.indices.begin(), l.indices.end());
     }
     ++d;
   }
-  indices_ = gpu::createBuffer(static_cast<GLsizeiptr>(indices.size() * sizeof(uint32_t)), indices.data(), 0);
+  if (levels.empty()) return;
+  // One buffer for both: the full indices copied on the GPU, the levels uploaded after them.
+  gpu::Buffer indices = gpu::createBuffer(static_cast<GLsizeiptr>((full + levels.size()) * sizeof(uint32_t)), nullptr);
+  glCopyNamedBufferSubData(indices_.id(), indices.id(), 0, 0, static_cast<GLsizeiptr>(full * sizeof(uint32_t)));
+  glNamedBufferSubData(indices.id(), static_cast<GLintptr>(full * sizeof(uint32_t)),
+                       static_cast<GLsizeiptr>(levels.size() * sizeof(uint32_t)), levels.data());
+  indices_ = std::move(indices);
   glVertexArrayElementBuffer(vao_.id(), indices_.id());
 }
 
