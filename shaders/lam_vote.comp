@@ -4,6 +4,11 @@
 // cos_i cos_l / r^2 at the entry (irradiance weighting). Runs per batch of views so memory
 // stays bounded and the previewer can rebuild progressively. Each entry is a surfel:
 // (depth, sum w V, sum w, packed normal in the centre's view space).
+// A light split into faces: each face's layers take its own views' votes. With POINT_FACES
+// (shadow::votesFromPointFaces) a batch of one face's views votes into every face's layers
+// (within Lam's rectangles), and a layer point takes the vote of each light point from which
+// that face's cone holds it (votesFor, light_views.glsl: the views are fitted to those cones),
+// or, where no face of the plan's does, of its own face's view.
 #include "common.glsl"
 #include "light_views.glsl"
 #include "sample_views.glsl"
@@ -25,12 +30,15 @@ uniform float uBiasRel;
 uniform int uWeighted;     // 1: irradiance weighting
 uniform vec3 uLightDir;
 uniform int uSliceFirst;   // the face's first slice in uPeel and uLamImage
-uniform int uGeneral;      // 1: the face's eyes are off its view plane (a side face): test each
-                           // view through its own matrix, not the shared-frame shortcut
+uniform int uGeneral;      // 1: the batch face's eyes are off its view plane (a side face): test
+                           // each view through its own matrix, not the shared-frame shortcut
+uniform ivec4 uTexelRect;  // the texels [x0, x1) x [y0, y1) the batch's votes may reach (Lam::voteRects_)
+uniform int uViewFace;     // the face whose views the batch holds
+uniform int uOwnFace;      // the face whose layers these are
 
 void main() {
-  ivec2 t = ivec2(gl_GlobalInvocationID.xy);
-  if (t.x >= uResolution || t.y >= uResolution) return;
+  ivec2 t = ivec2(gl_GlobalInvocationID.xy) + uTexelRect.xy;
+  if (t.x >= uTexelRect.z || t.y >= uTexelRect.w) return;
   vec2 ndc = (vec2(t) + 0.5) / float(uResolution) * 2.0 - 1.0;
   for (int k = 0; k < uLayers; ++k) {
     vec4 e = texelFetch(uPeel, ivec3(t, uSliceFirst + k), 0);
@@ -41,21 +49,38 @@ void main() {
                    d * (ndc.y + uCentreProj.w) / uCentreProj.y, -d);
     vec3 p = (uCentreInvView * vec4(pv, 1.0)).xyz;
     vec3 n = e.yzw;
+#ifdef POINT_FACES
+    const vec3 q = ownFrame(p);
+    const int kind = uKindOfFace[uViewFace];
+    if (uViewFace != uOwnFace && !mayHold(kind, q)) continue;  // no vote of this batch's
+    const bool every = surelyHolds(kind, q);  // every vote of this batch's
+#define TAKES_VOTE(eye) (every || votesFor(uViewFace, uOwnFace, ownFrame(eye), q))
+#else
+#define TAKES_VOTE(eye) true
+#endif
     ivec3 slot = ivec3(t, uSliceFirst + k);
     vec4 acc = imageLoad(uLamImage, slot);
     acc.x = d;
     acc.w = packNormal(mat3(uCentreView) * n);  // the entry's normal in the centre's view space
+    // Three loops, not one with the choices inside it: llvmpipe pays for both sides of a
+    // branch in a loop, uniform or not.
     if (uGeneral == 0) {
       LightViewGpu v0 = views[uViewFirst];
       SampleReceiver r = sampleReceiver(p, n, kNormalOffsetTexels * texelFootprint(v0, viewDepth(v0, p)), uBiasRel);
       if (uWeighted == 0) {
-        float lit = 0.0;
-        for (int i = 0; i < uViewCount; ++i) lit += sampleLit(uViewFirst + i, r, uViewMaps, i);
+        float lit = 0.0, count = 0.0;
+        for (int i = 0; i < uViewCount; ++i) {
+          if (!TAKES_VOTE(views[uViewFirst + i].eye.xyz)) continue;  // another face's vote
+          lit += sampleLit(uViewFirst + i, r, uViewMaps, i);
+          count += 1.0;
+        }
         acc.y += lit;
-        acc.z += float(uViewCount);
+        acc.z += count;
       } else {
         for (int i = 0; i < uViewCount; ++i) {
-          float w = sampleWeight(views[uViewFirst + i].eye.xyz, p, n, uLightDir);
+          vec3 eye = views[uViewFirst + i].eye.xyz;
+          if (!TAKES_VOTE(eye)) continue;
+          float w = sampleWeight(eye, p, n, uLightDir);
           acc.y += w * sampleLit(uViewFirst + i, r, uViewMaps, i);
           acc.z += w;
         }
@@ -63,6 +88,7 @@ void main() {
     } else {
       for (int i = 0; i < uViewCount; ++i) {
         LightViewGpu v = views[uViewFirst + i];
+        if (!TAKES_VOTE(v.eye.xyz)) continue;
         float w = uWeighted == 0 ? 1.0 : sampleWeight(v.eye.xyz, p, n, uLightDir);
         acc.y += w * viewLit(v, uViewMaps, i, p, n, uBiasRel);
         acc.z += w;

@@ -60,6 +60,76 @@ void planeTangents(vec3 n, float span, out vec3 t1, out vec3 t2) {
 // their projected offsets stay far above float rounding.
 const float kPlaneSpan = 0.05;
 
+// Which of a light's hemicube faces (shadow::hemicubeFaces) holds a point from a light point,
+// as the votes take it (render::FaceOwners): the light's centre and frame (right, up,
+// direction), its half extents along right and up, the plan's index of each face kind (front,
+// right, left, up, down; -1 where the plan left it out) and the kind of each of the plan's
+// faces, and the plan's face count (1: one face, nothing to choose).
+uniform vec3 uOwnCentre;
+uniform vec3 uOwnRight;
+uniform vec3 uOwnUp;
+uniform vec3 uOwnDir;
+uniform vec2 uOwnHalf;
+uniform int uFaceOfKind[5];
+uniform int uKindOfFace[MAX_LIGHT_FACES];
+uniform int uConeFaces;
+
+// p - uOwnCentre in the light's frame (right, up, direction).
+vec3 ownFrame(vec3 p) {
+  vec3 q = p - uOwnCentre;
+  return vec3(dot(uOwnRight, q), dot(uOwnUp, q), dot(uOwnDir, q));
+}
+
+// The face kind whose cone holds direction d (light frame), as the cube map picks it: the front
+// where d.z >= |d.x| and |d.y| (ties to it), else right or left where |d.x| >= |d.y|, else up or
+// down; 5 behind the light's plane (no face's).
+int kindOf(vec3 d) {
+  float ax = abs(d.x), ay = abs(d.y);
+  if (d.z < 0.0) return 5;
+  if (d.z >= max(ax, ay)) return 0;
+  if (ax >= ay) return d.x >= 0.0 ? 1 : 2;
+  return d.y >= 0.0 ? 3 : 4;
+}
+
+// Whether the plan's face `face` takes the vote of the light point at `eye` (light frame, on
+// the light's plane) for the point at q (light frame): it holds q's direction from there, or
+// the plan has no face that does and `face` is `own` (the face holding q from the centre). The
+// sample views are fitted to these cones (shadow::fitSampleViews), so the owner's view holds q.
+bool votesFor(int face, int own, vec3 eye, vec3 q) {
+  int kind = kindOf(q - eye);
+  int owner = kind < 5 ? uFaceOfKind[kind] : -1;
+  return (owner < 0 ? own : owner) == face;
+}
+
+// Over every light point (the rectangle of half extents uOwnHalf around the centre), the
+// ranges of q - eye: x in [q.x - h.x, q.x + h.x], y likewise, z = q.z. mayHold: some light
+// point's direction to q may be in face `kind`'s cone; surelyHolds: every one's is, by more
+// than a rounding margin. Cheap tests before the per-point votesFor.
+bool mayHold(int kind, vec3 q) {
+  vec2 h = uOwnHalf;
+  float lx = max(abs(q.x) - h.x, 0.0), ly = max(abs(q.y) - h.y, 0.0);  // least |x|, |y|
+  if (kind == 0) return q.z >= max(lx, ly);
+  if (kind == 1 || kind == 2) {
+    float x = (kind == 1 ? q.x : -q.x) + h.x;  // greatest x toward the face
+    return q.z >= 0.0 && x >= q.z && x >= ly;
+  }
+  float y = (kind == 3 ? q.y : -q.y) + h.y;
+  return q.z >= 0.0 && y >= q.z && y >= lx;
+}
+bool surelyHolds(int kind, vec3 q) {
+  vec2 h = uOwnHalf;
+  vec3 c = abs(uOwnCentre);  // q and the eyes carry the rounding of world coordinates this large
+  float m = 1e-4 * (abs(q.x) + abs(q.y) + abs(q.z) + h.x + h.y) + 1e-6 * max(c.x, max(c.y, c.z));
+  float gx = abs(q.x) + h.x + m, gy = abs(q.y) + h.y + m;  // greatest |x|, |y|
+  if (kind == 0) return q.z >= max(gx, gy);
+  if (kind == 1 || kind == 2) {
+    float x = (kind == 1 ? q.x : -q.x) - h.x - m;  // least x toward the face
+    return q.z > m && x > q.z && x > gy;
+  }
+  float y = (kind == 3 ? q.y : -q.y) - h.y - m;
+  return q.z > m && y > q.z && y > gx;
+}
+
 // True when p is in front of view v's eye and inside its window: the test that picks which of
 // a light's faces holds a point (each face's centre view covers the directions it owns).
 bool inWindow(LightViewGpu v, vec3 p) {

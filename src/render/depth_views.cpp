@@ -80,4 +80,32 @@ void SampleViewsUniforms::bind(const gpu::Program& p) const {
   p.set("uSampleRes", resolution_);
 }
 
+FaceOwners::FaceOwners(const scene::Light& light, const std::vector<shadow::LightFace>& faces)
+    : centre_(light.position), faces_(static_cast<int>(faces.size())) {
+  PENUMBRA_CHECK(faces.size() <= MAX_LIGHT_FACES, "at most MAX_LIGHT_FACES faces");
+  if (faces.size() <= 1) return;  // nothing to choose
+  right_ = light.right();
+  up_ = light.upOrtho();
+  dir_ = light.direction;
+  half_ = glm::vec2(light.extentAlong(right_), light.extentAlong(up_));
+  for (size_t f = 0; f < faces.size(); ++f) {
+    // The order of shadow::FaceKind after kSingle: front, right, left, up, down.
+    const int kind = static_cast<int>(faces[f].kind) - static_cast<int>(shadow::FaceKind::kFront);
+    PENUMBRA_CHECK(kind >= 0 && kind < 5, "several faces are a hemicube's");
+    faceOfKind_[kind] = static_cast<int>(f);
+    kindOfFace_[f] = kind;
+  }
+}
+
+void FaceOwners::apply(const gpu::Program& program) const {
+  program.set("uOwnCentre", centre_);
+  program.set("uOwnRight", right_);
+  program.set("uOwnUp", up_);
+  program.set("uOwnDir", dir_);
+  program.set("uOwnHalf", half_);
+  glProgramUniform1iv(program.id(), program.location("uFaceOfKind"), 5, faceOfKind_);
+  glProgramUniform1iv(program.id(), program.location("uKindOfFace"), MAX_LIGHT_FACES, kindOfFace_);
+  program.set("uConeFaces", faces_);
+}
+
 }  // namespace penumbra::render

@@ -3,6 +3,7 @@
 #pragma once
 #include <vector>
 
+#include "gpu/bindings.h"
 #include "gpu/program.h"
 #include "gpu/resources.h"
 #include "render/gpu_layouts.h"
@@ -54,6 +55,24 @@ class SampleViewsUniforms {
   glm::mat4 frame_{1.0f};
   glm::vec4 proj_{0.0f};
   float resolution_ = 0.0f;
+};
+
+// Which of a light's hemicube faces takes a light point's vote for a point, as the vote passes
+// read it (shaders/light_views.glsl votesFor, mayHold, surelyHolds): the light's centre, frame
+// and half extents, and the plan's index of each face kind. At most MAX_LIGHT_FACES faces.
+class FaceOwners {
+ public:
+  FaceOwners() = default;
+  FaceOwners(const scene::Light& light, const std::vector<shadow::LightFace>& faces);
+  // Sets the uOwn* uniforms, uFaceOfKind, uKindOfFace and uConeFaces on `program`.
+  void apply(const gpu::Program& program) const;
+
+ private:
+  glm::vec3 centre_{0.0f}, right_{1, 0, 0}, up_{0, 1, 0}, dir_{0, 0, 1};
+  glm::vec2 half_{0.0f};
+  int faceOfKind_[5] = {-1, -1, -1, -1, -1};
+  int kindOfFace_[MAX_LIGHT_FACES] = {};
+  int faces_ = 0;
 };
 
 }  // namespace penumbra::render

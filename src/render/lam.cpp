@@ -72,7 +72,7 @@ Lam::Lam(const scene::Light& light, const Bounds3& region, const LamConfig& conf
     f.resolution = config.faceResolutions.empty() ? r : config.faceResolutions[i];
     PENUMBRA_CHECK(f.resolution >= 1 && f.resolution <= r, "a face's resolution is at most the LAM's");
     f.centre = shadow::fitLightView(light, lf, light.position, region, f.resolution);
-    f.views = shadow::fitLightViews(light, lf, samples_, region, f.resolution);
+    f.views = shadow::fitSampleViews(light, faces, i, samples_, region, config.regionParts, f.resolution, config.pointFaces);
     DepthViews::uploadViews(f.viewsSsbo, f.views);
     if (shadow::eyesOnViewPlane(lf))
       f.uniforms = std::make_unique<SampleViewsUniforms>(f.views, light.position);
@@ -82,6 +82,26 @@ Lam::Lam(const scene::Light& light, const Bounds3& region, const LamConfig& conf
     faces_.push_back(std::move(f));
   }
   const int faceCount = static_cast<int>(faces_.size());
+  const std::vector<Bounds3> boxes = config.regionParts.empty() ? std::vector<Bounds3>{region} : config.regionParts;
+  for (const Face& f : faces_)
+    for (const Face& g : faces_) {
+      const int res = f.resolution;
+      glm::ivec4 rect(0, 0, res, res);
+      if (&f != &g && !config.pointFaces) {
+        rect = glm::ivec4(0);  // each face's layers take its own views' votes
+      } else if (&f != &g) {
+        glm::vec2 lo(kInfinity), hi(-kInfinity);
+        for (const glm::vec3& p : shadow::crossFacePoints(light, f.centre, g.face.kind, boxes, region.diagonal())) {
+          const glm::vec4 c = f.centre.viewProj * glm::vec4(p, 1.0f);
+          const glm::vec2 t = (glm::vec2(c) / c.w * 0.5f + 0.5f) * static_cast<float>(res);
+          lo = glm::min(lo, t), hi = glm::max(hi, t);
+        }
+        // A texel of margin each side; nothing: an empty rectangle.
+        rect = lo.x > hi.x ? glm::ivec4(0)
+                           : glm::clamp(glm::ivec4(glm::floor(lo) - 1.0f, glm::ceil(hi) + 1.0f), glm::ivec4(0), glm::ivec4(res));
+      }
+      voteRects_.push_back(rect);
+    }
   DepthViews::uploadViews(fallbackUbo_, resident, MAX_LAM_RESIDENT);
   fallbackMaps_ = gpu::createTexture2DArray(GL_DEPTH_COMPONENT32F, r, r, static_cast<int>(resident.size()));
   batch_ = std::make_unique<DepthViews>(r, std::min(kBatch, config.samples));
@@ -96,7 +116,9 @@ Lam::Lam(const scene::Light& light, const Bounds3& region, const LamConfig& conf
   fbo_ = gpu::Framebuffer(fbo);
   glNamedFramebufferTexture(fbo, GL_DEPTH_ATTACHMENT, peelDepth_.id(), 0);
   peelProgram_ = gpu::Program::graphics("mesh.vert", "lam_peel.frag");
-  voteProgram_ = gpu::Program::compute("lam_vote.comp");
+  voteProgram_ = gpu::Program::compute("lam_vote.comp", config.pointFaces ? std::vector<std::string>{"POINT_FACES"}
+                                                                          : std::vector<std::string>{});
+  FaceOwners(light, faces).apply(voteProgram_);
   finalizeProgram_ = gpu::Program::compute("lam_finalize.comp");
   const std::vector<std::string> faceDefine = {"LAM_FACES " + std::to_string(faceCount)};
   displayProgram_ = gpu::Program::compute("lam_shadow.comp", faceDefine);
@@ -167,8 +189,12 @@ void Lam::peel(const GpuScene& scene, Face& f, int index) {
   for (const Face& g : faces_) stats_.layersUsed = std::max(stats_.layersUsed, g.layersUsed);
 }
 
-void Lam::vote(Face& f, int index, int first, int count) {
+bool Lam::vote(int index, int viewFace, int first, int count) {
+  const Face& f = faces_[index];
+  const Face& views = faces_[viewFace];
   const int r = f.resolution;
+  const glm::ivec4 rect = voteRects_[static_cast<size_t>(index) * faces_.size() + viewFace];
+  if (rect.z <= rect.x || rect.w <= rect.y) return false;  // these views take none of the face's votes
   const gpu::Program& p = voteProgram_;
   p.set("uCentreInvView", glm::inverse(f.centre.view));
   p.set("uCentreView", f.centre.view);
@@ -181,15 +207,19 @@ void Lam::vote(Face& f, int index, int first, int count) {
   p.set("uWeighted", config_.weighted ? 1 : 0);
   p.set("uLightDir", light_.direction);
   p.set("uSliceFirst", index * config_.maxLayers);
-  p.set("uGeneral", f.uniforms ? 0 : 1);
-  if (f.uniforms) f.uniforms->bind(p);
+  glProgramUniform4i(p.id(), p.location("uTexelRect"), rect.x, rect.y, rect.z, rect.w);
+  p.set("uViewFace", viewFace);
+  p.set("uOwnFace", index);
+  p.set("uGeneral", views.uniforms ? 0 : 1);
+  if (views.uniforms) views.uniforms->bind(p);
   p.use();
   glBindTextureUnit(BIND_TEX_PASS_INPUT, peel_.id());
   glBindTextureUnit(BIND_TEX_VIEW_MAPS, batch_->texture());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BIND_SSBO_VIEWS, f.viewsSsbo.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BIND_SSBO_VIEWS, views.viewsSsbo.id());
   glBindImageTexture(BIND_IMAGE_OUTPUT, lam_.id(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_RGBA32F);
-  glDispatchCompute((r + 7) / 8, (r + 7) / 8, 1);
+  glDispatchCompute((rect.z - rect.x + 7) / 8, (rect.w - rect.y + 7) / 8, 1);
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+  return true;
 }
 
 bool Lam::build(const GpuScene& scene, int maxViews) {
@@ -202,8 +232,11 @@ bool Lam::build(const GpuScene& scene, int maxViews) {
     for (int i = 1; i < faceCount(); ++i)
       if (faces_[i].viewsDone < faces_[index].viewsDone) index = i;
     Face& f = faces_[index];
-    if (!f.peeled) stats_.mergeMs += gpu::timeGpuMs([&] { peel(scene, f, index); });
-    touched[index] = 1;
+    // The face's layers before its votes; with votes from each light point's faces, every
+    // face's, since a batch of one face's views votes into all of them.
+    for (int i = 0; i < faceCount(); ++i)
+      if (!faces_[i].peeled && (i == index || config_.pointFaces))
+        stats_.mergeMs += gpu::timeGpuMs([&] { peel(scene, faces_[i], i); });
     const int first = f.viewsDone;
     const int count = std::min({batch_->capacity(), config_.samples - first, budget});
     stats_.viewsMs += gpu::timeGpuMs([&] {
@@ -216,7 +249,10 @@ bool Lam::build(const GpuScene& scene, int maxViews) {
         ++f.fallbackDone;
       }
     });
-    stats_.mergeMs += gpu::timeGpuMs([&] { vote(f, index, first, count); });
+    stats_.mergeMs += gpu::timeGpuMs([&] {
+      for (int i = 0; i < faceCount(); ++i)
+        if (vote(i, index, first, count)) touched[i] = 1;
+    });
     f.viewsDone += count;
     stats_.viewsDone += count;
     budget -= count;

@@ -28,6 +28,11 @@ struct LamConfig {
   bool weighted = false;    // irradiance-weighted votes
   uint32_t seed = 1;
   std::vector<shadow::LightFace> faces;  // the light's faces (shadow::lightFaces); empty: its single face
+  // The region's parts (shadow::lightRegion): under several faces, each face's sample views
+  // are fitted to all of them (shadow::fitSampleViews). Empty: the region.
+  std::vector<Bounds3> regionParts;
+  // Votes from each light point's own faces (shadow::votesFromPointFaces); the centre's otherwise.
+  bool pointFaces = false;
   // Texels per side of each face (the plan's faceResolutions, each <= resolution; the textures
   // are resolution^2 and a face uses their lower-left corner); empty: resolution for every face.
   std::vector<int> faceResolutions;
@@ -102,7 +107,14 @@ class Lam {
     bool peeled = false;
   };
   void peel(const GpuScene& scene, Face& f, int index);
-  void vote(Face& f, int index, int first, int count);
+  // Votes views first.. first + count - 1 of face `viewFace` (in the batch) into the layers of
+  // face `index`: each layer point takes the votes of the light points from which that face
+  // holds it (shaders/lam_vote.comp). False where they can reach none (nothing dispatched).
+  bool vote(int index, int viewFace, int first, int count);
+  // Per pair (face index x faceCount + view face): the texels [x0, x1) x [y0, y1) of the face's
+  // centre view that the view face's votes may reach (shadow::crossFacePoints); the whole face
+  // for its own views, an empty rectangle where they reach nothing.
+  std::vector<glm::ivec4> voteRects_;
   void computeLayerStats();
   void finalize(const Face& f, int index);
 

@@ -228,7 +228,7 @@ bool samePasses(const shadow::RenderPlan& a, const shadow::RenderPlan& b) {
   if (a.lights.size() != b.lights.size()) return false;
   for (size_t l = 0; l < a.lights.size(); ++l) {
     const shadow::LightPlan &x = a.lights[l], &y = b.lights[l];
-    if (x.pass != y.pass || x.faces.size() != y.faces.size() || x.samples != y.samples ||
+    if (x.pass != y.pass || x.faces.size() != y.faces.size() || x.pointFaces != y.pointFaces || x.samples != y.samples ||
         x.resolution != y.resolution)
       return false;
   }
@@ -255,7 +255,7 @@ void Renderer::replan(bool rebuild) {
     st.epsilonRel = shadow::relativeEpsilon(st.epsilon, centre, region);
     anyPcss |= lp.pass == shadow::ShadowPass::kPcss;
     if (lp.pass == shadow::ShadowPass::kLam &&
-        (!st.lam || st.lamSamples != lp.samples || st.lamResolution != lp.resolution)) {
+        (!st.lam || st.lamSamples != lp.samples || st.lamResolution != lp.resolution || st.lamPointFaces != lp.pointFaces)) {
       LamConfig c;
       c.samples = lp.samples;
       c.resolution = lp.resolution;
@@ -265,10 +265,13 @@ void Renderer::replan(bool rebuild) {
       c.weighted = settings_.weighting == shadow::LamWeighting::kIrradiance;
       c.seed = settings_.seed;
       c.faces = lp.faces;
+      c.regionParts = regions_[l].parts;
+      c.pointFaces = lp.pointFaces;
       c.faceResolutions = lp.faceResolutions;
       st.lam = std::make_unique<Lam>(light, region, c);
       st.lamSamples = lp.samples;
       st.lamResolution = lp.resolution;
+      st.lamPointFaces = lp.pointFaces;
       // Added by a camera move: one view now, so no frame shows it empty; precompute() goes on.
       if (precomputeValid_) {
         st.lam->build(*gpuScene_, 1);
@@ -278,24 +281,30 @@ void Renderer::replan(bool rebuild) {
       }
     }
     if (lp.pass == shadow::ShadowPass::kAccum &&
-        (st.accumFaces.empty() || st.accumSamples != lp.samples || st.accumResolution != lp.resolution)) {
+        (st.accumFaces.empty() || st.accumSamples != lp.samples || st.accumResolution != lp.resolution ||
+         st.accumPointFaces != lp.pointFaces)) {
       const std::vector<glm::vec3> eyes = scene::lightSamples(light, lp.samples, settings_.seed);
       std::vector<shadow::LightView> centres;
       st.accumFaces.clear();
+      st.accumPointFaces = lp.pointFaces;
       for (size_t fi = 0; fi < lp.faces.size(); ++fi) {
         const shadow::LightFace& f = lp.faces[fi];
         AccumFace a;
-        a.views = shadow::fitLightViews(light, f, eyes, region, faceResolution(lp, fi));
+        a.views = shadow::fitSampleViews(light, lp.faces, fi, eyes, region, regions_[l].parts, faceResolution(lp, fi),
+                                         st.accumPointFaces);
         DepthViews::uploadViews(a.ssbo, a.views);
         if (shadow::eyesOnViewPlane(f)) a.uniforms = std::make_unique<SampleViewsUniforms>(a.views, light.position);
         st.accumFaces.push_back(std::move(a));
         centres.push_back(shadow::fitLightView(light, f, light.position, region, faceResolution(lp, fi)));
       }
       DepthViews::uploadViews(st.accumFaceViews, centres);
+      st.accumOwners = FaceOwners(light, lp.faces);
       st.accumBatch = std::make_unique<DepthViews>(lp.resolution, std::min(kAccumBatch, lp.samples));
       st.accumSamples = lp.samples;
       st.accumResolution = lp.resolution;
       if (!accumProgram_.id()) accumProgram_ = gpu::Program::compute("accum_vote.comp");
+      if (st.accumPointFaces && !accumPointProgram_.id())
+        accumPointProgram_ = gpu::Program::compute("accum_vote.comp", {"POINT_FACES"});
     }
     if (isSoftPass(lp.pass)) {
       if (shadePasses_[0].softLight < 0) {
@@ -429,7 +438,7 @@ void Renderer::runAccumulation(int light) {
   gpu::Texture& target = shadowInputOf(st.shadowInput, width_, height_);
   const float zero[4] = {0, 0, 0, 0};
   glClearTexImage(target.id(), 0, GL_RG, GL_FLOAT, zero);
-  const gpu::Program& p = accumProgram_;
+  const gpu::Program& p = st.accumPointFaces ? accumPointProgram_ : accumProgram_;
   const int faces = static_cast<int>(st.accumFaces.size());
   for (int face = 0; face < faces; ++face) {
     const AccumFace& af = st.accumFaces[face];
@@ -444,7 +453,7 @@ void Renderer::runAccumulation(int light) {
       p.set("uLightDir", lights_[light].direction);
       p.set("uWeighted", settings_.weighting == shadow::LamWeighting::kIrradiance ? 1 : 0);
       p.set("uFace", face);
-      p.set("uFaceCount", faces);
+      st.accumOwners.apply(p);
       p.set("uGeneral", af.uniforms ? 0 : 1);
       if (af.uniforms) af.uniforms->bind(p);
       p.use();

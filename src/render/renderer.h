@@ -165,8 +165,11 @@ class Renderer {
   // same (a camera move), rebuilt when the plan asks for a different one.
   struct LightPasses {
     float epsilon = 0.0f, epsilonRel = 0.0f;
+    FaceOwners accumOwners;  // the accumulation's faces, as accum_vote.comp reads them
+    bool accumPointFaces = false;  // votes from each light point's faces (shadow::votesFromPointFaces)
     std::unique_ptr<Lam> lam;
     int lamSamples = 0, lamResolution = 0;
+    bool lamPointFaces = false;
     std::vector<AccumFace> accumFaces;
     gpu::Buffer accumFaceViews;  // the faces' centre views: which face a pixel belongs to
     std::unique_ptr<DepthViews> accumBatch;
@@ -205,6 +208,7 @@ class Renderer {
   gpu::Buffer hardViewsBuffer_;  // hardViews_ as LightViewGpu: a uniform block, or past MAX_HARD_VIEWS a storage buffer
   bool hardViewsInSsbo_ = false;
   gpu::Program accumProgram_;
+  gpu::Program accumPointProgram_;  // the same with POINT_FACES (shadow::votesFromPointFaces)
 
   // Frame targets.
   int width_ = 0, height_ = 0;

@@ -48,12 +48,11 @@ glm::vec3 lightUp(const scene::Light& l) { return l.isArea() ? l.upOrtho() : glm
 
 float nearDistance(const Bounds3& region) { return 1e-4f * std::max(region.diagonal(), 1e-6f); }
 
-// The half-spaces of `face`'s cone from the light's centre, plus the plane dMin in front of
-// `eye` along the face's axis.
-std::vector<HalfSpace> faceHalfSpaces(const scene::Light& light, const LightFace& face, const glm::vec3& eye,
-                                      float dMin) {
+// The half-spaces of `face`'s cone from `apex`, plus the plane dMin in front of `eye` along
+// the face's axis.
+std::vector<HalfSpace> faceHalfSpaces(const LightFace& face, const glm::vec3& apex, const glm::vec3& eye, float dMin) {
   std::vector<HalfSpace> hs;
-  for (const glm::vec3& m : face.cone) hs.push_back({m, light.position});
+  for (const glm::vec3& m : face.cone) hs.push_back({m, apex});
   hs.push_back({face.axis, eye + face.axis * dMin});
   return hs;
 }
@@ -154,7 +153,7 @@ std::vector<LightFace> lightFaces(const scene::Light& light, const Bounds3& regi
   const float dMin = nearDistance(region);
   std::vector<LightFace> out;
   for (LightFace& f : hemicubeFaces(light)) {
-    const std::vector<HalfSpace> hs = faceHalfSpaces(light, f, light.position, dMin);
+    const std::vector<HalfSpace> hs = faceHalfSpaces(f, light.position, light.position, dMin);
     if (clipBox(region, hs).empty()) continue;
     for (const Bounds3& b : parts)
       if (!clipBox(b, hs).empty()) f.parts.push_back(b);
@@ -169,7 +168,7 @@ LightView fitLightView(const scene::Light& light, const glm::vec3& eye, const Bo
 }
 
 LightView fitLightView(const scene::Light& light, const LightFace& face, const glm::vec3& eye,
-                       const Bounds3& region, int resolution) {
+                       const Bounds3& region, int resolution, ConeApex apex) {
   LightView v;
   v.eye = eye;
   v.axis = face.axis;
@@ -181,7 +180,7 @@ LightView fitLightView(const scene::Light& light, const LightFace& face, const g
   // positive near plane.
   float size = std::max(region.diagonal(), 1e-6f);
   float dMin = nearDistance(region);
-  const std::vector<HalfSpace> hs = faceHalfSpaces(light, face, eye, dMin);
+  const std::vector<HalfSpace> hs = faceHalfSpaces(face, apex == ConeApex::kFromEye ? eye : light.position, eye, dMin);
   std::vector<glm::vec3> pts;
   if (face.parts.empty()) {
     pts = clipBox(region, hs);
@@ -226,10 +225,11 @@ std::vector<LightView> fitLightViews(const scene::Light& light, const std::vecto
 }
 
 std::vector<LightView> fitLightViews(const scene::Light& light, const LightFace& face,
-                                     const std::vector<glm::vec3>& eyes, const Bounds3& region, int resolution) {
+                                     const std::vector<glm::vec3>& eyes, const Bounds3& region, int resolution,
+                                     ConeApex apex) {
   std::vector<LightView> out;
   out.reserve(eyes.size());
-  for (const glm::vec3& e : eyes) out.push_back(fitLightView(light, face, e, region, resolution));
+  for (const glm::vec3& e : eyes) out.push_back(fitLightView(light, face, e, region, resolution, apex));
   if (out.empty()) return out;
   // Common near/far and window size; each window keeps its own centre.
   float n = kInfinity, f = 0.0f;
@@ -254,6 +254,77 @@ std::vector<LightView> fitLightViews(const scene::Light& light, const LightFace&
     v.texelAngle = std::max(size.x, size.y) / float(resolution);
   }
   return out;
+}
+
+bool votesFromPointFaces(const scene::Light& light, const std::vector<LightFace>& faces, const Bounds3& region) {
+  if (faces.size() <= 1) return false;
+  for (const LightFace& f : faces) {
+    if (f.kind != FaceKind::kFront) continue;
+    // The nearest depth of the front face's receivers: its parts (or the region) in its cone.
+    const std::vector<HalfSpace> hs = faceHalfSpaces(f, light.position, light.position, nearDistance(region));
+    float nearest = kInfinity;
+    for (const Bounds3& b : f.parts.empty() ? std::vector<Bounds3>{region} : f.parts)
+      for (const glm::vec3& p : clipBox(b, hs)) nearest = std::min(nearest, glm::dot(p - light.position, f.axis));
+    return light.extentRadius() >= nearest;
+  }
+  return false;
+}
+
+std::vector<LightView> fitSampleViews(const scene::Light& light, const std::vector<LightFace>& faces, size_t face,
+                                      const std::vector<glm::vec3>& eyes, const Bounds3& region,
+                                      const std::vector<Bounds3>& parts, int resolution, bool pointFaces) {
+  const LightFace& own = faces.empty() ? singleFace(light) : faces[face];
+  if (!pointFaces) return fitLightViews(light, own, eyes, region, resolution);
+  LightFace f = own;
+  if (!f.parts.empty()) f.parts = parts;  // a light point's cone reaches parts the centre's does not
+  return fitLightViews(light, f, eyes, region, resolution, ConeApex::kFromEye);
+}
+
+std::vector<glm::vec3> crossFacePoints(const scene::Light& light, const LightView& centre, FaceKind other,
+                                       const std::vector<Bounds3>& boxes, float scale) {
+  const glm::vec3 r = lightRight(light), u = lightUp(light), n = light.direction, c = light.position;
+  const float hx = light.extentAlong(r), hy = light.extentAlong(u);
+  const float margin = 1e-4f * (scale + hx + hy);
+  std::vector<HalfSpace> hs;
+  // The frustum: -w <= x, y <= w and 0 <= z <= w in clip space (reversed Z), rows of viewProj.
+  const glm::mat4 m = glm::transpose(centre.viewProj);  // m[i] is row i
+  auto plane = [&](const glm::vec4& a) {  // a . (p, 1) >= 0
+    const glm::vec3 normal(a);
+    hs.push_back({normal, -normal * (a.w / glm::dot(normal, normal))});
+  };
+  plane(m[3] + m[0]), plane(m[3] - m[0]), plane(m[3] + m[1]), plane(m[3] - m[1]), plane(m[2]), plane(m[3] - m[2]);
+  // In the light's frame (q = (r, u, n) . (p - c)) the light's points e span |e.x| <= hx,
+  // |e.y| <= hy, e.z = 0; face kind `other`'s cone holds q - e for some of them only where
+  // these hold (each a . q >= b, less the margin).
+  auto add = [&](glm::vec3 a, float b) {
+    const glm::vec3 normal = a.x * r + a.y * u + a.z * n;
+    hs.push_back({normal, c + normal * ((b - margin) / glm::dot(normal, normal))});
+  };
+  add({0, 0, 1}, 0.0f);
+  switch (other) {
+    case FaceKind::kFront:  // z >= |x| - hx, |y| - hy
+      for (float s : {1.0f, -1.0f}) add({-s, 0, 1}, -hx), add({0, -s, 1}, -hy);
+      break;
+    case FaceKind::kRight:
+    case FaceKind::kLeft: {  // s x + hx >= z, 0, |y| - hy
+      const float s = other == FaceKind::kRight ? 1.0f : -1.0f;
+      add({s, 0, -1}, -hx), add({s, 0, 0}, -hx), add({s, -1, 0}, -hx - hy), add({s, 1, 0}, -hx - hy);
+      break;
+    }
+    case FaceKind::kUp:
+    case FaceKind::kDown: {  // s y + hy >= z, 0, |x| - hx
+      const float s = other == FaceKind::kUp ? 1.0f : -1.0f;
+      add({0, s, -1}, -hy), add({0, s, 0}, -hy), add({-1, s, 0}, -hx - hy), add({1, s, 0}, -hx - hy);
+      break;
+    }
+    case FaceKind::kSingle: return {};
+  }
+  std::vector<glm::vec3> pts;
+  for (const Bounds3& b : boxes) {
+    std::vector<glm::vec3> p = clipBox(b, hs);
+    pts.insert(pts.end(), p.begin(), p.end());
+  }
+  return pts;
 }
 
 std::vector<int> faceResolutions(const std::vector<LightView>& centres, int resolution) {

@@ -89,12 +89,20 @@ float regionTan(const scene::Light& light, const Bounds3& region);
 // The light's single face (its direction and up): what an open scene uses.
 LightFace singleFace(const scene::Light& light);
 
-// Fits the view from `eye` along `face` whose window covers the part of `region` in the
-// face's cone (seen from the light's centre) and in front of the eye, clipped at kMaxViewTan.
-// All views of one face share orientation, so they differ only by a shear: that keeps their
-// texels aligned for the LAM.
+// Where the cone a face's view covers has its apex. kFromCentre: the light's centre, so every
+// view of a face holds the receivers the face owns (the LAM's layers are the centre view's).
+// kFromEye: the view's own eye, so that one light point's views of all the faces between them
+// hold every receiver in front of it, each in the face owning its direction from that point
+// (accumulation, accum_vote.comp): a light much wider than its height over the receivers sees
+// them from its far points beyond the face that owns them from its centre.
+enum class ConeApex { kFromCentre, kFromEye };
+
+// Fits the view from `eye` along `face` whose window covers the part of `region` (or of the
+// face's parts) in the face's cone (apex: the light's centre or the eye) and in front of the
+// eye, clipped at kMaxViewTan. All views of one face share orientation, so they differ only
+// by a shear: that keeps their texels aligned for the LAM.
 LightView fitLightView(const scene::Light& light, const LightFace& face, const glm::vec3& eye,
-                       const Bounds3& region, int resolution);
+                       const Bounds3& region, int resolution, ConeApex apex = ConeApex::kFromCentre);
 // The same along the light's single face.
 LightView fitLightView(const scene::Light& light, const glm::vec3& eye, const Bounds3& region,
                        int resolution);
@@ -107,9 +115,38 @@ LightView fitLightView(const scene::Light& light, const glm::vec3& eye, const Bo
 // Eyes off the face's view plane (a side face's) still share the orientation, but their
 // view depths differ by the eye's offset along the axis.
 std::vector<LightView> fitLightViews(const scene::Light& light, const LightFace& face,
-                                     const std::vector<glm::vec3>& eyes, const Bounds3& region, int resolution);
+                                     const std::vector<glm::vec3>& eyes, const Bounds3& region, int resolution,
+                                     ConeApex apex = ConeApex::kFromCentre);
 std::vector<LightView> fitLightViews(const scene::Light& light, const std::vector<glm::vec3>& eyes,
                                      const Bounds3& region, int resolution);
+
+// Whether a light's sample passes (accumulation, the LAM's votes) take each light point's vote
+// from the face holding the receiver from that point, not from the light's centre: under a
+// hemicube whose light reaches farther from its centre (extentRadius) than the front face's
+// nearest receivers lie from it (its centre view's near plane), whose far points then see
+// those receivers in other faces (docs/findings/huge_light_close.json). Elsewhere, as under a
+// room's ceiling panel, the two differ only near the faces' seams, at up to twice the LAM's
+// precompute (README, "Lights wider than their height"), so the centre's faces stay.
+bool votesFromPointFaces(const scene::Light& light, const std::vector<LightFace>& faces, const Bounds3& region);
+
+// The sample views of face `face` of a light's `faces` from each of `eyes`, as the passes that
+// vote from them use: with `pointFaces` (votesFromPointFaces), each face's cone from each
+// view's own eye (ConeApex::kFromEye), fitted to all of the region's `parts` (empty: the
+// region), so that one light point's views of all the faces hold every receiver in front of
+// it, each in the face whose cone from that point holds it (shaders/light_views.glsl
+// votesFor); else each face's cone from the light's centre.
+std::vector<LightView> fitSampleViews(const scene::Light& light, const std::vector<LightFace>& faces, size_t face,
+                                      const std::vector<glm::vec3>& eyes, const Bounds3& region,
+                                      const std::vector<Bounds3>& parts, int resolution, bool pointFaces);
+
+// Where a light's points may see what face `centre` (a face's view from the light's centre)
+// holds of `boxes` (the region's parts) in face kind `other`'s cone: the vertices of the part
+// of the boxes in the view's frustum outside which no point of the light sees a point in that
+// cone (a necessary condition, the one shaders/light_views.glsl mayHold tests, widened by a
+// margin of 1e-4 of `scale`, metres). Empty when there is none: then `other`'s views take no
+// vote of what the face holds.
+std::vector<glm::vec3> crossFacePoints(const scene::Light& light, const LightView& centre, FaceKind other,
+                                       const std::vector<Bounds3>& boxes, float scale);
 
 // The vertices of `region` clipped by the half-spaces dot(normal, p - point) >= 0 (a convex
 // polytope; duplicates possible). Empty when nothing of the box is inside them all.

@@ -198,6 +198,10 @@ RenderPlan makePlan(const std::vector<scene::Light>& lights, const std::vector<L
         else why << std::lround(glm::degrees(std::atan(t))) << " degrees off its axis";
         for (size_t m : region->crossedPlanes)
           why << "; planar mesh " << m << " casts: the light reaches through its plane";
+        lp.pointFaces = !depthImages && votesFromPointFaces(light, lp.faces, region->bounds);
+        if (lp.pointFaces)
+          why << "; votes from each light point's faces: the light reaches farther from its centre than its front "
+                 "face's nearest receivers";
       }
       lp.facesWhy = why.str();
     }

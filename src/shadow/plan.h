@@ -33,6 +33,9 @@ struct LightPlan {
   // open scene, a hemicube's faces for a room; facesWhy says which and why.
   std::vector<LightFace> faces;
   std::string facesWhy;
+  // Under a hemicube, whether accum and the LAM take each light point's vote from the face
+  // holding the receiver from that point (votesFromPointFaces; said in facesWhy).
+  bool pointFaces = false;
   int samples = 1;             // light samples its LAM / accumulation uses (N)
   int requestedSamples = 1;    // N as set
   std::string samplesWhy;      // why samples != requestedSamples, if so

@@ -2,7 +2,9 @@
 // planeDepthAt): `accum`, `lam` and `hard` against raytrace on the scenes where the normal
 // offset it replaced leaked light into contact shadows (the room's foot of the walls, the
 // engine's crevices, a huge light's grazing samples) or shrank hard shadows. A leak is a bias
-// toward light: the tests hold the mean error and its sign.
+// toward light: the tests hold the mean error and its sign. Also accum and lam under lights
+// much wider than their height over the receivers, whose far points see the receivers beyond
+// the views of the face owning them from the light's centre.
 #include <gtest/gtest.h>
 
 #include <functional>
@@ -103,6 +105,8 @@ void forSampledMethods(const scene::Scene& s, const std::string& what,
 // huge_light_close.json is the 100 m version): its samples far out see the floor a few degrees
 // up, where one footprint of offset shortened the box's shadows by metres. Before: accum and
 // lam 0.0357 and 0.0356 mean, +0.0347 and +0.0348 signed; now 0.0305 and 0.0303, +0.0247.
+// Since both take each light point's vote from the face holding the receiver from that point
+// (WideLights below), accum is 0.0104, +0.0006 and lam 0.0101, +0.0007.
 TEST(ReceiverPlane, AHugeLightsGrazingSamplesLeakLess) {
   const scene::Scene s = scene::parseSceneFile(R"({"models": [{"shape": "plane", "size": [12, 12]},
       {"shape": "box", "size": [0.4, 0.4, 0.4], "translation": [0, 0.2, 0]}],
@@ -113,6 +117,35 @@ TEST(ReceiverPlane, AHugeLightsGrazingSamplesLeakLess) {
     EXPECT_LE(e.signed_, 0.030) << hc::name(m) << hc::diagnose(std::string("plane_huge_") + hc::name(m), f.att, ref.att);
     EXPECT_LE(e.mean, 0.033) << hc::name(m);
   });
+}
+
+// docs/findings/huge_light_close.json (boxes and a pole 1.5 m under the light) with the light's
+// side at 12, 30 and 100 m (all five hemicube faces). A sample whose view does not hold the
+// receiver counts as lit. With every view of a face covering the directions the face owns from
+// the light's centre, accum was (mean |error|, signed; 160 x 120, N = 64): 12 m 0.0135,
+// -0.0005; 30 m 0.0337, +0.0247; 100 m 0.0437, +0.0395; lam 0.0135, -0.0001; 0.0335, +0.0249;
+// 0.0435, +0.0395. The plan now takes each light point's vote from the face holding the
+// receiver from that point (shadow::votesFromPointFaces: the light reaches farther from its
+// centre than the front face's receivers lie, 1.1 m), with each light point's views covering
+// the directions their faces own from it (accum_vote.comp, lam_vote.comp).
+TEST(WideLights, AccumAndLamTakeEachLightPointsVoteFromTheFaceHoldingTheReceiver) {
+  scene::Scene s = scene::loadScene(std::string(PENUMBRA_SOURCE_DIR) + "/docs/findings/huge_light_close.json");
+  struct Case {
+    float side;
+    double mean, bias;
+  };
+  // Measured now: accum 12 m 0.0133, -0.0005; 30 m 0.0146, +0.0001; 100 m 0.0190, +0.0091;
+  // lam 0.0133, +0.0002; 0.0140, +0.0003; 0.0186, +0.0093.
+  for (const Case& c : {Case{12.0f, 0.016, 0.002}, Case{30.0f, 0.018, 0.004}, Case{100.0f, 0.024, 0.013}}) {
+    s.lights.at(0).size = glm::vec2(c.side);
+    const std::string what = std::to_string(static_cast<int>(c.side)) + " m light";
+    forSampledMethods(s, what, [&](Method m, const Errors& e, const hc::Frame& f, const hc::Frame& ref) {
+      EXPECT_LE(e.mean, c.mean) << what << " " << hc::name(m)
+                                << hc::diagnose("wide_light_" + std::to_string(static_cast<int>(c.side)) + "_" + hc::name(m),
+                                                f.att, ref.att);
+      EXPECT_LE(std::abs(e.signed_), c.bias) << what << " " << hc::name(m);
+    });
+  }
 }
 
 // docs/findings/graze_close_2.json: a 0.2 x 0.1 m light 2 degrees up, 2 m from a 0.3 m box on a

@@ -134,6 +134,81 @@ TEST(LightFaces, EveryPointInFrontOfTheLightIsInExactlyOneFaceAndItsViews) {
   EXPECT_GT(tested, 2000);
 }
 
+// Under a light much wider than its height over the receivers (30 m, 1.5 m up: all five
+// faces), a light point sees many receivers in other directions than those of the face owning
+// them from the light's centre. Views fitted with ConeApex::kFromEye hold every (receiver,
+// light point) pair in the first face whose cone from that point holds it, which is where
+// accumulation looks it up (accum_vote.comp); with the centre's cones (the LAM's), two pairs in
+// five are in no view of the receiver's face, and count as lit.
+TEST(LightFaces, ViewsFittedToTheirEyesConesHoldEveryReceiverFromEveryLightPoint) {
+  scene::Light l = ceilingPanel();
+  l.position = {0.0f, 1.5f, 0.0f};
+  l.size = {30.0f, 30.0f};
+  const Bounds3 floor = box({-6.0f, 0.0f, -6.0f}, {6.0f, 0.4f, 6.0f});
+  const std::vector<LightFace> faces = lightFaces(l, floor);
+  ASSERT_EQ(faces.size(), 5u);
+  const std::vector<glm::vec3> eyes = scene::lightSamples(l, 16, 1);
+  std::vector<std::vector<LightView>> fromEye, fromCentre;
+  for (const LightFace& f : faces) {
+    fromEye.push_back(fitLightViews(l, f, eyes, floor, 256, ConeApex::kFromEye));
+    fromCentre.push_back(fitLightViews(l, f, eyes, floor, 256));
+  }
+  auto inside = [](const LightView& v, const glm::vec3& p) {
+    glm::vec4 c = v.viewProj * glm::vec4(p, 1.0f);
+    return c.w > 0.0f && std::abs(c.x) <= c.w * (1.0f + 1e-5f) && std::abs(c.y) <= c.w * (1.0f + 1e-5f) &&
+           c.z >= 0.0f && c.z <= c.w;
+  };
+  auto owner = [&](const glm::vec3& apex, const glm::vec3& p) {  // the first face whose cone holds p
+    for (size_t f = 0; f < faces.size(); ++f) {
+      bool in = true;
+      for (const glm::vec3& m : faces[f].cone) in = in && glm::dot(m, p - apex) >= 0.0f;
+      if (in) return static_cast<int>(f);
+    }
+    return -1;
+  };
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  int pairs = 0, missedFromCentre = 0;
+  for (int i = 0; i < 1000; ++i) {
+    const glm::vec3 p = floor.lo + (floor.hi - floor.lo) * glm::vec3(u(rng), u(rng), u(rng));
+    const int centreOwner = owner(l.position, p);
+    ASSERT_GE(centreOwner, 0);
+    for (size_t e = 0; e < eyes.size(); ++e) {
+      const int f = owner(eyes[e], p);
+      ASSERT_GE(f, 0) << "no face owns the point from light point " << e;
+      ++pairs;
+      EXPECT_TRUE(inside(fromEye[f][e], p)) << faceName(faces[f].kind) << " view " << e << " at " << p.x << " "
+                                            << p.y << " " << p.z;
+      missedFromCentre += !inside(fromCentre[centreOwner][e], p);
+    }
+  }
+  EXPECT_GT(missedFromCentre, pairs / 3);  // measured: 6,643 of the 16,000 pairs
+}
+
+// The plan takes votes from each light point's faces only where the light reaches farther
+// from its centre than the front face's nearest receivers: under the 30 m light 1.5 m over a
+// floor, not under the room's 0.8 m panel (walls 2.5 m off, floor 2.78 m down), and never with
+// one face.
+TEST(LightFaces, VotesComeFromEachLightPointsFacesOnlyUnderALightWiderThanItsDistance) {
+  scene::Light wide = ceilingPanel();
+  wide.position = {0.0f, 1.5f, 0.0f};
+  wide.size = {30.0f, 30.0f};
+  const Bounds3 floor = box({-6.0f, 0.0f, -6.0f}, {6.0f, 0.4f, 6.0f});
+  EXPECT_TRUE(votesFromPointFaces(wide, lightFaces(wide, floor), floor));
+  wide.size = {0.8f, 0.8f};  // the same region under a small light: its receivers 1.1 m away
+  EXPECT_FALSE(votesFromPointFaces(wide, lightFaces(wide, floor), floor));
+  const scene::Light panel = ceilingPanel();
+  const Bounds3 room = box({-2.5f, 0, -2}, {2.5f, 2.8f, 2});
+  const std::vector<Bounds3> walls = {box({-2.5f, 0, -2}, {2.5f, 0, 2}),      box({-2.5f, 0, -2}, {-2.5f, 2.8f, 2}),
+                                      box({2.5f, 0, -2}, {2.5f, 2.8f, 2}),    box({-2.5f, 0, -2}, {2.5f, 2.8f, -2}),
+                                      box({-2.5f, 0, 2}, {2.5f, 2.8f, 2})};  // floor and walls
+  const std::vector<LightFace> faces = lightFaces(panel, room, walls);
+  ASSERT_GT(faces.size(), 1u);
+  EXPECT_FALSE(votesFromPointFaces(panel, faces, room));  // the walls' feet in its cone: 2.5 m down
+  const Bounds3 below = box({-0.5f, 0.0f, -0.5f}, {0.5f, 0.5f, 0.5f});
+  EXPECT_FALSE(votesFromPointFaces(panel, lightFaces(panel, below), below));  // one face
+}
+
 // The texel budget by footprint: the face whose texels are widest on its farthest receivers
 // keeps the resolution, the others get the same footprint there (worked by hand), with a floor.
 TEST(FaceResolutions, GiveEveryFaceTheWidestFacesFootprintOnItsFarthestReceivers) {
