@@ -103,23 +103,28 @@ bool votesFor(int face, int own, vec3 eye, vec3 q) {
 
 // Over every light point (the rectangle of half extents uOwnHalf around the centre), the
 // ranges of q - eye: x in [q.x - h.x, q.x + h.x], y likewise, z = q.z. mayHold: some light
-// point's direction to q may be in face `kind`'s cone; surelyHolds: every one's is, by more
-// than a rounding margin. Cheap tests before the per-point votesFor.
+// point's direction to q may be in face `kind`'s cone; surelyHolds: every one's is. Both keep
+// a rounding margin on their safe side (q and the eyes carry the rounding of world coordinates
+// as large as the light's centre). Cheap tests before the per-point votesFor.
+float ownMargin(vec3 q) {
+  vec3 c = abs(uOwnCentre);
+  return 1e-4 * (abs(q.x) + abs(q.y) + abs(q.z) + uOwnHalf.x + uOwnHalf.y) + 1e-6 * max(c.x, max(c.y, c.z));
+}
 bool mayHold(int kind, vec3 q) {
-  vec2 h = uOwnHalf;
+  float m = ownMargin(q);
+  vec2 h = uOwnHalf + m;
   float lx = max(abs(q.x) - h.x, 0.0), ly = max(abs(q.y) - h.y, 0.0);  // least |x|, |y|
-  if (kind == 0) return q.z >= max(lx, ly);
+  if (kind == 0) return q.z + m >= max(lx, ly);
   if (kind == 1 || kind == 2) {
     float x = (kind == 1 ? q.x : -q.x) + h.x;  // greatest x toward the face
-    return q.z >= 0.0 && x >= q.z && x >= ly;
+    return q.z + m >= 0.0 && x >= q.z && x >= ly;
   }
   float y = (kind == 3 ? q.y : -q.y) + h.y;
-  return q.z >= 0.0 && y >= q.z && y >= lx;
+  return q.z + m >= 0.0 && y >= q.z && y >= lx;
 }
 bool surelyHolds(int kind, vec3 q) {
   vec2 h = uOwnHalf;
-  vec3 c = abs(uOwnCentre);  // q and the eyes carry the rounding of world coordinates this large
-  float m = 1e-4 * (abs(q.x) + abs(q.y) + abs(q.z) + h.x + h.y) + 1e-6 * max(c.x, max(c.y, c.z));
+  float m = ownMargin(q);
   float gx = abs(q.x) + h.x + m, gy = abs(q.y) + h.y + m;  // greatest |x|, |y|
   if (kind == 0) return q.z >= max(gx, gy);
   if (kind == 1 || kind == 2) {
