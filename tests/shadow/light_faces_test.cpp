@@ -185,6 +185,74 @@ TEST(LightFaces, ViewsFittedToTheirEyesConesHoldEveryReceiverFromEveryLightPoint
   EXPECT_GT(missedFromCentre, pairs / 3);  // measured: 6,643 of the 16,000 pairs
 }
 
+// crossFacePoints bounds where one face's receivers can take another face's votes: every
+// random point of the region in a face's centre view that some light point sees in another
+// face's cone (the cube map's choice, as shaders/light_views.glsl kindOf makes it) projects into
+// the texel rectangle of that pair's points in the face's centre view (Lam::voteRects_).
+TEST(LightFaces, CrossFacePointsBoundWhereALightPointSeesAReceiverInAnotherFace) {
+  struct Setup {
+    scene::Light light;
+    Bounds3 region;
+    std::vector<Bounds3> boxes;
+  };
+  scene::Light wide = ceilingPanel();
+  wide.position = {0.0f, 1.5f, 0.0f};
+  wide.size = {30.0f, 30.0f};
+  const Bounds3 floor = box({-6.0f, 0.0f, -6.0f}, {6.0f, 0.4f, 6.0f});
+  const Bounds3 room = box({-2.5f, 0, -2}, {2.5f, 2.8f, 2});
+  const std::vector<Bounds3> walls = {box({-2.5f, 0, -2}, {2.5f, 0, 2}),   box({-2.5f, 0, -2}, {-2.5f, 2.8f, 2}),
+                                      box({2.5f, 0, -2}, {2.5f, 2.8f, 2}), box({-2.5f, 0, -2}, {2.5f, 2.8f, -2}),
+                                      box({-2.5f, 0, 2}, {2.5f, 2.8f, 2})};
+  int crossing = 0, outside = 0;  // pairs that cross; random points beyond their pair's rectangle
+  for (const Setup& su : {Setup{wide, floor, {floor}}, Setup{ceilingPanel(), room, walls}}) {
+    const scene::Light& l = su.light;
+    const std::vector<LightFace> faces = lightFaces(l, su.region, su.boxes);
+    const std::vector<glm::vec3> eyes = scene::lightSamples(l, 16, 1);
+    const glm::vec3 r = l.right(), up = l.upOrtho(), n = l.direction;
+    auto kindFrom = [&](const glm::vec3& eye, const glm::vec3& p) {
+      const glm::vec3 d(glm::dot(r, p - eye), glm::dot(up, p - eye), glm::dot(n, p - eye));
+      const float ax = std::abs(d.x), ay = std::abs(d.y);
+      if (d.z < 0.0f) return FaceKind::kSingle;  // behind the light's plane: no face's
+      if (d.z >= std::max(ax, ay)) return FaceKind::kFront;
+      if (ax >= ay) return d.x >= 0.0f ? FaceKind::kRight : FaceKind::kLeft;
+      return d.y >= 0.0f ? FaceKind::kUp : FaceKind::kDown;
+    };
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    for (const LightFace& f : faces) {
+      const LightView centre = fitLightView(l, f, l.position, su.region, 256);
+      auto texel = [&](const glm::vec3& p) {
+        const glm::vec4 c = centre.viewProj * glm::vec4(p, 1.0f);
+        return (glm::vec2(c) / c.w * 0.5f + 0.5f) * 256.0f;
+      };
+      for (const LightFace& g : faces) {
+        if (&f == &g) continue;
+        glm::vec2 lo(kInfinity), hi(-kInfinity);
+        for (const glm::vec3& p : crossFacePoints(l, centre, g.kind, su.boxes, su.region.diagonal()))
+          lo = glm::min(lo, texel(p)), hi = glm::max(hi, texel(p));
+        for (int i = 0; i < 2000; ++i) {
+          const Bounds3& b = su.boxes[i % su.boxes.size()];  // points on the receivers
+          const glm::vec3 p = b.lo + (b.hi - b.lo) * glm::vec3(u(rng), u(rng), u(rng));
+          const glm::vec4 c = centre.viewProj * glm::vec4(p, 1.0f);
+          if (!(c.w > 0.0f && std::abs(c.x) <= c.w && std::abs(c.y) <= c.w && c.z >= 0.0f && c.z <= c.w)) continue;
+          const glm::vec2 t = texel(p);
+          const bool inRect = t.x >= lo.x - 1e-3f && t.x <= hi.x + 1e-3f && t.y >= lo.y - 1e-3f && t.y <= hi.y + 1e-3f;
+          outside += !inRect;
+          for (const glm::vec3& e : eyes) {
+            if (kindFrom(e, p) != g.kind) continue;
+            ++crossing;
+            EXPECT_TRUE(inRect) << faceName(f.kind) << " <- " << faceName(g.kind) << " at " << p.x << " " << p.y
+                                << " " << p.z;
+            break;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(crossing, 500);
+  EXPECT_GT(outside, 5000);  // the rectangles leave most of the room's faces out
+}
+
 // The plan takes votes from each light point's faces only where the light reaches farther
 // from its centre than the front face's nearest receivers: under the 30 m light 1.5 m over a
 // floor, not under the room's 0.8 m panel (walls 2.5 m off, floor 2.78 m down), and never with
