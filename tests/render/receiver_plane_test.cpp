@@ -153,12 +153,13 @@ TEST(WideLights, AccumAndLamTakeEachLightPointsVoteFromTheFaceHoldingTheReceiver
 // test made it worse (README, "Epsilon and bias"): a floor texel spans tens of centimetres
 // there, and where its centre ray meets the floor just in front of the box the receiver's own
 // plane passes for floor the box hides. Measured: 0.0065 with the normal offset alone, 0.0084
-// with the receiver-plane test (160 x 120, N = 64, both methods). The bound holds it from
-// getting worse than that.
+// with the receiver-plane test (160 x 120, N = 64, both methods); 0.0076 since the plan takes
+// each light point's vote from its own faces there (WideLights above: the floor's nearest
+// receivers lie at the light's foot). The bound, 0.0082, sits between the two.
 TEST(ReceiverPlane, AGrazingLightBesideABoxStaysWithinItsDocumentedError) {
   const scene::Scene s = scene::loadScene(std::string(PENUMBRA_SOURCE_DIR) + "/docs/findings/graze_close_2.json");
   forSampledMethods(s, "graze_close_2", [](Method m, const Errors& e, const hc::Frame& f, const hc::Frame& ref) {
-    EXPECT_LE(e.mean, 0.0095) << hc::name(m) << hc::diagnose(std::string("plane_graze_") + hc::name(m), f.att, ref.att);
+    EXPECT_LE(e.mean, 0.0082) << hc::name(m) << hc::diagnose(std::string("plane_graze_") + hc::name(m), f.att, ref.att);
   });
 }
 
