@@ -118,7 +118,7 @@ Lam::Lam(const scene::Light& light, const Bounds3& region, const LamConfig& conf
   peelProgram_ = gpu::Program::graphics("mesh.vert", "lam_peel.frag");
   voteProgram_ = gpu::Program::compute("lam_vote.comp", config.pointFaces ? std::vector<std::string>{"POINT_FACES"}
                                                                           : std::vector<std::string>{});
-  FaceOwners(light, faces).apply(voteProgram_);
+  if (config.pointFaces) FaceOwners(light, faces).apply(voteProgram_);  // what POINT_FACES reads
   finalizeProgram_ = gpu::Program::compute("lam_finalize.comp");
   const std::vector<std::string> faceDefine = {"LAM_FACES " + std::to_string(faceCount)};
   displayProgram_ = gpu::Program::compute("lam_shadow.comp", faceDefine);

@@ -93,8 +93,9 @@ LightFace singleFace(const scene::Light& light);
 // view of a face holds the receivers the face owns (the LAM's layers are the centre view's).
 // kFromEye: the view's own eye, so that one light point's views of all the faces between them
 // hold every receiver in front of it, each in the face owning its direction from that point
-// (accumulation, accum_vote.comp): a light much wider than its height over the receivers sees
-// them from its far points beyond the face that owns them from its centre.
+// (fitSampleViews, for accum_vote.comp and lam_vote.comp): a light much wider than its height
+// over the receivers sees them from its far points beyond the face that owns them from its
+// centre.
 enum class ConeApex { kFromCentre, kFromEye };
 
 // Fits the view from `eye` along `face` whose window covers the part of `region` (or of the
@@ -123,7 +124,8 @@ std::vector<LightView> fitLightViews(const scene::Light& light, const std::vecto
 // Whether a light's sample passes (accumulation, the LAM's votes) take each light point's vote
 // from the face holding the receiver from that point, not from the light's centre: under a
 // hemicube whose light reaches farther from its centre (extentRadius) than the front face's
-// nearest receivers lie from it (its centre view's near plane), whose far points then see
+// nearest receivers lie from it (its parts, or the region, in its cone: their least depth
+// along its axis), whose far points then see
 // those receivers in other faces (docs/findings/huge_light_close.json). Elsewhere, as under a
 // room's ceiling panel, the two differ only near the faces' seams, at up to twice the LAM's
 // precompute (README, "Lights wider than their height"), so the centre's faces stay.
