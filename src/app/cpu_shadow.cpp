@@ -40,14 +40,21 @@ CpuShadowResult computeCpuShadow(const scene::Scene& scene, render::Renderer& re
 
   render::CpuShadow gathered = render::gatherCpuShadow(renderer, traced, irradianceRatio);
   nlohmann::json perLight = nlohmann::json::array();
+  const int cells = s.lightCells * s.lightCells;
+  const std::vector<render::CpuTrace> how = render::cpuTracedLights(renderer.plan());
+  int bruteForceRays = 0;  // per pixel, every traced light: its cells, or 1 for a centre ray
   for (size_t l = 0; l < traced.lights.size(); ++l) {
     const raytrace::Stats& st = traced.lights[l].result.stats;
-    if (traced.lights[l].traced)
+    if (traced.lights[l].traced) {
+      const int lightCells = how.at(l) == render::CpuTrace::kCentre ? 1 : cells;
+      bruteForceRays += lightCells;
       perLight.push_back({{"rays_per_pixel_mean", st.raysPerPixelMean},
+                          {"cells", lightCells},
                           {"tracing_ms", st.tracingMs},
                           {"unblocked_pixels", st.unblockedPixels}});
-    else
+    } else {
       perLight.push_back(nullptr);
+    }
   }
   out.factors = gathered.factors;
   PENUMBRA_CHECK(lightIndex >= 0 && lightIndex < static_cast<int>(gathered.factors.size()), "light index");
@@ -57,8 +64,8 @@ CpuShadowResult computeCpuShadow(const scene::Scene& scene, render::Renderer& re
   const double depthMs = total.depthImagesMs;
   out.traceMs = total.tracingMs;
   out.precomputeMs = bvhMs + depthMs;
-  const int cells = s.lightCells * s.lightCells;
-  if (compareBruteForce && s.method == shadow::Method::kCbrt && s.coherence && traced.lights[lightIndex].traced) {
+  if (compareBruteForce && s.method == shadow::Method::kCbrt && s.coherence &&
+      how.at(lightIndex) == render::CpuTrace::kCells) {
     // The speed-up over brute force with the same tracer, measured: the same run, coherence off.
     raytrace::CbrtSettings bs = raytrace::cbrtSettings(s);
     bs.coherence.enabled = false;
@@ -80,7 +87,7 @@ CpuShadowResult computeCpuShadow(const scene::Scene& scene, render::Renderer& re
                        {"per_pixel_max", total.raysPerPixelMax},
                        {"cells", cells},
                        {"shaded_pixels", total.shadedPixels},
-                       {"ray_ratio_vs_brute_force", total.raysPerPixelMean > 0 ? cells / total.raysPerPixelMean : 0.0},
+                       {"ray_ratio_vs_brute_force", total.raysPerPixelMean > 0 ? bruteForceRays / total.raysPerPixelMean : 0.0},
                        {"per_light", perLight}};
   out.stats["cpu_ms"] = {{"bvh", bvhMs}, {"depth_images", depthMs}, {"tracing", out.traceMs}};
   return out;

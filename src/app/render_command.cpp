@@ -132,9 +132,6 @@ int runRender(RenderOptions& o) {
     raysImage = cpu.rays;
     lightFactors = cpu.factors;
     renderer.renderFrame(scene.camera, o.width, o.height);
-    // A light the plan gave a shadow map: its factor is the one the frame was shaded with.
-    if (shadow::isShadowMapPass(renderer.plan().lights[o.light].pass))
-      shadowImage = lightFactors[o.light] = renderer.readShadow();
   } else {
     stats.precomputeMs = gpu::timeGpuMs([&] { renderer.precompute(); });
     renderer.renderFrame(scene.camera, o.width, o.height);  // warm-up: shader compile, allocation

@@ -92,10 +92,6 @@ CpuTrace traceCpu(const scene::Scene& scene, render::Renderer& r, const ShadowSe
   out.times.precomputeMs = bvhMs + gathered.total.depthImagesMs;
   out.times.frameMs = gathered.total.tracingMs;
   out.factor = gathered.factors.at(0);  // light 0's (unshadowed where covered if not traced)
-  if (shadow::isShadowMapPass(r.plan().lights.at(0).pass)) {  // the frame's shadow map, as shaded
-    r.renderFrame(camera, width, height);
-    out.factor = r.readShadow();
-  }
   return out;
 }
 
@@ -203,7 +199,7 @@ SceneBench benchScene(const scene::Scene& scene, const std::string& name, const 
         CpuTrace cpu = traceCpu(scene, renderer, run.settings, cam, w, h, false, keepGoing);
         times[i].push_back(cpu.times);
         factor = std::move(cpu.factor);
-        row.samples = run.settings.lightCells * run.settings.lightCells;
+        row.samples = renderer.plan().lights.at(0).centreRay ? 1 : run.settings.lightCells * run.settings.lightCells;
         row.frames = 1;
       } else {
         times[i].push_back(timeGpuRepetition(renderer, run.settings, cam, w, h, config.frames));

@@ -16,7 +16,6 @@ ShadowSettings benchSettings(Method m, int samples, int lamSize, int cells) {
   s.lightSamples = samples;
   s.lamSize = lamSize;
   s.lightCells = cells;
-  s.keepSamples = true;  // measure the N asked for, not the plan's reduced one
   return s;
 }
 

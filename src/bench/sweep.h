@@ -18,7 +18,7 @@ struct BenchRun {
 };
 
 // Settings for one run: light samples N (lam, accum), LAM size, K x K light cells (raytrace,
-// cbrt). keepSamples is on: the bench measures the N asked for, not the plan's reduced one.
+// cbrt).
 shadow::ShadowSettings benchSettings(shadow::Method m, int samples = 64, int lamSize = 512, int cells = 16);
 
 // The runs, in order: the full sweep, or --quick's subset (tests/bench/sweep_test.cpp and

@@ -120,9 +120,22 @@ int countCells(const CellRow* rows, int count) {
 
 void LightCells::useCpuExtensions(bool enable) { cpuExtensions = enable; }
 
-LightCells::LightCells(const scene::Light& light, int cells, uint32_t seed) : light_(light), cells_(cells) {
+namespace {
+std::vector<glm::vec3> cellSamples(const scene::Light& light, int cells, uint32_t seed) {
   if (cells < 1 || cells > 64) throw InputError("light cells per side must be in [1, 64]");
-  for (const glm::vec2& u : jitteredGrid(cells, seed)) points_.push_back(light.pointAt(u));
+  std::vector<glm::vec3> points;
+  for (const glm::vec2& u : jitteredGrid(cells, seed)) points.push_back(light.pointAt(u));
+  return points;
+}
+}  // namespace
+
+LightCells::LightCells(const scene::Light& light, int cells, uint32_t seed)
+    : LightCells(light, cells, cellSamples(light, cells, seed)) {}
+
+LightCells LightCells::centre(const scene::Light& light) { return LightCells(light, 1, {light.position}); }
+
+LightCells::LightCells(const scene::Light& light, int cells, std::vector<glm::vec3> points)
+    : light_(light), cells_(cells), points_(std::move(points)) {
   lo_ = hi_ = points_[0];
   for (const glm::vec3& q : points_) {
     lo_ = glm::min(lo_, q);

@@ -18,6 +18,9 @@ namespace penumbra::raytrace {
 class LightCells {
  public:
   LightCells(const scene::Light& light, int cells, uint32_t seed);
+  // One cell whose sample is the light's centre: a hard shadow by rays (shadow::LightPlan's
+  // centreRay; a point light's only point).
+  static LightCells centre(const scene::Light& light);
 
   int cells() const { return cells_; }
   int count() const { return cells_ * cells_; }
@@ -60,6 +63,7 @@ class LightCells {
   }
 
  private:
+  LightCells(const scene::Light& light, int cells, std::vector<glm::vec3> points);
   // summarize's kSumLanes partial sums of w and w V into sumW, sumWV (zeroed by the caller),
   // four cells at a time; with `uniform` it may stop after the first row with a positive w.
   void partialSums(const glm::vec3& p, const glm::vec3& n, const CellRow* visible, bool uniform, float* sumW,

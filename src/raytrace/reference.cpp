@@ -9,7 +9,7 @@ namespace penumbra::raytrace {
 VisibilityResult traceReference(const EmbreeScene& scene, const scene::Light& light, const Receivers& receivers,
                                 const ReferenceSettings& settings, const ProgressCallback& progress) {
   receivers.validate();
-  LightCells cells(light, settings.cells, settings.seed);
+  const LightCells cells = settings.centre ? LightCells::centre(light) : LightCells(light, settings.cells, settings.seed);
   EmbreeTracer tracer(scene);
   CoherenceSettings bruteForce;
   bruteForce.enabled = false;

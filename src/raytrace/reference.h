@@ -10,6 +10,9 @@ struct ReferenceSettings {
   int cells = 32;     // K: the light is split into K x K cells, one shadow ray each
   uint32_t seed = 1;  // jitter of the cell samples (the same for every pixel; see LightCells)
   float offsetScale = 1.0f;  // multiplies each ray origin's error-bound offset (tests sweep it)
+  // One ray per pixel to the light's centre (LightCells::centre; cells and seed unused): a
+  // hard shadow by rays, where the plan says the light's shadows are hard.
+  bool centre = false;
 };
 
 // For each covered pixel, a shadow ray from the receiver (offset along its normal by its own

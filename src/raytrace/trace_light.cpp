@@ -23,12 +23,13 @@ void prepareForTracing(const EmbreeScene& embree, shadow::Method method, const s
 
 VisibilityResult traceLight(const EmbreeScene& embree, const scene::Scene& scene, const scene::Light& light,
                             const Receivers& receivers, shadow::Method method, const shadow::ShadowSettings& s,
-                            const ProgressCallback& progress) {
+                            bool centreRay, const ProgressCallback& progress) {
   PENUMBRA_CHECK(shadow::isCpuMethod(method), "traceLight runs raytrace or cbrt");
-  if (method == shadow::Method::kRaytrace) {
+  if (method == shadow::Method::kRaytrace || centreRay) {
     ReferenceSettings rs;
     rs.cells = s.lightCells;
     rs.seed = s.seed;
+    rs.centre = centreRay;
     return traceReference(embree, light, receivers, rs, progress);
   }
   return traceCbrt(embree, scene, light, receivers, cbrtSettings(s), progress);

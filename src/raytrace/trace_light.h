@@ -11,11 +11,12 @@ namespace penumbra::raytrace {
 // finer controls keep their tested defaults.
 CbrtSettings cbrtSettings(const shadow::ShadowSettings& s);
 
-// traceReference (method raytrace, K = s.lightCells) or traceCbrt (method cbrt) for `light`.
-// Any other method is a precondition violation.
+// traceReference (method raytrace, K = s.lightCells) or traceCbrt (method cbrt) for `light`;
+// with centreRay (shadow::LightPlan::centreRay), under either method, one ray per pixel to
+// the light's centre through Embree. Any other method is a precondition violation.
 VisibilityResult traceLight(const EmbreeScene& embree, const scene::Scene& scene, const scene::Light& light,
                             const Receivers& receivers, shadow::Method method, const shadow::ShadowSettings& s,
-                            const ProgressCallback& progress = {});
+                            bool centreRay = false, const ProgressCallback& progress = {});
 
 // Builds up front what tracing `method` will ask `embree` for (the occluder BVH of cbrt's shaft
 // culling, on the Embree tracer), so that a caller timing its scene set-up times this too.

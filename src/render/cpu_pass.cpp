@@ -9,24 +9,26 @@
 
 namespace penumbra::render {
 
-std::vector<bool> cpuTracedLights(const shadow::RenderPlan& plan) {
-  std::vector<bool> t;
-  for (const shadow::LightPlan& lp : plan.lights) t.push_back(lp.pass == shadow::ShadowPass::kCpu);
+std::vector<CpuTrace> cpuTracedLights(const shadow::RenderPlan& plan) {
+  std::vector<CpuTrace> t;
+  for (const shadow::LightPlan& lp : plan.lights)
+    t.push_back(lp.pass != shadow::ShadowPass::kCpu ? CpuTrace::kNo : lp.centreRay ? CpuTrace::kCentre : CpuTrace::kCells);
   return t;
 }
 
 std::vector<CpuPassResult::Light> traceCpuLights(const raytrace::EmbreeScene& embree, const scene::Scene& scene,
                                                  const std::vector<scene::Light>& lights,
-                                                 const std::vector<bool>& traced, const raytrace::Receivers& receivers,
+                                                 const std::vector<CpuTrace>& traced, const raytrace::Receivers& receivers,
                                                  const shadow::ShadowSettings& s,
                                                  const std::function<raytrace::ProgressCallback(int)>& progress) {
   PENUMBRA_CHECK(shadow::isCpuMethod(s.method), "traceCpuLights needs raytrace or cbrt");
   PENUMBRA_CHECK(traced.size() == lights.size(), "traceCpuLights: one flag per light");
   std::vector<CpuPassResult::Light> out(lights.size());
   for (size_t l = 0; l < lights.size(); ++l) {
-    if (!traced[l]) continue;
+    if (traced[l] == CpuTrace::kNo) continue;
     raytrace::ProgressCallback cb = progress ? progress(static_cast<int>(l)) : raytrace::ProgressCallback{};
-    out[l].result = raytrace::traceLight(embree, scene, lights[l], receivers, s.method, s, cb);
+    out[l].result =
+        raytrace::traceLight(embree, scene, lights[l], receivers, s.method, s, traced[l] == CpuTrace::kCentre, cb);
     out[l].traced = true;
   }
   return out;

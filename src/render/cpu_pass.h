@@ -24,16 +24,20 @@ struct CpuPassResult {
   raytrace::Receivers receivers;  // what was traced: the G-buffer, re-intersected
 };
 
-// The CPU half, no GL (a worker thread may run it): traces `lights[l]` for every l where
-// `traced[l]` with the settings' method (raytrace or cbrt) at `receivers` (already refined).
+// How the CPU half traces a light: not at all, by its K x K cells, or by one ray per pixel to
+// its centre (shadow::LightPlan::centreRay: its shadows are hard).
+enum class CpuTrace { kNo, kCells, kCentre };
+
+// The CPU half, no GL (a worker thread may run it): traces `lights[l]` as `traced[l]` says,
+// with the settings' method (raytrace or cbrt), at `receivers` (already refined).
 // `progress(light)` as below.
 std::vector<CpuPassResult::Light> traceCpuLights(const raytrace::EmbreeScene& embree, const scene::Scene& scene,
                                                  const std::vector<scene::Light>& lights,
-                                                 const std::vector<bool>& traced, const raytrace::Receivers& receivers,
+                                                 const std::vector<CpuTrace>& traced, const raytrace::Receivers& receivers,
                                                  const shadow::ShadowSettings& settings,
                                                  const std::function<raytrace::ProgressCallback(int light)>& progress = {});
-// The lights whose plan pass is the CPU trace.
-std::vector<bool> cpuTracedLights(const shadow::RenderPlan& plan);
+// Per light, how the plan's CPU pass traces it (kNo where its pass is not the CPU trace).
+std::vector<CpuTrace> cpuTracedLights(const shadow::RenderPlan& plan);
 
 // Draws the G-buffer of `camera` at width x height with the renderer's settings (a CPU
 // method), traces every light whose plan pass is kCpu through `embree` (built from the

@@ -117,6 +117,15 @@ float penumbraPixels(const scene::Light& l, const Bounds3& region, const PlanVie
   return width / dc * v.pixelsPerRadian;
 }
 
+// A light with hard shadows, for `reason`: a shadow map from its centre, or under a CPU method
+// one ray per pixel to its centre.
+LightPlan hardPlan(Method m, const std::string& reason) {
+  if (!isCpuMethod(m)) return makeLightPlan(ShadowPass::kHardMap, reason + ": one shadow map from the light's centre");
+  LightPlan p = makeLightPlan(ShadowPass::kCpu, reason + ": one ray per pixel to the light's centre, traced on the CPU");
+  p.centreRay = true;
+  return p;
+}
+
 LightPlan planLight(const scene::Light& l, scene::ShadowMode mode, const LightRegion* region, Method m,
                     const PlanView* view) {
   if (!l.shadows) return makeLightPlan(ShadowPass::kNone, "the light has \"shadows\": false");
@@ -126,16 +135,15 @@ LightPlan planLight(const scene::Light& l, scene::ShadowMode mode, const LightRe
     return makeLightPlan(ShadowPass::kNone, "its shadow region is outside the camera's view: no pass, no precompute");
   if (region && !region->casters)
     return makeLightPlan(ShadowPass::kNone, "nothing in its reach casts a shadow (every mesh is a receiver-only plane)");
-  if (!l.isArea()) return makeLightPlan(ShadowPass::kHardMap, "a point light casts hard shadows: one shadow map");
-  if (mode == scene::ShadowMode::kHard)
-    return makeLightPlan(ShadowPass::kHardMap, "shadow mode hard: one shadow map from the light's centre");
+  if (!l.isArea()) return hardPlan(m, "a point light casts hard shadows");
+  if (mode == scene::ShadowMode::kHard) return hardPlan(m, "shadow mode hard");
   if (m == Method::kHard) return makeLightPlan(ShadowPass::kHardMap, softWhy(m));
   if (mode == scene::ShadowMode::kAuto && view && region) {
     float px = penumbraPixels(l, region->bounds, *view);
     if (px < 1.0f) {
       std::ostringstream why;
-      why << "its widest penumbra spans " << px << " px on screen: one shadow map from its centre";
-      LightPlan p = makeLightPlan(ShadowPass::kHardMap, why.str());
+      why << "its widest penumbra spans " << px << " px on screen";
+      LightPlan p = hardPlan(m, why.str());
       p.penumbraPixels = px;
       return p;
     }
@@ -171,13 +179,13 @@ RenderPlan makePlan(const std::vector<scene::Light>& lights, const std::vector<L
     const scene::ShadowMode mode = over != s.lightModes.end() ? over->second : light.shadowMode;
     LightPlan lp = planLight(light, mode, region, s.method, view);
     lp.resolution = s.lamSize;
-    lp.requestedSamples = lp.samples = s.lightSamples;
+    lp.samples = s.lightSamples;
     lp.importance = light.intensity * luminance(light.color) * (light.isArea() ? light.area() : 1.0f);
     const bool rendersViews =
         isShadowMapPass(lp.pass) || lp.pass == ShadowPass::kLam || lp.pass == ShadowPass::kAccum;
     // CBRT's depth images (its image tracer) look through the same faces, all five of the
     // hemicube where it is needed: one viewpoint's faces must hold every segment from it.
-    const bool depthImages = lp.pass == ShadowPass::kCpu && s.method == Method::kCbrt && !s.embreeTracer &&
+    const bool depthImages = lp.pass == ShadowPass::kCpu && !lp.centreRay && s.method == Method::kCbrt && !s.embreeTracer &&
                              light.isArea();
     if ((rendersViews || depthImages) && region) {
       if (s.singleView || !needsHemicube(light, region->bounds)) lp.faces = {singleFace(light)};
@@ -204,26 +212,6 @@ RenderPlan makePlan(const std::vector<scene::Light>& lights, const std::vector<L
                  "face's nearest receivers";
       }
       lp.facesWhy = why.str();
-    }
-    const bool sampled = lp.pass == ShadowPass::kLam || lp.pass == ShadowPass::kAccum;
-    if (light.isArea() && region && !lp.faces.empty()) {
-      // Widest penumbra in texels of the light's views: an occluder at the nearest depth d0
-      // and a receiver at the farthest d1 give extent * (1/d0 - 1/d1) at unit depth. Where
-      // that is under a texel, every sample sees the same texels.
-      LightView centre = fitLightView(light, lp.faces[0], light.position, region->bounds, s.lamSize);
-      lp.penumbraTexels =
-          2.0f * light.extentRadius() * (1.0f / centre.nearPlane - 1.0f / centre.farPlane) / centre.texelAngle;
-      if (sampled && !s.keepSamples && mode != scene::ShadowMode::kSoft) {
-        float w = std::ceil(std::max(lp.penumbraTexels, 1.0f));
-        int needed = static_cast<int>(std::min(w * w, 1024.0f));
-        if (needed < lp.samples) {
-          lp.samples = needed;
-          std::ostringstream why;
-          why << "light " << i << "'s penumbrae span at most " << lp.penumbraTexels << " texels at LAM size "
-              << s.lamSize << ": " << needed << " samples resolve them (--keep-samples keeps " << s.lightSamples << ")";
-          lp.samplesWhy = why.str();
-        }
-      }
     }
     if (lp.pass == ShadowPass::kLam)
       lp.lamBytes = lamMemoryBytes(lp.resolution, s.maxLayers, static_cast<int>(lp.faces.size()), lp.samples);
@@ -302,10 +290,9 @@ std::string formatPlan(const RenderPlan& plan, const scene::Scene& scene, const 
     if (lp.pass == ShadowPass::kAccum)
       o << "; " << lp.samples * lp.faces.size() << " views of " << (lp.faces.size() > 1 ? "up to " : "")
         << lp.resolution << "^2 every frame";
-    if (lp.pass == ShadowPass::kCpu) o << "; " << s.lightCells << "x" << s.lightCells << " light cells";
+    if (lp.pass == ShadowPass::kCpu && !lp.centreRay) o << "; " << s.lightCells << "x" << s.lightCells << " light cells";
     o << "\n";
     if (!lp.facesWhy.empty()) o << "               views: " << lp.facesWhy << "\n";
-    if (!lp.samplesWhy.empty()) o << "               note: " << lp.samplesWhy << "\n";
     if (!lp.resolutionWhy.empty()) o << "               note: resolution " << lp.resolutionWhy << "\n";
   }
   o << "  shade        every frame   Lambert's polygon irradiance x shadow factor, per light\n";

@@ -18,12 +18,11 @@ enum class ShadowPass {
   kPcss,     // a shadow map plus blocker search and filter
   kLam,      // LAM precompute (N views + peel + votes), lookup per frame
   kAccum,    // N shadow maps every frame, averaged
-  kCpu,      // traced offline (raytrace, cbrt)
+  kCpu,      // traced offline (raytrace, cbrt): K x K cells, or one ray to the centre (centreRay)
 };
 const char* passName(ShadowPass p);
-// A pass whose shadow factor is a GPU shadow map's (hard or PCSS), the frame's own: under a
-// CPU method, a light the plan gave one (a penumbra under a pixel) is not traced, and its
-// factor is read from the rendered frame (Renderer::readShadow).
+// A pass whose shadow factor is a GPU shadow map's (hard or PCSS). Never under a CPU method:
+// there a light with hard shadows is traced by one ray per pixel to its centre.
 inline bool isShadowMapPass(ShadowPass p) { return p == ShadowPass::kHardMap || p == ShadowPass::kPcss; }
 
 struct LightPlan {
@@ -36,10 +35,15 @@ struct LightPlan {
   // Under a hemicube, whether accum and the LAM take each light point's vote from the face
   // holding the receiver from that point (votesFromPointFaces; said in facesWhy).
   bool pointFaces = false;
-  int samples = 1;             // light samples its LAM / accumulation uses (N)
-  int requestedSamples = 1;    // N as set
-  std::string samplesWhy;      // why samples != requestedSamples, if so
-  float penumbraTexels = 0.0f; // its widest possible penumbra, in texels of its views
+  // kCpu only: one shadow ray per pixel to the light's centre instead of its K x K cells,
+  // where the light's shadows are hard (a point light, mode hard, a penumbra under a pixel).
+  // The offline methods trace those too: a shadow map's texels would miss casters thinner
+  // than a texel (a wire), and the bench's reference must not be the `hard` method's own map.
+  bool centreRay = false;
+  // Light samples its LAM / accumulation uses: always N as set. The light points' jitter is
+  // what resolves casters thinner than a texel (a wire), so no penumbra width in texels
+  // licenses fewer (2026-12-22: ceil(w)^2 samples lost a 3 mm wire, README "The render plan").
+  int samples = 1;
   // Its widest possible penumbra on screen, pixels (infinite without a PlanView, or with the
   // camera inside its shadow region).
   float penumbraPixels = kInfinity;
@@ -82,9 +86,9 @@ size_t lamMemoryBytes(int resolution, int layers, int faces, int samples);
 //  2. with a view, a region entirely outside the camera's frustum: no pass, no precompute;
 //  3. nothing in its region can cast a shadow (shadow/shadow_region.h): no pass;
 //  4. a point light, mode hard, method hard, or (mode auto, with a view) a widest penumbra
-//     under one pixel on screen: a shadow map per face;
-//  5. otherwise the method's pass, with N reduced (unless settings.keepSamples) where its
-//     penumbrae cannot span N texels.
+//     under one pixel on screen: a shadow map per face (under raytrace and cbrt, one ray per
+//     pixel to the light's centre: centreRay);
+//  5. otherwise the method's pass, with the N samples set.
 // Then, while all LAMs together exceed settings.lamBudgetMiB, the least important LAM's
 // resolution halves (not below 64).
 // `regions`: per light, what its views cover (shadow::lightRegion).

@@ -34,7 +34,6 @@ struct ShadowSettings {
   // a CPU with Embree) or, false, through the depth images (the paper's tracer).
   bool embreeTracer = true;
   uint32_t seed = 1;
-  bool keepSamples = false;  // keep N even where the plan finds fewer samples resolve the penumbrae
   // One view per light point even where the shadow region needs a hemicube's faces (a room):
   // the single frustum, clamped at kMaxViewTan (shadow/light_view.h), for comparison.
   bool singleView = false;

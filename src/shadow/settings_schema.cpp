@@ -86,9 +86,6 @@ std::vector<SettingSpec> makeTable() {
   integer("seed", "sample pattern (every method is deterministic for a seed)", 0, 2147483647, "", true,
           [](const ShadowSettings& s) { return std::to_string(s.seed); },
           [](ShadowSettings& s, const std::string& v) { s.seed = static_cast<uint32_t>(std::stoll(v)); });
-  boolean("keep-samples", "keep N where the plan would use fewer (The render plan)", true,
-          [](const ShadowSettings& s) { return std::string(s.keepSamples ? "true" : "false"); },
-          [](ShadowSettings& s, const std::string& v) { s.keepSamples = asBool(v); });
   boolean("single-view", "one view per light point even where a room needs a hemicube's faces", true,
           [](const ShadowSettings& s) { return std::string(s.singleView ? "true" : "false"); },
           [](ShadowSettings& s, const std::string& v) { s.singleView = asBool(v); });

@@ -69,7 +69,6 @@ void drawShadowPanel(ViewerState& s, const FrameInfo& info, PanelChanges& c, Wid
       sh.seed = static_cast<uint32_t>(seed);
       c.settings = true;
     }
-    c.settings |= ImGui::Checkbox("keep N (no plan reduction)", &sh.keepSamples);
     c.settings |= ImGui::Checkbox("single view per light point (no hemicube)", &sh.singleView);
     ImGui::SliderFloat("rebuild budget", &s.settings.rebuildBudgetMs, 1.0f, 200.0f, "%.0f ms / frame",
                        ImGuiSliderFlags_Logarithmic);

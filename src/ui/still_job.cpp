@@ -62,10 +62,11 @@ void StillJob::work(StillRequest req) {
     const size_t n = scene_.lights.size();
     std::vector<scene::Light> lights = scene_.lights;
     lights[0] = req.light;
-    std::vector<bool> traced = req.traced;
+    std::vector<render::CpuTrace> traced = req.traced;
     if (traced.size() != n) {
-      traced.assign(n, false);
-      for (size_t l = 0; l < n; ++l) traced[l] = lights[l].isArea() && lights[l].shadows;
+      traced.assign(n, render::CpuTrace::kNo);
+      for (size_t l = 0; l < n; ++l)
+        if (lights[l].shadows) traced[l] = lights[l].isArea() ? render::CpuTrace::kCells : render::CpuTrace::kCentre;
     }
     shadow::ShadowSettings ss = req.settings;
     ss.method = req.method;

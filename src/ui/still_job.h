@@ -1,4 +1,4 @@
-// The previewer's still: every area light's attenuation of the current view traced offline
+// The previewer's still: every shadowed light's attenuation of the current view traced offline
 // (cbrt or raytrace) on a worker thread, cancellable, while the window keeps drawing. Only the
 // receivers are read on the GL thread; the worker touches no GL.
 #pragma once
@@ -11,6 +11,7 @@
 #include "core/image.h"
 #include "raytrace/embree_scene.h"
 #include "raytrace/receivers.h"
+#include "render/cpu_pass.h"
 #include "render/renderer.h"
 #include "scene/scene.h"
 #include "shadow/settings.h"
@@ -25,8 +26,8 @@ struct StillRequest {
   shadow::Method method = shadow::Method::kCbrt;  // cbrt or raytrace
   shadow::ShadowSettings settings;  // light cells, depth images, tracer, coherence, seed
   scene::Light light;               // light 0 as edited
-  std::vector<bool> traced;         // per light: trace it (the still's plan); empty: every area
-                                    // light with shadows
+  std::vector<render::CpuTrace> traced;  // per light, as the still's plan traces it; empty:
+                                         // every light with shadows (a point light by one ray)
   scene::Camera camera;             // the view the receivers were read at
   raytrace::Receivers receivers;
 };
@@ -35,7 +36,7 @@ struct StillResult {
   StillRequest request;  // receivers emptied
   Image attenuation;     // light 0's: Y = ATT, A = coverage; row 0 at the top
   std::vector<Image> lightAttenuations;  // per light (0 as edited): as attenuation; empty for a
-                                         // light not traced (a point light, "shadows": false)
+                                         // light not traced ("shadows": false, no pass)
   Image rays;            // Y = shadow rays per pixel (light 0's)
   double precomputeMs = 0.0;  // BVH (first still only) and depth images
   double traceMs = 0.0;

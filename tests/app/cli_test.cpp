@@ -237,10 +237,11 @@ TEST(Cli, OfflineStillsCarryOneAttenuationChannelPerLight) {
   EXPECT_GT(differ, 10);
 }
 
-// A 1 mm light: the plan gives it a shadow map (its penumbra is under a pixel) under every
-// method, raytrace and cbrt included, and their attenuation output is that map's factor, the one
-// the colour was shaded with, bit for bit `hard`'s (it was 1 everywhere: a red-team pass).
-TEST(Cli, ATinyLightsAttenuationUnderTheOfflineMethodsIsItsShadowMap) {
+// A 1 mm light: its penumbra is under a pixel, so `hard` gets a shadow map and raytrace and
+// cbrt trace one ray per pixel to its centre (they once returned 1 everywhere in their
+// attenuation output, a red-team pass, then the map's factor). Their outputs are the same bits,
+// one ray per shaded pixel, and the map's hard shadow but at its edges' texels.
+TEST(Cli, ATinyLightUnderTheOfflineMethodsIsTracedByOneRayToItsCentre) {
   const fs::path scene = tempDir() / "tiny_light.json";
   std::ofstream(scene) << R"({"models": [{"shape": "plane", "size": [20, 20]},
       {"shape": "box", "size": [0.4, 0.4, 0.4], "translation": [-0.5, 0.2, 0]}],
@@ -253,7 +254,13 @@ TEST(Cli, ATinyLightsAttenuationUnderTheOfflineMethodsIsItsShadowMap) {
     CliRun r = runPenumbra("render '" + scene.string() + "' --method " + m + " --width 96 --height 64 --output attenuation --out tiny_" +
                            m + ".exr --stats '" + stats.string() + "'");
     ASSERT_EQ(r.code, 0) << m << ": " << r.err;
-    EXPECT_EQ(nlohmann::json::parse(slurp(stats))["light_passes"][0]["pass"], "shadow map") << m;
+    const nlohmann::json j = nlohmann::json::parse(slurp(stats));
+    EXPECT_EQ(j["light_passes"][0]["pass"], m == "hard" ? "shadow map" : "cpu trace") << m;
+    if (m != "hard") {
+      EXPECT_NE(j["light_passes"][0]["why"].get<std::string>().find("one ray per pixel"), std::string::npos) << m;
+      EXPECT_EQ(j["rays"]["per_pixel_max"], 1) << m;
+      EXPECT_EQ(j["rays"]["per_light"][0]["cells"], 1) << m;
+    }
     att[m] = penumbra::readExr((tempDir() / ("tiny_" + m + ".exr")).string());
   }
   const penumbra::Image& hard = att["hard"];
@@ -263,11 +270,11 @@ TEST(Cli, ATinyLightsAttenuationUnderTheOfflineMethodsIsItsShadowMap) {
   for (int y = 0; y < hard.height(); ++y)
     for (int x = 0; x < hard.width(); ++x) shadowed += hard.at(x, y, c) < 0.5f;
   EXPECT_GT(shadowed, 20) << "the box casts no shadow map";
-  for (const std::string m : {"raytrace", "cbrt"}) {
-    const penumbra::Image& a = att[m];
-    ASSERT_EQ(a.data().size(), hard.data().size()) << m;
-    int differ = 0;
-    for (size_t i = 0; i < a.data().size(); ++i) differ += a.data()[i] != hard.data()[i];
-    EXPECT_EQ(differ, 0) << m;
-  }
+  EXPECT_EQ(att["raytrace"].data(), att["cbrt"].data()) << "the same rays";
+  const penumbra::Image& traced = att["raytrace"];
+  ASSERT_EQ(traced.data().size(), hard.data().size());
+  int differ = 0;
+  for (int y = 0; y < hard.height(); ++y)
+    for (int x = 0; x < hard.width(); ++x) differ += std::abs(traced.at(x, y, c) - hard.at(x, y, c)) > 0.5f;
+  EXPECT_LE(differ, shadowed / 10) << "the traced hard shadow is not the map's";
 }

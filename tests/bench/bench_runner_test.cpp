@@ -97,7 +97,7 @@ TEST(BenchRunner, RepetitionsAreInterleavedAndSpreadIsOrdered) {
     EXPECT_TRUE(fs::exists(diff / fs::path(r.diff).filename())) << r.diff;
   }
   EXPECT_EQ(written.size(), runs.size());
-  EXPECT_EQ(b.rows[1].samples, 4);  // lam N=4, kept (keepSamples)
+  EXPECT_EQ(b.rows[1].samples, 4);  // lam N=4
   EXPECT_EQ(b.rows[2].samples, 4);  // raytrace 2 x 2 cells
   EXPECT_GT(b.referenceMs, 0.0);
   EXPECT_GT(b.referenceError, 0.0);  // two K=4 references with independent jitter differ

@@ -59,7 +59,6 @@ TEST(Sweep, QuickRuns) {
   EXPECT_EQ(names(runs), (std::vector<std::string>{"hard size=512", "pcss size=512", "lam N=16 size=256",
                                                    "lam N=64 size=256", "lam N=16 size=512", "lam N=64 size=512",
                                                    "accum N=16 size=512", "cbrt K=8", "raytrace K=4"}));
-  for (const BenchRun& r : runs) EXPECT_TRUE(r.settings.keepSamples) << r.params;
   EXPECT_EQ(runs[3].settings.lightSamples, 64);
   EXPECT_EQ(runs[3].settings.lamSize, 256);
   EXPECT_EQ(runs[7].settings.lightCells, 8);

@@ -33,6 +33,28 @@ float plainIrradianceRatio(const LightCells& cells, const glm::vec3& p, const gl
   return std::isfinite(ratio) ? std::clamp(ratio, 0.0f, 1.0f) : 0.0f;
 }
 
+// LightCells::centre: one cell, at the light's centre, for rect, disk and point lights alike
+// (a jittered single cell would shift a hard shadow by up to half the light).
+TEST(LightCells, TheCentreIsOneCellAtTheLightsPosition) {
+  scene::Light rect = testing::rectLight({0.3f, 2.5f, -0.2f}, {2.0f, 1.0f});
+  scene::Light disk = rect, point = rect;
+  disk.type = scene::LightType::kDisk;
+  disk.radius = 0.7f;
+  point.type = scene::LightType::kPoint;
+  for (const scene::Light& l : {rect, disk, point}) {
+    const LightCells c = LightCells::centre(l);
+    ASSERT_EQ(c.count(), 1);
+    EXPECT_EQ(c.points()[0], l.position);
+    EXPECT_EQ(c.pointsLo(), l.position);
+    EXPECT_EQ(c.pointsHi(), l.position);
+    // Seen from below the light, its one cell is above the plane and, visible, is the whole light.
+    CellRow above[1], visible[1] = {1};
+    c.aboveRows({0.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, above);
+    EXPECT_EQ(above[0], CellRow(1));
+    EXPECT_EQ(c.summarize({0.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, visible).attenuation, 1.0f);
+  }
+}
+
 TEST(LightCells, VectorizedLoopsMatchThePlainFormulas) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> u(-1.0f, 1.0f);

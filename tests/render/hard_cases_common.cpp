@@ -22,7 +22,6 @@ shadow::ShadowSettings settingsFor(shadow::Method m) {
 shadow::ShadowSettings accurateSettings(shadow::Method m, int lightCells) {
   shadow::ShadowSettings s = settingsFor(m);
   s.lightSamples = 256;
-  s.keepSamples = true;
   s.lightCells = lightCells;
   return s;
 }

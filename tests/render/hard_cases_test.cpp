@@ -11,6 +11,8 @@
 
 #include "hard_cases_common.h"
 #include "shadow/plan.h"
+#include "scene/load.h"
+#include "scene/scene_file.h"
 #include "scene/shapes.h"
 #include "shadow/exact_attenuation.h"
 
@@ -699,6 +701,96 @@ INSTANTIATE_TEST_SUITE_P(SoftMethods, HardThin, ::testing::ValuesIn(thinCases())
                          [](const ::testing::TestParamInfo<ThinCase>& i) {
                            return std::string(hc::name(i.param.method)) + (i.param.wire ? "_wire" : "_leaf");
                          });
+
+// A 3 mm wire 1 m over a 1 km ground (docs/findings/wire_1km.json): at 512^2 its light views'
+// texels are 9 mm wide at the wire, so one view rasterizes it or not by where its texel
+// centres fall. Under the 5 cm light the LAM and accumulation resolve it by the jitter of
+// their N = 64 light points; the plan once cut N to ceil(w)^2 = 9 for penumbrae w = 2.8 texels
+// wide, and the shadow came out in bands of ninths: 0.0555 (lam) and 0.0556 (accum) off
+// raytrace over the shadowed pixels, against 0.0069 and 0.0078 with the 64 samples (320 x 180).
+TEST(HardThin, AWireThinnerThanATexelKeepsItsShadowAtTheSamplesSet) {
+  const scene::Scene s = scene::loadScene(std::string(PENUMBRA_SOURCE_DIR) + "/docs/findings/wire_1km.json");
+  constexpr int w = 320, h = 180;
+  shadow::ShadowSettings rs = hc::settingsFor(Method::kRaytrace);
+  rs.lightCells = 16;
+  const Frame ref = hc::renderAny(s, rs, w, h);
+  auto shadowed = [&](int x, int y) { return ref.att.at(x, y, 0) < 0.999f; };
+  for (Method m : {Method::kLam, Method::kAccum}) {
+    const shadow::ShadowSettings st = hc::settingsFor(m);  // N = 64, 512^2: the defaults
+    ASSERT_EQ(shadow::makePlan(s, st).lights[0].samples, 64);
+    const Frame f = hc::renderAny(s, st, w, h);
+    const std::string tag = fmt("wire_1km_%s", hc::name(m));
+    expectValid(f, tag);
+    const hc::Diff d = hc::diffImages(f.att, ref.att, shadowed);
+    hc::report(tag, fmt("mean |ATT - raytrace K=16| over the %d shadowed px: %.4f", d.pixels, d.mean));
+    EXPECT_GT(d.pixels, 300) << "the wire casts no shadow in the reference";
+    EXPECT_LE(d.mean, 0.02) << tag << hc::diagnose(tag, f.att, ref.att);
+  }
+}
+
+// A 3 mm wire, diagonal in plan, under a point light 2 m above it, seen from 0.4 m: raytrace and
+// cbrt trace a light with hard shadows by one ray per pixel to its centre (the plan's
+// centreRay), so every ground pixel's ATT is the exact visibility of the point past the wire's
+// box, computed here in double precision (pixels whose ray passes within 10 um of the box's
+// surface are skipped). They once looked such a light up in the `hard` method's shadow map,
+// whose texels (about 4 mm at the wire) put 482 of these pixels on the wrong side (reported, not held:
+// that is the map's resolution).
+TEST(HardThin, UnderAPointLightTheOfflineMethodsTraceAWireThinnerThanATexel) {
+  const double t = 0.003;  // the wire's thickness, metres
+  const scene::Scene s = scene::parseSceneFile(R"({"models": [{"shape": "plane", "size": [1000, 1000]},
+      {"shape": "box", "size": [3, 0.003, 0.003], "rotation_deg": [0, 45, 0], "translation": [0, 1, 0]}],
+    "lights": [{"type": "point", "position": [0, 3, 0], "intensity": 30}],
+    "camera": {"position": [0, 0.3, 0.3], "target": [0, 0, 0], "fov_y_deg": 45}})", "wire_point.json");
+  // The box in its own frame: turned 45 degrees about y, so that its bounds from the light are
+  // square and a texel spans the wire's width at 512^2.
+  const glm::dmat4 toBox = glm::inverse(glm::rotate(glm::translate(glm::dmat4(1.0), {0.0, 1.0, 0.0}),
+                                                    glm::radians(45.0), glm::dvec3(0.0, 1.0, 0.0)));
+  const glm::dvec3 light = glm::dvec3(toBox * glm::dvec4(0.0, 3.0, 0.0, 1.0)), lo(-1.5, -t / 2, -t / 2), hi(1.5, t / 2, t / 2);
+  // Whether the segment from p to the light crosses the box grown by g on every side.
+  auto blocked = [&](const glm::dvec3& world, double g) {
+    const glm::dvec3 p = glm::dvec3(toBox * glm::dvec4(world, 1.0)), centre = light;
+    double t0 = 0.0, t1 = 1.0;
+    for (int a = 0; a < 3; ++a) {
+      const double d = centre[a] - p[a], l = lo[a] - g - p[a], u = hi[a] + g - p[a];
+      if (d == 0.0) {
+        if (l > 0.0 || u < 0.0) return false;
+        continue;
+      }
+      t0 = std::max(t0, std::min(l / d, u / d));
+      t1 = std::min(t1, std::max(l / d, u / d));
+    }
+    return t0 < t1;
+  };
+  constexpr int w = 320, h = 181;
+  for (Method m : {Method::kRaytrace, Method::kCbrt, Method::kHard}) {
+    const shadow::ShadowSettings st = hc::settingsFor(m);
+    const shadow::LightPlan lp = shadow::makePlan(s, st).lights[0];
+    if (m != Method::kHard) {
+      EXPECT_TRUE(lp.centreRay) << lp.why;
+    }
+    const Frame f = hc::renderAny(s, st, w, h);
+    const std::string tag = fmt("wire_point_%s", hc::name(m));
+    expectValid(f, tag);
+    int ground = 0, dark = 0, wrong = 0;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        if (!hc::covered(f.positions, x, y)) continue;
+        const glm::dvec3 p(hc::positionAt(f.positions, x, y));
+        if (std::abs(p.y) > 1e-4) continue;  // not the ground
+        const bool in = blocked(p, -1e-5), out = blocked(p, 1e-5);
+        if (in != out) continue;  // within 10 um of the box's surface
+        ++ground;
+        dark += in;
+        wrong += std::abs(f.att.at(x, y, 0) - (in ? 0.0f : 1.0f)) > 1e-6f;
+      }
+    hc::report(tag, fmt("%d ground px, %d in the wire's shadow, %d off the exact visibility", ground, dark, wrong));
+    EXPECT_GT(ground, w * h / 2);
+    EXPECT_GT(dark, 300) << "no pixel under the wire";
+    if (m != Method::kHard) {
+      EXPECT_EQ(wrong, 0) << tag;
+    }
+  }
+}
 
 // ---------------------------------------------------------------------------------------
 // Degenerate lights. A zero-size rect light (size {0, 0}, built in C++: files reject it) is a

@@ -72,7 +72,6 @@ TEST(ReceiverPlane, ContactShadowsDoNotLeak) {
     shadow::ShadowSettings set = hc::settingsFor(l.method);
     set.lightSamples = 64;
     set.lamSize = 512;
-    set.keepSamples = true;
     const hc::Frame f = hc::renderAny(s, set, w, h);
     const Errors e = against(f, ref);
     hc::report("receiver-plane", std::string(l.scene) + " " + hc::name(l.method) + ": mean |diff| against raytrace " +

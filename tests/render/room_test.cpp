@@ -176,7 +176,6 @@ TEST(Room, ProgressiveRebuildReachesEveryFaceEarlyAndConverges) {
   const scene::Scene s = room();
   shadow::ShadowSettings st = hc::settingsFor(Method::kLam);
   st.lightSamples = 64;
-  st.keepSamples = true;
   st.lamSize = 256;
   constexpr int w = 160, h = 120;
   ensureContext();

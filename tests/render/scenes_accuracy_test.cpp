@@ -35,7 +35,6 @@ TEST_P(SceneAccuracy, LamMatchesTheReferenceAwayFromSilhouettes) {
   shadow::ShadowSettings lam = hc::settingsFor(shadow::Method::kLam);
   lam.lightSamples = 256;
   lam.lamSize = 512;
-  lam.keepSamples = true;
   shadow::ShadowSettings ref = hc::settingsFor(shadow::Method::kRaytrace);
   ref.lightCells = 16;
   const int w = 160, h = 90;

@@ -23,7 +23,6 @@ scene::Scene cubeScene(double ground, const glm::dvec3& offset) {
 shadow::ShadowSettings settings(Method m) {
   shadow::ShadowSettings s = hc::settingsFor(m);
   s.lightSamples = 64;
-  s.keepSamples = true;
   s.lightCells = 16;
   return s;
 }

@@ -37,7 +37,6 @@ int main(int argc, char** argv) {
       st.lightCells = k;
       st.embreeTracer = m != 2;  // column 2: the paper's depth-image tracer
       st.lightSamples = 256;
-      st.keepSamples = true;
       const Image att = test::hc::renderAny(s, st, w, h).att;
       raytrace::testing::ImageError e = raytrace::testing::compareY(att, exact);
       std::printf(" %.4f (p99 %.3f) |", e.mean, e.p99);

@@ -265,7 +265,6 @@ TEST(MultiLight, FiveLampsBuildProgressivelyNearestToDoneFirst) {
   }
   shadow::ShadowSettings st = hc::settingsFor(Method::kLam);
   st.lightSamples = 64;
-  st.keepSamples = true;
   st.lamSize = 256;
   ensureContext();
   render::Renderer r(s);
@@ -377,7 +376,6 @@ TEST(MultiLight, MovingOneLightRebuildsOnlyItsOwnPrecompute) {
   ASSERT_EQ(s.lights.size(), 2u);
   shadow::ShadowSettings st = hc::settingsFor(Method::kLam);
   st.lightSamples = 16;
-  st.keepSamples = true;
   st.lamSize = 128;
   for (int moved : {0, 1}) {
     for (bool otherHard : {false, true}) {

@@ -148,6 +148,36 @@ TEST(Plan, ASubPixelPenumbraGetsAHardMapUnlessTheModeIsSoft) {
   EXPECT_EQ(makePlan(s, soft, &far).lights[0].pass, ShadowPass::kLam);
 }
 
+// Under raytrace and cbrt, every light whose shadows the plan calls hard (a point light, mode
+// hard, a penumbra under a pixel) is traced by one ray per pixel to its centre, not looked up
+// in a shadow map: the offline methods are the references, and a map's texels miss casters
+// thinner than a texel. Its K x K cells are the soft case's.
+TEST(Plan, HardShadowsUnderTheOfflineMethodsAreTracedByOneRayToTheCentre) {
+  scene::Scene tiny = floorAndBox(scene::LightType::kRect, 0.01f);
+  const PlanView far = viewOf(tiny, {0, 20, 60}, {0, 0.5f, 0}, 240);
+  ShadowSettings hardMode;
+  hardMode.lightModes[0] = scene::ShadowMode::kHard;
+  const scene::Scene point = floorAndBox(scene::LightType::kPoint), soft = floorAndBox(scene::LightType::kRect);
+  for (Method m : {Method::kRaytrace, Method::kCbrt}) {
+    ShadowSettings st;
+    st.method = m;
+    hardMode.method = m;
+    for (const LightPlan& lp : {makePlan(tiny, st, &far).lights[0], makePlan(point, st).lights[0],
+                                makePlan(soft, hardMode).lights[0]}) {
+      EXPECT_EQ(lp.pass, ShadowPass::kCpu) << methodName(m) << ": " << lp.why;
+      EXPECT_TRUE(lp.centreRay) << methodName(m) << ": " << lp.why;
+      EXPECT_NE(lp.why.find("one ray per pixel to the light's centre"), std::string::npos) << lp.why;
+      EXPECT_TRUE(lp.faces.empty()) << "no shadow map, no depth images";
+    }
+    const LightPlan area = makePlan(soft, st).lights[0];
+    EXPECT_EQ(area.pass, ShadowPass::kCpu);
+    EXPECT_FALSE(area.centreRay) << area.why;
+  }
+  // The GPU methods keep the map.
+  EXPECT_EQ(makePlan(tiny, ShadowSettings{}, &far).lights[0].pass, ShadowPass::kHardMap);
+  EXPECT_FALSE(makePlan(tiny, ShadowSettings{}, &far).lights[0].centreRay);
+}
+
 TEST(Plan, TheBudgetLowersTheLeastImportantLightFirst) {
   scene::Scene s = floorAndBox(scene::LightType::kRect);
   s.lights.push_back(s.lights[0]);
@@ -174,21 +204,20 @@ TEST(Plan, TheBudgetLowersTheLeastImportantLightFirst) {
   EXPECT_NE(tiny.budgetWhy.find("even at 64"), std::string::npos);
 }
 
-TEST(Plan, TinyLightNeedsFewerSamplesUnlessKept) {
-  // A 1 mm light 3.5 m above a 1 m box: its penumbrae are far below one texel.
-  scene::Scene s = floorAndBox(scene::LightType::kRect, 1e-3f);
-  ShadowSettings st;
-  st.lightSamples = 256;
-  RenderPlan p = makePlan(s, st);
-  EXPECT_LT(p.lights[0].penumbraTexels, 1.0f);
-  EXPECT_EQ(p.lights[0].samples, 1);
-  EXPECT_FALSE(p.lights[0].samplesWhy.empty());
-  st.keepSamples = true;
-  EXPECT_EQ(makePlan(s, st).lights[0].samples, 256);
-  // A 1 m light's penumbrae span many texels: all 256 samples are kept.
-  ShadowSettings many;
-  many.lightSamples = 256;
-  EXPECT_EQ(makePlan(floorAndBox(scene::LightType::kRect, 1.0f), many).lights[0].samples, 256);
+// The LAM and accumulation keep the N samples set, however narrow the light's penumbrae in
+// texels: the light points' jitter is what resolves a caster thinner than a texel
+// (HardThin.AWireThinnerThanATexelKeepsItsShadowAtTheSamplesSet). A 1 mm light 3.5 m above a
+// 1 m box, whose penumbrae are far below one texel, once got 1 sample.
+TEST(Plan, KeepsTheSamplesSetUnderATinyLight) {
+  for (float side : {1e-3f, 0.05f, 1.0f})
+    for (Method m : {Method::kLam, Method::kAccum}) {
+      ShadowSettings st;
+      st.method = m;
+      st.lightSamples = 256;
+      const LightPlan lp = makePlan(floorAndBox(scene::LightType::kRect, side), st).lights[0];
+      EXPECT_EQ(lp.samples, 256) << side << " m, " << methodName(m);
+      EXPECT_EQ(lp.pass, m == Method::kLam ? ShadowPass::kLam : ShadowPass::kAccum);
+    }
 }
 
 TEST(ShadowRegion, FloorOutsideTheCastersShadowIsLeftOut) {

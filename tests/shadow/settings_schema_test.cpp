@@ -34,7 +34,7 @@ std::string otherValue(const SettingSpec& spec, const ShadowSettings& s) {
 
 TEST(SettingsSchema, EveryRowTakesItsOwnValuesAndRefusesOthers) {
   const ShadowSettings defaults;
-  ASSERT_GE(shadowSettingSpecs().size(), 15u);
+  ASSERT_GE(shadowSettingSpecs().size(), 14u);
   for (const SettingSpec& spec : shadowSettingSpecs()) {
     EXPECT_EQ(checkSetting(spec, spec.get(defaults)), "") << spec.name;  // the default is valid
     ShadowSettings s;
@@ -68,7 +68,7 @@ TEST(SettingsSchema, APrecomputeRowsChangeInvalidatesAndACpuRowsDoesNot) {
     (spec.precompute ? precompute : cpu)++;
   }
   EXPECT_GE(cpu, 5);  // light cells, depth images and their size, tracer, coherence
-  EXPECT_GE(precompute, 10);
+  EXPECT_GE(precompute, 9);
   ShadowSettings a, b;
   b.lightModes[1] = scene::ShadowMode::kHard;
   EXPECT_TRUE(precomputeSettingsDiffer(a, b));
