@@ -792,6 +792,39 @@ TEST(HardThin, UnderAPointLightTheOfflineMethodsTraceAWireThinnerThanATexel) {
   }
 }
 
+// The `hard` method's shadow maps against the exact hard shadow: raytrace with the light in mode
+// hard traces one ray per pixel to its centre (Embree, the scene's own triangles), so on real
+// scenes (the engine, a room's hemicube faces, 20 km out, a light 2 degrees up, a 100 m light)
+// the maps may differ from it only where a texel straddles a shadow's edge. Measured at
+// 320 x 181 (mismatched pixels, |ATT difference| > 0.5, of the covered): 0.39% on default,
+// 0.10% on graze_close_2, 0.17% on huge_light_close, 0.07% on room, 0.02-0.11% elsewhere.
+TEST(HardMap, OnRealScenesItDiffersFromTheTracedCentreOnlyAtTexelEdges) {
+  constexpr int w = 320, h = 181;
+  for (const std::string name : {"scenes/boxes", "scenes/contact", "scenes/default", "scenes/room", "scenes/textured",
+                                 "scenes/hard/cube-20km-out", "docs/findings/graze_close_2",
+                                 "docs/findings/huge_light_close"}) {
+    const scene::Scene s = scene::loadScene(std::string(PENUMBRA_SOURCE_DIR) + "/" + name + ".json");
+    shadow::ShadowSettings exact = hc::settingsFor(Method::kRaytrace), map = hc::settingsFor(Method::kHard);
+    exact.lightModes[0] = map.lightModes[0] = scene::ShadowMode::kHard;
+    ASSERT_TRUE(shadow::makePlan(s, exact).lights[0].centreRay) << name;
+    const Frame ref = hc::renderAny(s, exact, w, h), f = hc::renderAny(s, map, w, h);
+    expectValid(f, name);
+    int covered = 0, off = 0, dark = 0;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        if (!hc::covered(ref.positions, x, y)) continue;
+        ++covered;
+        dark += ref.att.at(x, y, 0) < 0.5f;
+        off += std::abs(f.att.at(x, y, 0) - ref.att.at(x, y, 0)) > 0.5f;
+      }
+    const double fraction = double(off) / covered;
+    hc::report("hard_map", fmt("%s: %d of %d covered px off the traced centre (%.2f%%), %d in its shadow", name.c_str(),
+                               off, covered, 100.0 * fraction, dark));
+    EXPECT_GT(dark, 100) << name;
+    EXPECT_LE(fraction, 0.006) << name << hc::diagnose("hard_map_" + name.substr(name.rfind('/') + 1), f.att, ref.att);
+  }
+}
+
 // ---------------------------------------------------------------------------------------
 // Degenerate lights. A zero-size rect light (size {0, 0}, built in C++: files reject it) is a
 // point: every method gives exactly the hard shadow (mismatch: |ATT - hard| > 1e-3, allowed on
