@@ -297,6 +297,8 @@ std::string formatMarkdown(const std::vector<BenchRow>& rows, const std::vector<
     o << "## " << scene << "\n\n";
     for (const auto& [name, ms] : info.referenceMs)
       if (name == scene) o << "Reference: " << info.reference << ", traced in " << fmtMs(ms) << " ms.";
+    for (const auto& [name, note] : info.referenceNote)
+      if (name == scene) o << " For this scene's light it traced " << note << ".";
     for (const auto& [name, e] : info.referenceError)
       if (name == scene)
         o << " Its own error, estimated from a second reference with independent jitter: mae " << fmtErr(e)

@@ -73,6 +73,8 @@ struct BenchInfo {
   // cell jitter (seeds 1 and 2): mae(ref1, ref2) / sqrt(2), the mean error of one of them when
   // their errors are independent and alike.
   std::vector<std::pair<std::string, double>> referenceError;
+  // Per scene, where the reference traced light 0 by one ray per pixel to its centre: why.
+  std::vector<std::pair<std::string, std::string>> referenceNote;
 };
 
 // The error a row is plotted and ranked by, against the quantity it estimates: mae (against the

@@ -156,6 +156,8 @@ SceneBench benchScene(const scene::Scene& scene, const std::string& name, const 
   CpuTrace refRun = traceCpu(scene, renderer, ref, cam, w, h, false, keepGoing);
   const Image refAtt = std::move(refRun.factor);
   out.referenceMs = refRun.times.frameMs;
+  if (const shadow::LightPlan& lp = renderer.plan().lights.at(0); lp.centreRay)
+    out.referenceNote = "one ray per pixel to the light's centre, not its cells (" + lp.why + ")";
   step();
   ShadowSettings ref2 = ref;
   ref2.seed = ref.seed + 1;
@@ -307,6 +309,7 @@ BenchResult runBench(const std::vector<scene::Scene>& scenes, const std::vector<
     SceneBench sb = benchScene(scenes[si], names[si], runs, config, (out / "diff").string(), &steps, &sceneFiles);
     info.referenceMs.emplace_back(names[si], sb.referenceMs);
     info.referenceError.emplace_back(names[si], sb.referenceError);
+    if (!sb.referenceNote.empty()) info.referenceNote.emplace_back(names[si], sb.referenceNote);
     result.rows.insert(result.rows.end(), sb.rows.begin(), sb.rows.end());
     if (config.ratios) result.ratios.push_back(sb.ratios);
     writeTextFile((out / ("plot_" + names[si] + ".svg")).string(), formatSvgPlot(names[si], sb.rows));

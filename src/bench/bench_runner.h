@@ -50,6 +50,9 @@ struct SceneBench {
   SpeedRatios ratios;                // when config.ratios
   double referenceMs = 0.0;          // the reference's ATT trace
   double referenceError = 0.0;       // its own estimated mae (referenceErrorEstimate)
+  // Empty, or how the reference traced light 0 where the plan gave it hard shadows (one ray per
+  // pixel to its centre, shadow::LightPlan::centreRay), with the plan's reason.
+  std::string referenceNote;
   std::vector<size_t> order;         // the run index of every timed repetition, in the order timed
 };
 // Steps a scene takes (for the progress fraction): the references, every run's repetitions,

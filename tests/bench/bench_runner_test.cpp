@@ -101,8 +101,34 @@ TEST(BenchRunner, RepetitionsAreInterleavedAndSpreadIsOrdered) {
   EXPECT_EQ(b.rows[2].samples, 4);  // raytrace 2 x 2 cells
   EXPECT_GT(b.referenceMs, 0.0);
   EXPECT_GT(b.referenceError, 0.0);  // two K=4 references with independent jitter differ
+  EXPECT_TRUE(b.referenceNote.empty()) << b.referenceNote;  // the soft light's cells
   // A soft method beats a hard shadow against a soft reference.
   EXPECT_LT(b.rows[1].err.mae, b.rows[0].err.mae);
+  fs::remove_all(tempDir());
+}
+
+// A light with hard shadows (a point light here): the reference traces one ray per pixel to it,
+// not the `hard` method's shadow map (the bench once compared `hard` with its own map), and the
+// scene's report says so.
+TEST(BenchRunner, AReferenceForHardShadowsTracesOneRayToTheLightsCentreAndSaysSo) {
+  context();
+  scene::Scene scene = tinyScene();
+  scene.lights[0].type = scene::LightType::kPoint;
+  const std::vector<BenchRun> runs = {{benchSettings(shadow::Method::kHard, 1, 256), "size=256"}};
+  BenchConfig config = smallConfig();
+  config.repetitions = 1;
+  const SceneBench b = benchScene(scene, "point", runs, config, {}, nullptr);
+  EXPECT_NE(b.referenceNote.find("one ray per pixel to the light's centre"), std::string::npos) << b.referenceNote;
+  EXPECT_NE(b.referenceNote.find("a point light casts hard shadows"), std::string::npos) << b.referenceNote;
+  EXPECT_EQ(b.referenceError, 0.0);  // one ray to the centre: no jitter to differ by
+  ASSERT_EQ(b.rows.size(), 1u);
+  EXPECT_LT(b.rows[0].err.mae, 0.01) << "hard's map against the traced hard shadow";
+  BenchInfo info;
+  info.referenceMs = {{"point", b.referenceMs}};
+  info.referenceNote = {{"point", b.referenceNote}};
+  const std::string md = formatMarkdown(b.rows, {}, info);
+  EXPECT_NE(md.find("For this scene's light it traced one ray per pixel to the light's centre"), std::string::npos)
+      << md;
   fs::remove_all(tempDir());
 }
 
