@@ -41,12 +41,11 @@ CpuShadowResult computeCpuShadow(const scene::Scene& scene, render::Renderer& re
   render::CpuShadow gathered = render::gatherCpuShadow(renderer, traced, irradianceRatio);
   nlohmann::json perLight = nlohmann::json::array();
   const int cells = s.lightCells * s.lightCells;
-  const std::vector<render::CpuTrace> how = render::cpuTracedLights(renderer.plan());
   int bruteForceRays = 0;  // per pixel, every traced light: its cells, or 1 for a centre ray
   for (size_t l = 0; l < traced.lights.size(); ++l) {
     const raytrace::Stats& st = traced.lights[l].result.stats;
-    if (traced.lights[l].traced) {
-      const int lightCells = how.at(l) == render::CpuTrace::kCentre ? 1 : cells;
+    if (traced.lights[l].traced()) {
+      const int lightCells = traced.lights[l].trace == render::CpuTrace::kCentre ? 1 : cells;
       bruteForceRays += lightCells;
       perLight.push_back({{"rays_per_pixel_mean", st.raysPerPixelMean},
                           {"cells", lightCells},
@@ -65,7 +64,7 @@ CpuShadowResult computeCpuShadow(const scene::Scene& scene, render::Renderer& re
   out.traceMs = total.tracingMs;
   out.precomputeMs = bvhMs + depthMs;
   if (compareBruteForce && s.method == shadow::Method::kCbrt && s.coherence &&
-      how.at(lightIndex) == render::CpuTrace::kCells) {
+      traced.lights[lightIndex].trace == render::CpuTrace::kCells) {
     // The speed-up over brute force with the same tracer, measured: the same run, coherence off.
     raytrace::CbrtSettings bs = raytrace::cbrtSettings(s);
     bs.coherence.enabled = false;

@@ -29,7 +29,7 @@ std::vector<CpuPassResult::Light> traceCpuLights(const raytrace::EmbreeScene& em
     raytrace::ProgressCallback cb = progress ? progress(static_cast<int>(l)) : raytrace::ProgressCallback{};
     out[l].result =
         raytrace::traceLight(embree, scene, lights[l], receivers, s.method, s, traced[l] == CpuTrace::kCentre, cb);
-    out[l].traced = true;
+    out[l].trace = traced[l];
   }
   return out;
 }
@@ -48,7 +48,7 @@ CpuPassResult runCpuPasses(Renderer& renderer, const raytrace::EmbreeScene& embr
   out.lights = traceCpuLights(embree, renderer.scene(), renderer.lights(), cpuTracedLights(renderer.plan()),
                               out.receivers, renderer.settings(), progress);
   for (size_t l = 0; l < out.lights.size(); ++l)
-    if (out.lights[l].traced)
+    if (out.lights[l].traced())
       renderer.setShadowImage(static_cast<int>(l), out.lights[l].result.attenuation.channel(0));
   return out;
 }
@@ -59,8 +59,8 @@ CpuShadow gatherCpuShadow(const Renderer& renderer, const CpuPassResult& traced,
   out.rays = Image(w, h, {"Y"});
   Image unshadowed;  // Y = A = coverage, made when a light needs it
   for (const CpuPassResult::Light& l : traced.lights) {
-    out.traced.push_back(l.traced);
-    if (!l.traced) {
+    out.traced.push_back(l.traced());
+    if (!l.traced()) {
       if (unshadowed.width() == 0) {
         const Image pos = renderer.readPositions();
         unshadowed = Image(w, h, {"Y", "A"});

@@ -13,20 +13,21 @@
 
 namespace penumbra::render {
 
+// How the CPU half traces a light: not at all, by its K x K cells, or by one ray per pixel to
+// its centre (shadow::LightPlan::centreRay: its shadows are hard).
+enum class CpuTrace { kNo, kCells, kCentre };
+
 struct CpuPassResult {
-  // Per light: its trace (attenuation, irradiance ratio, rays, stats); traced false for a
-  // light whose plan pass is not the CPU trace (no pass, a shadow map).
+  // Per light: how it was traced and its trace (attenuation, irradiance ratio, rays, stats);
+  // kNo for a light whose plan pass is not the CPU trace (no pass, a shadow map).
   struct Light {
-    bool traced = false;
+    CpuTrace trace = CpuTrace::kNo;
     raytrace::VisibilityResult result;
+    bool traced() const { return trace != CpuTrace::kNo; }
   };
   std::vector<Light> lights;
   raytrace::Receivers receivers;  // what was traced: the G-buffer, re-intersected
 };
-
-// How the CPU half traces a light: not at all, by its K x K cells, or by one ray per pixel to
-// its centre (shadow::LightPlan::centreRay: its shadows are hard).
-enum class CpuTrace { kNo, kCells, kCentre };
 
 // The CPU half, no GL (a worker thread may run it): traces `lights[l]` as `traced[l]` says,
 // with the settings' method (raytrace or cbrt), at `receivers` (already refined).

@@ -48,6 +48,21 @@ std::vector<int> stratifiedSubset(int n, uint32_t seed) {
   return out;
 }
 
+// The texels [x0, x1) x [y0, y1) of a face's centre view (res^2) that the views of face kind
+// `other` may send votes to (shadow::crossFacePoints), with a texel of margin each side; an
+// empty rectangle where they reach nothing.
+glm::ivec4 crossFaceRect(const scene::Light& light, const shadow::LightView& centre, shadow::FaceKind other,
+                         const std::vector<Bounds3>& boxes, float scale, int res) {
+  glm::vec2 lo(kInfinity), hi(-kInfinity);
+  for (const glm::vec3& p : shadow::crossFacePoints(light, centre, other, boxes, scale)) {
+    const glm::vec4 c = centre.viewProj * glm::vec4(p, 1.0f);
+    const glm::vec2 t = (glm::vec2(c) / c.w * 0.5f + 0.5f) * static_cast<float>(res);
+    lo = glm::min(lo, t), hi = glm::max(hi, t);
+  }
+  if (lo.x > hi.x) return glm::ivec4(0);
+  return glm::clamp(glm::ivec4(glm::floor(lo) - 1.0f, glm::ceil(hi) + 1.0f), glm::ivec4(0), glm::ivec4(res));
+}
+
 }  // namespace
 
 Lam::Lam(const scene::Light& light, const Bounds3& region, const LamConfig& config)
@@ -83,25 +98,14 @@ Lam::Lam(const scene::Light& light, const Bounds3& region, const LamConfig& conf
   }
   const int faceCount = static_cast<int>(faces_.size());
   const std::vector<Bounds3> boxes = config.regionParts.empty() ? std::vector<Bounds3>{region} : config.regionParts;
+  // Each face's layers take all of its own views' votes, and, with votes from each light
+  // point's faces, the other faces' within the band they can reach.
   for (const Face& f : faces_)
-    for (const Face& g : faces_) {
-      const int res = f.resolution;
-      glm::ivec4 rect(0, 0, res, res);
-      if (&f != &g && !config.pointFaces) {
-        rect = glm::ivec4(0);  // each face's layers take its own views' votes
-      } else if (&f != &g) {
-        glm::vec2 lo(kInfinity), hi(-kInfinity);
-        for (const glm::vec3& p : shadow::crossFacePoints(light, f.centre, g.face.kind, boxes, region.diagonal())) {
-          const glm::vec4 c = f.centre.viewProj * glm::vec4(p, 1.0f);
-          const glm::vec2 t = (glm::vec2(c) / c.w * 0.5f + 0.5f) * static_cast<float>(res);
-          lo = glm::min(lo, t), hi = glm::max(hi, t);
-        }
-        // A texel of margin each side; nothing: an empty rectangle.
-        rect = lo.x > hi.x ? glm::ivec4(0)
-                           : glm::clamp(glm::ivec4(glm::floor(lo) - 1.0f, glm::ceil(hi) + 1.0f), glm::ivec4(0), glm::ivec4(res));
-      }
-      voteRects_.push_back(rect);
-    }
+    for (const Face& g : faces_)
+      voteRects_.push_back(&f == &g           ? glm::ivec4(0, 0, f.resolution, f.resolution)
+                           : config.pointFaces ? crossFaceRect(light, f.centre, g.face.kind, boxes, region.diagonal(),
+                                                               f.resolution)
+                                               : glm::ivec4(0));
   DepthViews::uploadViews(fallbackUbo_, resident, MAX_LAM_RESIDENT);
   fallbackMaps_ = gpu::createTexture2DArray(GL_DEPTH_COMPONENT32F, r, r, static_cast<int>(resident.size()));
   batch_ = std::make_unique<DepthViews>(r, std::min(kBatch, config.samples));

@@ -439,22 +439,23 @@ void Renderer::runAccumulation(int light) {
   const float zero[4] = {0, 0, 0, 0};
   glClearTexImage(target.id(), 0, GL_RG, GL_FLOAT, zero);
   const gpu::Program& p = st.accumPointFaces ? accumPointProgram_ : accumProgram_;
+  // The light's uniforms once; per face its own, per batch its views.
+  glProgramUniform2i(p.id(), p.location("uSize"), width_, height_);
+  p.set("uBiasRel", st.epsilonRel);
+  p.set("uLightDir", lights_[light].direction);
+  p.set("uWeighted", settings_.weighting == shadow::LamWeighting::kIrradiance ? 1 : 0);
+  st.accumOwners.apply(p);
   const int faces = static_cast<int>(st.accumFaces.size());
   for (int face = 0; face < faces; ++face) {
     const AccumFace& af = st.accumFaces[face];
+    p.set("uFace", face);
+    p.set("uGeneral", af.uniforms ? 0 : 1);
     const int n = static_cast<int>(af.views.size());
     for (int first = 0; first < n; first += st.accumBatch->capacity()) {
       int count = std::min(st.accumBatch->capacity(), n - first);
       st.accumBatch->render(*gpuScene_, af.views, first, count);
-      glProgramUniform2i(p.id(), p.location("uSize"), width_, height_);
       p.set("uViewFirst", first);
       p.set("uViewCount", count);
-      p.set("uBiasRel", st.epsilonRel);
-      p.set("uLightDir", lights_[light].direction);
-      p.set("uWeighted", settings_.weighting == shadow::LamWeighting::kIrradiance ? 1 : 0);
-      p.set("uFace", face);
-      st.accumOwners.apply(p);
-      p.set("uGeneral", af.uniforms ? 0 : 1);
       if (af.uniforms) af.uniforms->bind(p);
       p.use();
       glBindTextureUnit(BIND_TEX_GBUFFER_POSITION, position_.id());

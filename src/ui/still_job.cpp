@@ -80,12 +80,12 @@ void StillJob::work(StillRequest req) {
     res.lightAttenuations.resize(n);
     res.precomputeMs = bvhMs;
     for (size_t l = 0; l < n; ++l) {
-      if (!t[l].traced) continue;
+      if (!t[l].traced()) continue;
       res.lightAttenuations[l] = std::move(t[l].result.attenuation);
       res.precomputeMs += t[l].result.stats.depthImagesMs;
       res.traceMs += t[l].result.stats.tracingMs;
     }
-    if (t[0].traced) {
+    if (t[0].traced()) {
       res.rays = std::move(t[0].result.raysPerPixel);
       res.raysPerPixel = t[0].result.stats.raysPerPixelMean;
     }

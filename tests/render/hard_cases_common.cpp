@@ -55,7 +55,7 @@ Frame renderAny(const scene::Scene& scene, const shadow::ShadowSettings& s, int 
     render::CpuPassResult traced = render::runCpuPasses(r, embree, scene.camera, width, height);
     r.renderFrame(scene.camera, width, height);
     f.att = r.readShadow();  // the traced factor as the renderer shades it (unshadowed if not traced)
-    if (traced.lights[light].traced) f.att = traced.lights[light].result.attenuation;
+    if (traced.lights[light].traced()) f.att = traced.lights[light].result.attenuation;
   }
   f.positions = r.readPositions();
   f.normals = r.readNormals();
