@@ -1,6 +1,8 @@
 #version 450
 // Accumulated shadow maps (Heckbert & Herf 1997), per frame: each G-buffer pixel gets one
-// vote from each light-sample view of the batch that sees it. (sum V, count) accumulate.
+// vote from each light-sample view of the batch that sees it. (sum V, count) accumulate, the
+// count over the samples above the pixel's horizon: the factor sum V / count is the visible
+// fraction of the light's part above it (the shade pass's; shaders/shade.frag).
 // A light split into faces (shadow/light_view.h) votes face by face: a pixel takes the votes of
 // the first face whose centre view holds it (face 0 when none does). With POINT_FACES
 // (shadow::votesFromPointFaces) it takes each light point's vote from the face whose cone from
@@ -58,7 +60,7 @@ void main() {
       for (int i = 0; i < uViewCount; ++i) {
         if (!TAKES_VOTE(views[uViewFirst + i].eye.xyz)) continue;  // another face's vote
         acc.x += sampleLit(uViewFirst + i, r, uViewMaps, i);
-        acc.y += 1.0;
+        acc.y += sampleAbove(uViewFirst + i, r);
       }
     } else {
       for (int i = 0; i < uViewCount; ++i) {
@@ -73,7 +75,7 @@ void main() {
     for (int i = 0; i < uViewCount; ++i) {
       LightViewGpu v = views[uViewFirst + i];
       if (!TAKES_VOTE(v.eye.xyz)) continue;
-      float w = uWeighted == 0 ? 1.0 : sampleWeight(v.eye.xyz, pos.xyz, n, uLightDir);
+      float w = uWeighted == 0 ? viewAbove(v, pos.xyz, n) : sampleWeight(v.eye.xyz, pos.xyz, n, uLightDir);
       acc.x += w * viewLit(v, uViewMaps, i, pos.xyz, n, uBiasRel);
       acc.y += w;
     }

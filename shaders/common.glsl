@@ -13,7 +13,7 @@ struct LightViewGpu {
 };
 
 // Light (scene/light.h). position.w = type (0 point, 1 rect, 2 disk); direction.w = shadowed;
-// radiance = colour * intensity, w = 1 where its shadow factor is a sampled ATT (ATT_HORIZON); outline = (first vertex, vertex count) in the outline buffer
+// radiance = colour * intensity, w = 1 where its shadow factor is the visible fraction of its samples above the receiver's horizon (ATT_HORIZON); outline = (first vertex, vertex count) in the outline buffer
 // (a rect's corners; no vertices for other types), first hard shadow-map slot (-1 none), hard
 // slots (one per face); shade = (the shade pass
 // that adds this light, its PCSS filter width in metres (0: not filtered), its shadow-test

@@ -11,8 +11,9 @@
 // A room's light has up to MAX_LIGHT_FACES faces (shadow/light_view.h), each with its own
 // LAM (slices face * uLamSlices .. + layers) and resident views; a point is looked up in the
 // first face whose centre view holds it. A point in no face (beyond a single face's widest
-// angle) is outside the region, so unshadowed, but still dark from its unlit side: it gets
-// the fraction of the resident sample points above its horizon.
+// angle) is outside the region, so unshadowed (lamHorizon).
+// Every factor here is the visible fraction of the light's part above the point's horizon
+// (the shade pass's, shaders/shade.frag), or with irradiance weighting the irradiance ratio.
 // The lookup runs as its own passes (lam_shadow.comp, then lam_fallback.comp for the pixels
 // no layer answered): llvmpipe runs every branch of a shader under a mask, taken or not, so
 // the resident views' loop inside the lookup cost every pixel.
@@ -64,35 +65,28 @@ float lamDirect(vec3 p, vec3 n, int f) {
   float sum = 0.0, wsum = 0.0;
   for (int j = first; j < first + count; ++j) {
     LightViewGpu v = lamFallback[j];
-    float w = uLamWeighted != 0 ? sampleWeight(v.eye.xyz, p, n, uLamLightDir) : 1.0;
+    float w = uLamWeighted != 0 ? sampleWeight(v.eye.xyz, p, n, uLamLightDir) : viewAbove(v, p, n);
     sum += w * viewLit(v, uLamFallback, j, p, n, uLamEpsRel);
     wsum += w;
   }
   return wsum > 0.0 ? clamp(sum / wsum, 0.0, 1.0) : 0.0;
 }
 
-// Outside every face: the fraction of face 0's resident sample points above p's horizon.
-// Where the light's centre is farther from p's tangent plane than any point of the light reaches
-// towards it (over the light's axes, each axis's extent times |n . axis|: 0 along the emitting
-// direction of a flat light), by a margin far above float rounding, every point lies on the
-// centre's side and the count is 1 or 0 without the loop, whose every iteration llvmpipe
-// would run in each group of pixels that meets it. That is nearly every pixel outside every
-// face: a receiver the light straddles casts, so its faces cover it (shadow/shadow_region.h).
+// Outside every face (unshadowed): 1 where any of the light is above p's horizon, the visible
+// fraction of that part; 0 where all of it is below, as the CPU tracers' factor is with no
+// cell above. All of it is below where the light's centre lies farther below p's tangent plane
+// than any point of the light reaches towards it (over the light's axes, each axis's extent
+// times |n . axis|: 0 along the emitting direction of a flat light).
 float lamHorizon(vec3 p, vec3 n) {
   float s = dot(n, uLamEye.xyz - p);
   float reach = dot(abs(n * uLamLightAxes), uLamHorizonExtent);
-  float margin = 1e-5 * (distance(uLamEye.xyz, p) + uLamHorizonExtent.x + uLamHorizonExtent.y + uLamHorizonExtent.z);
-  if (abs(s) > reach + margin) return s > 0.0 ? 1.0 : 0.0;
-  int count = uLamFallbackCount[0];
-  float above = 0.0;
-  for (int j = 0; j < count; ++j) above += dot(n, lamFallback[j].eye.xyz - p) > 0.0 ? 1.0 : 0.0;
-  return count > 0 ? above / float(count) : (s > 0.0 ? 1.0 : 0.0);
+  return s + reach > 0.0 ? 1.0 : 0.0;
 }
 
 // One packed LAM entry (lam_finalize.comp), decoded.
 struct LamEntry {
   float depth;  // metres along the centre view's axis; 0: no entry
-  float att;
+  float att;    // the visible fraction of the light's part above the entry's horizon (lam_vote.comp)
   vec3 normal;  // centre view space
   bool last;    // the texel's last entry
 };

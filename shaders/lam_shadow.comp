@@ -20,7 +20,7 @@ void main() {
   if (pos.w == 0.0) return;  // nothing here: the shade pass does not read the factor
   vec3 n = geometricNormal(texelFetch(gNormal, px, 0));  // the seen side's, see common.glsl
   int f = lamFace(pos.xyz);
-  float att = f == uLamFaces ? lamHorizon(pos.xyz, n) : 0.0;  // outside every face: mostly one plane test
+  float att = f == uLamFaces ? lamHorizon(pos.xyz, n) : 0.0;  // outside every face: one plane test
   if (f == uLamFaces || lamLookup(f, pos.xyz, n, att)) {
     imageStore(uFactor, px, vec4(att, 1.0, 0.0, 0.0));
     return;

@@ -3,7 +3,9 @@
 // light-sample view that sees it, weighted by 1 (the paper's attenuation) or by the sample's
 // cos_i cos_l / r^2 at the entry (irradiance weighting). Runs per batch of views so memory
 // stays bounded and the previewer can rebuild progressively. Each entry is a surfel:
-// (depth, sum w V, sum w, packed normal in the centre's view space).
+// (depth, sum w V, sum w, packed normal in the centre's view space), w = 1 for a sample above
+// the entry's horizon in unweighted votes (0 below it): sum V / sum w is then the visible
+// fraction of the light's part above the horizon, the shade pass's factor (shaders/shade.frag).
 // A light split into faces: each face's layers take its own views' votes. With POINT_FACES
 // (shadow::votesFromPointFaces) a batch of one face's views votes into every face's layers
 // (within Lam's rectangles), and a layer point takes the vote of each light point from which
@@ -72,7 +74,7 @@ void main() {
         for (int i = 0; i < uViewCount; ++i) {
           if (!TAKES_VOTE(views[uViewFirst + i].eye.xyz)) continue;  // another face's vote
           lit += sampleLit(uViewFirst + i, r, uViewMaps, i);
-          count += 1.0;
+          count += sampleAbove(uViewFirst + i, r);
         }
         acc.y += lit;
         acc.z += count;
@@ -89,7 +91,7 @@ void main() {
       for (int i = 0; i < uViewCount; ++i) {
         LightViewGpu v = views[uViewFirst + i];
         if (!TAKES_VOTE(v.eye.xyz)) continue;
-        float w = uWeighted == 0 ? 1.0 : sampleWeight(v.eye.xyz, p, n, uLightDir);
+        float w = uWeighted == 0 ? viewAbove(v, p, n) : sampleWeight(v.eye.xyz, p, n, uLightDir);
         acc.y += w * viewLit(v, uViewMaps, i, p, n, uBiasRel);
         acc.z += w;
       }

@@ -181,6 +181,10 @@ float sampleWeight(vec3 eye, vec3 p, vec3 n, vec3 lightDir) {
   return max(dot(n, l), 0.0) * max(-dot(l, lightDir), 0.0) / r2;
 }
 
+// 1 when v's eye is above the tangent plane of a receiver at p with normal n: the samples an
+// unweighted vote counts (sampleAbove in sample_views.glsl).
+float viewAbove(LightViewGpu v, vec3 p, vec3 n) { return dot(n, v.eye.xyz - p) > 0.0 ? 1.0 : 0.0; }
+
 // The sample test for any view (a side face's, whose eyes are off its view plane): 0 when
 // v's eye is below the receiver's tangent plane (p, n), else the receiver-plane test in the
 // texel p falls in (planeDepthAt), or litFromView at the receiver offset by
@@ -188,7 +192,7 @@ float sampleWeight(vec3 eye, vec3 p, vec3 n, vec3 lightDir) {
 // points' offsets are projected as directions (w = 0): far from the origin their world
 // coordinates would cancel.
 float viewLit(LightViewGpu v, sampler2DArray maps, int layer, vec3 p, vec3 n, float biasRel) {
-  if (dot(n, v.eye.xyz - p) <= 0.0) return 0.0;
+  if (viewAbove(v, p, n) == 0.0) return 0.0;
   vec4 c;
   ivec2 texel;
   if (!viewTexel(v, p, c, texel)) return 1.0;

@@ -48,6 +48,10 @@ vec3 sampleClip(vec4 sh, vec3 x) {
   return vec3(uSampleProj.xy * (x.xy - sh.xy) / w - sh.zw, 1.0 / w);
 }
 
+// 1 when view i's eye is above the receiver's tangent plane: the samples an unweighted vote
+// counts, so that its factor is the visible fraction of the light's part above the horizon.
+float sampleAbove(int i, SampleReceiver r) { return dot(r.nc, vec3(uSampleShear[i].xy, 0.0) - r.pc) > 0.0 ? 1.0 : 0.0; }
+
 // 1 when view i's eye is above the receiver's tangent plane and no surface stored in layer
 // `layer` of `maps` lies in front of the receiver by the receiver-plane test (planeDepthAt in
 // light_views.glsl; the offset receiver qc where the texel's centre ray misses the plane). A
@@ -56,8 +60,8 @@ vec3 sampleClip(vec4 sh, vec3 x) {
 // receiver beyond the far plane, whose threshold is negative (litFromView's rule: a tilted
 // light's window sees floor behind the shadow region, and that floor came out shadowed).
 float sampleLit(int i, SampleReceiver r, sampler2DArray maps, int layer) {
+  if (sampleAbove(i, r) == 0.0) return 0.0;
   vec4 sh = uSampleShear[i];
-  if (dot(r.nc, vec3(sh.xy, 0.0) - r.pc) <= 0.0) return 0.0;
   vec3 c0 = sampleClip(sh, r.pc);
   if (any(greaterThan(abs(c0.xy), vec2(1.0)))) return 1.0;
   ivec2 t = min(ivec2((0.5 * c0.xy + 0.5) * uSampleRes), ivec2(int(uSampleRes) - 1));

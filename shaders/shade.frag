@@ -8,8 +8,8 @@
 // input the pass binds (shadow_lookup.glsl); LIGHT_POINT, LIGHT_RECT and LIGHT_DISK the light
 // types the pass shades: only their code is compiled (with the disk's closed forms compiled
 // in, a rect light's frame was 14% slower on llvmpipe). ATT_HORIZON, where the pass shades a
-// light whose shadow factor is a sampled ATT (LightGpu radiance.w = 1), compiles the division
-// of ATT by the light's area above the horizon.
+// light whose shadow factor is sampled with uniform weights (LightGpu radiance.w = 1), compiles
+// the light's area above the horizon for its ATT output.
 #include "common.glsl"
 #include "shadow_lookup.glsl"
 
@@ -106,6 +106,9 @@ float irradianceFactor(LightGpu L, vec3 p, vec3 n) {
 //    P(A U <= t - B / 2) is used instead (exact to O(B / A)^2).
 float areaAboveHorizon(LightGpu L, vec3 p, vec3 n) {
   float centre = dot(n, L.position.xyz - p);
+#ifdef LIGHT_POINT
+  if (L.position.w == 0.0) return centre > 0.0 ? 1.0 : 0.0;
+#endif
 #ifdef LIGHT_DISK
   if (L.position.w == 2.0) {
     float spread = diskSpread(L, n);
@@ -150,13 +153,16 @@ void main() {
     LightGpu L = lights[l];
     if (int(L.shade.x) != uPass) continue;
     float s = shadowFactor(l, p, ng, L, px);
-    if (l == uShadowLight) shadowOut = s;
-    if (s <= 0.0) continue;
 #ifdef ATT_HORIZON
-    // A sampled ATT counts the light's part below p's horizon as blocked, and the irradiance
-    // already leaves that part out: the light's term divides ATT by the part above it.
-    if (L.radiance.w != 0.0) s = min(s / max(areaAboveHorizon(L, p, ng), 1e-6), 1.0);
+    // A sampled factor is the visible fraction of the light's part above p's horizon (its
+    // samples there: a ratio estimator, exact wherever nothing there is blocked), which the
+    // irradiance already clips to. ATT, the fraction of the whole light visible, counts the part
+    // below as blocked: the factor times the exact fraction of the area above.
+    if (l == uShadowLight) shadowOut = L.radiance.w != 0.0 ? s * areaAboveHorizon(L, p, ng) : s;
+#else
+    if (l == uShadowLight) shadowOut = s;
 #endif
+    if (s <= 0.0) continue;
     color += albedo / kPi * L.radiance.rgb * irradianceFactor(L, p, n) * s;
   }
   float coverage = uPass == 0 ? 1.0 : 0.0;

@@ -233,8 +233,8 @@ void Viewer::pollStill() {
   sr.setLight(0, res.request.light);
   const int w = res.attenuation.width(), h = res.attenuation.height();
   sr.renderFrame(res.request.camera, w, h);
-  for (size_t l = 0; l < res.lightAttenuations.size(); ++l)
-    if (res.lightAttenuations[l].width() > 0) sr.setShadowImage(static_cast<int>(l), res.lightAttenuations[l].channel(0));
+  for (size_t l = 0; l < res.lightFactors.size(); ++l)
+    if (res.lightFactors[l].width() > 0) sr.setShadowImage(static_cast<int>(l), res.lightFactors[l].channel(0));
   sr.renderFrame(res.request.camera, w, h);
   still_ = std::move(res);
   stillAvailable_ = true;

@@ -132,7 +132,11 @@ std::vector<glm::vec3> cellSamples(const scene::Light& light, int cells, uint32_
 LightCells::LightCells(const scene::Light& light, int cells, uint32_t seed)
     : LightCells(light, cells, cellSamples(light, cells, seed)) {}
 
-LightCells LightCells::centre(const scene::Light& light) { return LightCells(light, 1, {light.position}); }
+LightCells LightCells::centre(const scene::Light& light) {
+  LightCells c(light, 1, {light.position});
+  c.centreOnly_ = true;
+  return c;
+}
 
 LightCells::LightCells(const scene::Light& light, int cells, std::vector<glm::vec3> points)
     : light_(light), cells_(cells), points_(std::move(points)) {
@@ -207,17 +211,21 @@ void LightCells::aboveRows(const glm::vec3& p, const glm::vec3& n, CellRow* abov
   }
 }
 
-LightCells::Summary LightCells::summarize(const glm::vec3& p, const glm::vec3& n, const CellRow* visible) const {
-  const int visibleCount = countCells(visible, cells_);
+LightCells::Summary LightCells::summarize(const glm::vec3& p, const glm::vec3& n, const CellRow* above,
+                                         const CellRow* visible) const {
+  const int visibleCount = countCells(visible, cells_), aboveCount = countCells(above, cells_);
   Summary s;
-  s.attenuation = static_cast<float>(visibleCount) / static_cast<float>(count());
+  if (aboveCount == 0) return s;  // every cell blocked by the receiver itself
+  s.visibleAbove = static_cast<float>(visibleCount) / static_cast<float>(aboveCount);
+  s.attenuation = s.visibleAbove * areaAbove(p, n, aboveCount);
   // Weights w_c = cos_i cos_l / r^2 with d = cell point - p: cos_i = n.d / r and, every cell
   // point lying in the light's plane, cos_l = h / r with h = p's height above that plane, the
-  // same for all cells. h cancels in the ratio, so w_c is taken as max(n.d, 0) / r^4. With all
-  // or no cells visible the ratio is 1 or 0 whenever any weight is positive: one row suffices.
+  // same for all cells. h cancels in the ratio, so w_c is taken as max(n.d, 0) / r^4 (positive
+  // exactly on the cells above the horizon). With every cell above it visible, or none, the
+  // ratio is 1 or 0 whenever any weight is positive: one row suffices.
   // w V_c is w masked by V_c, branch-free: the bits of a penumbra pixel are no pattern a
   // branch predictor learns.
-  const bool uniform = visibleCount == 0 || visibleCount == count();
+  const bool uniform = visibleCount == 0 || visibleCount == aboveCount;
   alignas(16) float sumW[kSumLanes] = {}, sumWV[kSumLanes] = {};
 #if defined(PENUMBRA_AVX2_SUMS)
   if (cpuHasAvx2() && cpuExtensions.load(std::memory_order_relaxed)) {
@@ -229,13 +237,23 @@ LightCells::Summary LightCells::summarize(const glm::vec3& p, const glm::vec3& n
   }
   const float totalW = sumLanes(sumW);
   if (!(totalW > 0.0f)) return s;  // the light is below p's horizon: no irradiance to weigh
-  if (visibleCount == count()) {
+  if (visibleCount == aboveCount) {
     s.irradianceRatio = 1.0f;
   } else if (visibleCount > 0) {
     float ratio = sumLanes(sumWV) / totalW;
     s.irradianceRatio = std::isfinite(ratio) ? std::clamp(ratio, 0.0f, 1.0f) : 0.0f;
   }
   return s;
+}
+
+float LightCells::areaAbove(const glm::vec3& p, const glm::vec3& n, int aboveCount) const {
+  if (centreOnly_ || !light_.isArea()) return 1.0f;  // aboveCount > 0: the one point is above
+  // The whole light above the plane (its centre higher than any point of it reaches down):
+  // no clip. Float rounding of either side is far below the margin.
+  const float centre = glm::dot(n, light_.position - p), reach = light_.extentAlong(n);
+  if (aboveCount == count() && centre > reach * (1.0f + 1e-5f) + 1e-6f * glm::length(light_.position - p))
+    return 1.0f;
+  return static_cast<float>(scene::areaFractionAboveHorizon(light_, glm::dvec3(p), glm::dvec3(n)));
 }
 
 void LightCells::partialSums(const glm::vec3& p, const glm::vec3& n, const CellRow* visible, bool uniform,

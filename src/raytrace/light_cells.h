@@ -35,18 +35,26 @@ class LightCells {
   // operations, so the two agree bit for bit), as cells() rows of cell bits into `above`.
   void aboveRows(const glm::vec3& p, const glm::vec3& n, CellRow* above) const;
 
-  // Attenuation and irradiance ratio of a pixel from its visibility image (cells() rows of
-  // cell bits, 1 = visible).
+  // A pixel's shadow factors from its visibility image (cells() rows of cell bits, 1 = visible).
   struct Summary {
+    // The fraction of the cells above p's horizon that are visible (0 when none is above): the
+    // shade pass's factor for the light's irradiance over that part (shaders/shade.frag).
+    float visibleAbove = 0.0f;
+    // The fraction of the light visible (the paper's ATT, the part below the horizon blocked):
+    // visibleAbove times the exact fraction of the light's area above the horizon
+    // (scene::areaFractionAboveHorizon), a ratio estimator: exact wherever nothing above the
+    // horizon is blocked, however few cells a grazing horizon leaves above it. For centre():
+    // 0 or 1, the hard shadow of the light's centre.
     float attenuation = 0.0f;
     float irradianceRatio = 0.0f;
   };
-  // p: receiver point (in front of the light), n: its unit normal. ratio = sum w_c V_c /
-  // sum w_c with w_c = max(cos_i, 0) max(cos_l, 0) / r^2 for cell c's sample; 0 when every
-  // w_c is 0 (the light below p's horizon). Both sums are taken in kSumLanes partial sums, cell
+  // p: receiver point (in front of the light), n: its unit normal, above: aboveRows(p, n),
+  // visible: a subset of above. ratio = sum w_c V_c / sum w_c with w_c = max(cos_i, 0)
+  // max(cos_l, 0) / r^2 for cell c's sample; 0 when every w_c is 0 (the light below p's
+  // horizon). Both sums are taken in kSumLanes partial sums, cell
   // (x, y) going to lane x % kSumLanes (each lane in row-major order), then reduced in a fixed
   // tree (sumLanes): no chain of C * C dependent additions, and the same bits on every build.
-  Summary summarize(const glm::vec3& p, const glm::vec3& n, const CellRow* visible) const;
+  Summary summarize(const glm::vec3& p, const glm::vec3& n, const CellRow* above, const CellRow* visible) const;
 
   static constexpr int kSumLanes = 16;
   // summarize's sums go eight cells at a time where the CPU has AVX2, else four (SSE2), and
@@ -64,6 +72,9 @@ class LightCells {
 
  private:
   LightCells(const scene::Light& light, int cells, std::vector<glm::vec3> points);
+  // The fraction of the light's area above the plane through p with unit normal n, for a
+  // pixel with aboveCount > 0 cells above it (Summary::attenuation).
+  float areaAbove(const glm::vec3& p, const glm::vec3& n, int aboveCount) const;
   // summarize's kSumLanes partial sums of w and w V into sumW, sumWV (zeroed by the caller),
   // four cells at a time; with `uniform` it may stop after the first row with a positive w.
   void partialSums(const glm::vec3& p, const glm::vec3& n, const CellRow* visible, bool uniform, float* sumW,
@@ -71,6 +82,7 @@ class LightCells {
 
   scene::Light light_;
   int cells_ = 0;
+  bool centreOnly_ = false;  // centre(): ATT is the centre's visibility, not weighed by area
   std::vector<glm::vec3> points_;
   // points_ as separate arrays, for the per-cell loops: rows of stride_ (cells_ rounded up to
   // a multiple of 8) floats, padded with copies of the row's last point.

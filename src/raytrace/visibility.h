@@ -23,7 +23,11 @@ struct Stats {
 
 // All images have the receivers' size, row 0 at the top.
 struct VisibilityResult {
-  Image attenuation;      // "Y": fraction of light cells visible (the paper's ATT); "A": coverage
+  // "Y": the fraction of the light visible (the paper's ATT; LightCells::Summary); "A": coverage
+  Image attenuation;
+  // "Y": the fraction of the cells above the receiver's horizon that are visible, the shade
+  // pass's factor (render::Renderer::setShadowImage); "A": coverage
+  Image visibleAbove;
   Image irradianceRatio;  // "Y": sum_c w_c V_c / sum_c w_c, w_c = cos_i cos_l / r^2; "A": coverage
   Image raysPerPixel;     // "Y": shadow rays traced for the pixel
   Stats stats;

@@ -49,7 +49,7 @@ CpuPassResult runCpuPasses(Renderer& renderer, const raytrace::EmbreeScene& embr
                               out.receivers, renderer.settings(), progress);
   for (size_t l = 0; l < out.lights.size(); ++l)
     if (out.lights[l].traced())
-      renderer.setShadowImage(static_cast<int>(l), out.lights[l].result.attenuation.channel(0));
+      renderer.setShadowImage(static_cast<int>(l), out.lights[l].result.visibleAbove.channel(0));
   return out;
 }
 

@@ -18,7 +18,7 @@ static_assert(sizeof(LightViewGpu) == 160);
 struct LightGpu {
   glm::vec4 position;   // w: 0 point, 1 rect, 2 disk
   glm::vec4 direction;  // w: 1 shadowed
-  glm::vec4 radiance;   // rgb: colour * intensity; w: 1 where the shadow factor is a sampled ATT (shade.frag ATT_HORIZON)
+  glm::vec4 radiance;   // rgb: colour * intensity; w: 1 where the shadow factor is sampled above the horizon (shade.frag ATT_HORIZON)
   glm::ivec4 outline;   // first vertex, count (a rect's corners only), first hard slot (-1 none), hard slots
   glm::vec4 shade;      // shade pass, PCSS width (metres; 0: no filter), depth tolerance (fraction), disk radius (metres; 0: not a disk)
 };

@@ -49,14 +49,16 @@ const char* lightTypeDefine(scene::LightType t) {
 // factor per pixel, from the LAM's display pass, accumulation or a CPU tracer.
 constexpr const char* kSoftDefine = "SHADOW_TEXTURE";
 
-// True when light's shadow factor is a sampled ATT (the fraction of its samples or cells a
-// ray reaches, those below the receiver's horizon counted as blocked): the LAM's and
-// accumulation's unweighted votes, and the CPU tracers' attenuation, which setShadowImage
-// uploads. The irradiance-weighted votes (weight 0 below the horizon) and the hard and PCSS
-// tests (the light's centre) are not.
-bool attCountsBelowHorizon(shadow::ShadowPass p, const shadow::ShadowSettings& s) {
-  if (p == shadow::ShadowPass::kCpu) return true;
-  return (p == shadow::ShadowPass::kLam || p == shadow::ShadowPass::kAccum) && s.weighting == shadow::LamWeighting::kUniform;
+// True when a light's shadow factor is the visible fraction of its samples or cells above the
+// receiver's horizon, so that its ATT output is that times the fraction of its area above it
+// (shade.frag ATT_HORIZON): the LAM's and accumulation's unweighted votes, and the CPU
+// tracers' cells (setShadowImage). Not the irradiance-weighted votes (their factor is the
+// irradiance ratio), nor a test of the light's centre alone (hard, PCSS, the CPU's centre ray:
+// a hard shadow).
+bool factorSampledAboveHorizon(const shadow::LightPlan& lp, const shadow::ShadowSettings& s) {
+  if (lp.pass == shadow::ShadowPass::kCpu) return !lp.centreRay;
+  return (lp.pass == shadow::ShadowPass::kLam || lp.pass == shadow::ShadowPass::kAccum) &&
+         s.weighting == shadow::LamWeighting::kUniform;
 }
 
 bool isSoftPass(shadow::ShadowPass p) {
@@ -327,7 +329,7 @@ void Renderer::replan(bool rebuild) {
       addDefine(shadePasses_[passOf[l]].defines, "SHADOW_HARD");
       hardViews += plan_.lights[l].faces.size();
     }
-    if (attCountsBelowHorizon(pass, settings_)) addDefine(shadePasses_[passOf[l]].defines, "ATT_HORIZON");
+    if (factorSampledAboveHorizon(plan_.lights[l], settings_)) addDefine(shadePasses_[passOf[l]].defines, "ATT_HORIZON");
   }
   // Past MAX_HARD_VIEWS the views do not fit their uniform block (shaders/bindings.h).
   hardViewsInSsbo_ = hardViews > MAX_HARD_VIEWS;
@@ -498,7 +500,7 @@ void Renderer::uploadLights() {
     float type = L.type == scene::LightType::kPoint ? 0.0f : L.type == scene::LightType::kRect ? 1.0f : 2.0f;
     g.position = glm::vec4(L.position, type);
     g.direction = glm::vec4(L.direction, pass != shadow::ShadowPass::kNone ? 1.0f : 0.0f);
-    g.radiance = glm::vec4(L.color * L.intensity, attCountsBelowHorizon(pass, settings_) ? 1.0f : 0.0f);
+    g.radiance = glm::vec4(L.color * L.intensity, factorSampledAboveHorizon(plan_.lights[l], settings_) ? 1.0f : 0.0f);
     g.outline = glm::ivec4(static_cast<int>(outline.size()), 0, hardSlot_[l], hardFaces_[l]);
     if (L.type == scene::LightType::kRect)  // a disk is shaded in closed form, without one
       for (const glm::vec3& v : L.outline()) outline.emplace_back(v, 1.0f);

@@ -91,7 +91,9 @@ class Renderer {
   void renderFloorFrame(const scene::Camera& camera, int width, int height);
 
   // For CPU passes (raytrace, cbrt): light `light`'s shadow factor per pixel (row 0 at the
-  // top), used by the next renderFrame's shading. The frame's size must be set (renderFrame).
+  // top), used by the next renderFrame's shading: the visible fraction of the light's cells
+  // above the receiver's horizon (raytrace::VisibilityResult::visibleAbove). The frame's size
+  // must be set (renderFrame).
   void setShadowImage(int light, const Image& factor);
   // Which light's shadow factor readShadow() and shadowTexture() carry (default 0).
   void setShadowOutputLight(int light);

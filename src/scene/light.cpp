@@ -189,16 +189,25 @@ double areaFractionAboveHorizon(const Light& light, const glm::dvec3& p, const g
       return (std::acos(-t) + t * std::sqrt(std::max(0.0, 1.0 - t * t))) / M_PI;
     }
     case LightType::kRect: {
-      // The outline clipped to the plane (about the centre), its area by the 3-D shoelace sum,
-      // over the rect's.
+      // The corners about the centre clipped to the plane, edge by edge (Sutherland-Hodgman:
+      // each corner above it, and each crossing; the CPU tracers call this per pixel, so no
+      // allocation), the area by the 3-D shoelace sum, over the rect's. In double throughout.
       const double whole = light.area();
       if (!(whole > 0.0)) return centre > 0.0 ? 1.0 : 0.0;
-      Polygon3 poly;
-      for (const glm::vec3& v : light.outline()) poly.push_back(glm::vec3(glm::dvec3(v) - c));
-      poly = clipToHalfSpace(poly, glm::vec3(n), static_cast<float>(glm::dot(n, p - c)));
+      const glm::dvec3 r = 0.5 * static_cast<double>(light.size.x) * glm::dvec3(light.right());
+      const glm::dvec3 u = 0.5 * static_cast<double>(light.size.y) * glm::dvec3(light.upOrtho());
+      const glm::dvec3 corners[4] = {-r - u, -r + u, r + u, r - u};
+      const double offset = glm::dot(n, p - c);  // the plane: n . q = offset about the centre
+      glm::dvec3 kept[8];  // at most 4 corners and 4 crossings, whatever rounding does to the signs
+      int count = 0;
+      for (int i = 0; i < 4; ++i) {
+        const glm::dvec3 &a = corners[i], &b = corners[(i + 1) % 4];
+        const double ha = glm::dot(n, a) - offset, hb = glm::dot(n, b) - offset;
+        if (ha > 0.0) kept[count++] = a;
+        if ((ha > 0.0) != (hb > 0.0)) kept[count++] = a + (b - a) * (ha / (ha - hb));
+      }
       glm::dvec3 above(0.0);
-      for (size_t i = 0; poly.size() >= 3 && i < poly.size(); ++i)
-        above += glm::cross(glm::dvec3(poly[i]), glm::dvec3(poly[(i + 1) % poly.size()]));
+      for (int i = 0; count >= 3 && i < count; ++i) above += glm::cross(kept[i], kept[(i + 1) % count]);
       return std::min(0.5 * glm::length(above) / whole, 1.0);
     }
   }

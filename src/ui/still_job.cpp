@@ -77,19 +77,19 @@ void StillJob::work(StillRequest req) {
             return !cancel_.load();
           });
         });
-    res.lightAttenuations.resize(n);
+    res.lightFactors.resize(n);
     res.precomputeMs = bvhMs;
     for (size_t l = 0; l < n; ++l) {
       if (!t[l].traced()) continue;
-      res.lightAttenuations[l] = std::move(t[l].result.attenuation);
+      res.lightFactors[l] = std::move(t[l].result.visibleAbove);
       res.precomputeMs += t[l].result.stats.depthImagesMs;
       res.traceMs += t[l].result.stats.tracingMs;
     }
     if (t[0].traced()) {
+      res.attenuation = std::move(t[0].result.attenuation);
       res.rays = std::move(t[0].result.raysPerPixel);
       res.raysPerPixel = t[0].result.stats.raysPerPixelMean;
     }
-    res.attenuation = res.lightAttenuations[0];
     req.receivers = {};
     res.request = std::move(req);
   } catch (const raytrace::Cancelled&) {

@@ -35,8 +35,9 @@ struct StillRequest {
 struct StillResult {
   StillRequest request;  // receivers emptied
   Image attenuation;     // light 0's: Y = ATT, A = coverage; row 0 at the top
-  std::vector<Image> lightAttenuations;  // per light (0 as edited): as attenuation; empty for a
-                                         // light not traced ("shadows": false, no pass)
+  // Per light (0 as edited): the shade pass's factor (raytrace::VisibilityResult::visibleAbove),
+  // empty for a light not traced ("shadows": false, no pass).
+  std::vector<Image> lightFactors;
   Image rays;            // Y = shadow rays per pixel (light 0's)
   double precomputeMs = 0.0;  // BVH (first still only) and depth images
   double traceMs = 0.0;

@@ -140,13 +140,16 @@ Image referenceAttenuation(const DoubleTracer& tracer, const scene::Light& light
       // double arithmetic is exact to ~1e-16: four ulps of its largest coordinate clear it.
       const glm::dvec3 a = glm::abs(p);
       const glm::dvec3 o = p + (4.0 * kFloatRoundoff * std::max({a.x, a.y, a.z}) + 1e-12) * n;
-      int visible = 0;
+      int visible = 0, above = 0;
       for (const glm::vec3& l : lightPoints) {
         const glm::dvec3 seg = glm::dvec3(l) - o;
         if (!(glm::dot(glm::dvec3(l) - p, n) > 0.0)) continue;
+        ++above;
         visible += !tracer.occluded(o, seg, 0.0, EmbreeScene::kSegmentEnd);
       }
-      out.at(x, y, 0) = static_cast<float>(visible) / static_cast<float>(lightPoints.size());
+      if (above == 0) continue;
+      const double area = lightPoints.size() == 1 ? 1.0 : scene::areaFractionAboveHorizon(light, p, n);
+      out.at(x, y, 0) = static_cast<float>(area * visible / above);
     }
   });
   return out;

@@ -39,12 +39,13 @@ class DoubleTracer {
 };
 
 // ATT at each covered receiver of `r` for these light points (LightCells::points, so that a
-// method using the same points differs only by precision): a light point on or below the
-// receiver's plane is blocked; otherwise the segment from the receiver, moved off its surface
-// along its normal by 4 ulps of its largest coordinate (a float point's own rounding: no use of
-// penumbra's error bounds), to the light point (ending at
-// EmbreeScene::kSegmentEnd, as the tracers do) is tested in double. Points on or behind the
-// light's plane get 0. Channels Y, A (A = covered).
+// method using the same points differs only by precision), by the same ratio estimator
+// (LightCells::Summary::attenuation): the visible share of the points above the receiver's
+// plane times the exact fraction of the light's area above it (one point: 1). A light point
+// is visible when the segment from the receiver, moved off its surface along its normal by 4
+// ulps of its largest coordinate (a float point's own rounding: no use of penumbra's error
+// bounds), to the light point (ending at EmbreeScene::kSegmentEnd, as the tracers do) is clear
+// in double. Points on or behind the light's plane get 0. Channels Y, A (A = covered).
 Image referenceAttenuation(const DoubleTracer& tracer, const scene::Light& light, const Receivers& r,
                            const std::vector<glm::vec3>& lightPoints);
 

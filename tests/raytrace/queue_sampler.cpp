@@ -107,6 +107,7 @@ class PixelSampler {
   }
 
   const CellRow* visibility() const { return vis_.data(); }
+  const CellRow* above() const { return above_.data(); }
 
  private:
   void trace(int x, int y) {
@@ -152,17 +153,21 @@ void queueSampleLight(const ShadowTracer& tracer, const LightCells& cells, const
   const int w = receivers.width, h = receivers.height;
   const scene::Light& light = cells.light();
   out.attenuation = Image(w, h, {"Y", "A"});
+  out.visibleAbove = Image(w, h, {"Y", "A"});
   out.irradianceRatio = Image(w, h, {"Y", "A"});
   out.raysPerPixel = Image(w, h, {"Y"});
   std::vector<int> rays(receivers.pixelCount(), -1);  // -1: not shaded
 
   auto covered = [&](int x, int y) { return receivers.covered[receivers.index(x, y)] != 0; };
   // One lit pixel's outputs from its visibility image and ray count.
-  auto write = [&](int x, int y, const CellRow* vis, int n) {
+  auto write = [&](int x, int y, const PixelSampler& sampler, int n) {
     size_t k = receivers.index(x, y);
-    LightCells::Summary s = cells.summarize(receivers.position[k], receivers.normal[k], vis);
+    LightCells::Summary s =
+        cells.summarize(receivers.position[k], receivers.normal[k], sampler.above(), sampler.visibility());
     out.attenuation.at(x, y, 0) = s.attenuation;
     out.attenuation.at(x, y, 1) = 1.0f;
+    out.visibleAbove.at(x, y, 0) = s.visibleAbove;
+    out.visibleAbove.at(x, y, 1) = 1.0f;
     out.irradianceRatio.at(x, y, 0) = s.irradianceRatio;
     out.irradianceRatio.at(x, y, 1) = 1.0f;
     out.raysPerPixel.at(x, y, 0) = static_cast<float>(n);
@@ -171,6 +176,7 @@ void queueSampleLight(const ShadowTracer& tracer, const LightCells& cells, const
   // A covered pixel on or behind the light's plane: Y = 0, A = 1, no rays.
   auto writeDark = [&](int x, int y) {
     out.attenuation.at(x, y, 1) = 1.0f;
+    out.visibleAbove.at(x, y, 1) = 1.0f;
     out.irradianceRatio.at(x, y, 1) = 1.0f;
   };
   auto setReceiver = [&](PixelSampler& sampler, size_t k) {
@@ -187,7 +193,7 @@ void queueSampleLight(const ShadowTracer& tracer, const LightCells& cells, const
         if (!inFrontOfLight(light, receivers.position[k])) { writeDark(x, y); continue; }
         setReceiver(sampler, k);
         int n = sampler.full();
-        write(x, y, sampler.visibility(), n);
+        write(x, y, sampler, n);
       }
     }, progress);
   } else {
@@ -244,7 +250,7 @@ void queueSampleLight(const ShadowTracer& tracer, const LightCells& cells, const
             d = &rowAbove[(px - x0) * n];
           if (!a) std::swap(a, b);
           int rays = a ? sampler.coherent(step, a, b, d) : sampler.full();
-          write(x, y, sampler.visibility(), rays);
+          write(x, y, sampler, rays);
           std::copy(sampler.visibility(), sampler.visibility() + n, &rowHere[xi * n]);
           doneHere[xi] = 1;
           px = x;

@@ -14,7 +14,7 @@ namespace penumbra::test {
 namespace {
 
 struct Shot {
-  Image att, positions;
+  Image att, positions, normals;
   size_t drawn = 0;
   uint32_t fallback = 0;
 };
@@ -29,7 +29,7 @@ float maxAbsDiff(const Image& a, const Image& b) {
 
 Shot shoot(render::Renderer& r, const scene::Camera& camera, int w, int h) {
   r.renderFrame(camera, w, h);
-  return {r.readShadow(), r.readPositions(), r.trianglesDrawn(), r.lamFallbackPixels()};
+  return {r.readShadow(), r.readPositions(), r.readNormals(), r.trianglesDrawn(), r.lamFallbackPixels()};
 }
 
 TEST(GeometryDetail, AtHalfAPixelTheEngineHasFewerTrianglesAndTheSameShadowsAndAtRestItsOwn) {
@@ -50,9 +50,13 @@ TEST(GeometryDetail, AtHalfAPixelTheEngineHasFewerTrianglesAndTheSameShadowsAndA
   EXPECT_LT(coarse.drawn * 2, full.drawn) << "the engine's meshes are finer than half a pixel here";
 
   // Coverage moves only at silhouettes; the shadows on what both frames see agree to within
-  // a tenth of the LAM's own mean error against `raytrace` on this scene (0.0036, README).
-  int coverageChanged = 0, both = 0;
-  double attDiff = 0.0;
+  // 0.00036: a tenth of the LAM's mean error against `raytrace` on this scene before the ratio
+  // estimator (0.0036), 0.18 of it since (0.0020, README). The shadow is the shade pass's
+  // factor, the visible fraction of the light's part above each pixel's horizon, recovered here
+  // as ATT over the exact area above that horizon (where it is over 5% of the light): ATT
+  // itself moves with the coarse surfaces' normals, as the area above their horizons does.
+  int coverageChanged = 0, both = 0, factorPixels = 0;
+  double attDiff = 0.0, factorDiff = 0.0;
   for (int y = 0; y < kH; ++y)
     for (int x = 0; x < kW; ++x) {
       const bool a = hc::covered(full.positions, x, y), b = hc::covered(coarse.positions, x, y);
@@ -60,12 +64,26 @@ TEST(GeometryDetail, AtHalfAPixelTheEngineHasFewerTrianglesAndTheSameShadowsAndA
       if (a && b) {
         ++both;
         attDiff += std::abs(full.att.at(x, y, 0) - coarse.att.at(x, y, 0));
+        auto factor = [&](const Shot& sh) {
+          const glm::dvec3 p(sh.positions.at(x, y, 0), sh.positions.at(x, y, 1), sh.positions.at(x, y, 2));
+          const glm::dvec3 g(sh.normals.at(x, y, 3), sh.normals.at(x, y, 4), sh.normals.at(x, y, 5));
+          const double area = scene::areaFractionAboveHorizon(s.lights[0], p, g);
+          return area > 0.05 ? sh.att.at(x, y, 0) / area : -1.0;
+        };
+        const double ff = factor(full), fc = factor(coarse);
+        if (ff >= 0.0 && fc >= 0.0) {
+          ++factorPixels;
+          factorDiff += std::abs(ff - fc);
+        }
       }
     }
-  const double mean = attDiff / both;
-  std::printf("[detail] coverage changed on %d of %d pixels; ATT mean |difference| %.5f\n", coverageChanged, kW * kH, mean);
+  const double factorMean = factorDiff / factorPixels;
+  std::printf("[detail] coverage changed on %d of %d pixels; shadow factor mean |difference| %.6f over %d pixels "
+              "(ATT %.6f over %d)\n",
+              coverageChanged, kW * kH, factorMean, factorPixels, attDiff / both, both);
   EXPECT_LT(coverageChanged, kW * kH / 200) << "more than 0.5% of the pixels changed coverage";
-  EXPECT_LT(mean, 0.0036 / 10) << writeDiagnostic("detail_coarse_att", coarse.att);
+  EXPECT_GT(factorPixels, both / 2);
+  EXPECT_LT(factorMean, 0.00036) << writeDiagnostic("detail_coarse_att", coarse.att);
   EXPECT_LE(coarse.fallback, full.fallback + full.fallback / 10 + 10) << "the LAM matched the coarse surfaces";
 
   // Finer pixels (the same view at 1280 x 720) allow less: more triangles.

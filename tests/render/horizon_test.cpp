@@ -1,6 +1,7 @@
 // A light straddling the receiver's horizon: every method shades an unoccluded floor with the
 // light's exact irradiance, where ATT alone (which counts the part below the horizon as
-// blocked, while the irradiance already leaves it out) would shade it with E times that part.
+// blocked, while the irradiance already leaves it out) would shade it with E times that part,
+// and the sampled methods' ATT is the exact fraction of the light above the horizon.
 #include <gtest/gtest.h>
 
 #include "hard_cases_common.h"
@@ -41,11 +42,13 @@ scene::Scene floorUnderStraddlingLight(scene::LightType type, float rollDeg = 0.
 
 // Per method and light type, the floor's colour over method none's (which is the exact
 // irradiance times albedo / pi: ShadePassLightTypes), over the floor pixels the light reaches.
-// The sampled methods' ATT there is the fraction of their 256 samples (or 16 x 16 cells) above
-// the horizon, the same for every floor point; divided by the exact area above it, the ratio
-// is 1 within that count's stratification error (2%). The irradiance-weighted LAM estimates
-// the ratio to E itself, and hard and PCSS test the light's centre, which is above the
-// horizon: 1 without the division.
+// The sampled methods' factor is the visible share of their samples (or cells) above the
+// horizon: 1 on an unoccluded floor, whatever share of the 256 samples lies above it (the
+// colour once came out 0.994-1.000 of E by that share's stratification). The
+// irradiance-weighted LAM estimates the ratio to E itself, and hard and PCSS test the light's
+// centre, which is above the horizon. So the colour is E to float rounding, and the sampled
+// methods' ATT is the exact fraction of the light's area above each pixel's horizon (the
+// fraction of their samples above it missed it by up to 2%).
 TEST(StraddlingLight, EveryMethodShadesAnUnoccludedFloorWithItsIrradiance) {
   const struct {
     scene::LightType type;
@@ -66,7 +69,8 @@ TEST(StraddlingLight, EveryMethodShadesAnUnoccludedFloorWithItsIrradiance) {
     for (auto& run : runs) run.second.lamSize = 256;  // an unoccluded floor: the views' resolution does not matter
     for (const auto& [method, settings] : runs) {
       const hc::Frame f = hc::renderAny(sc, settings, 64, 64);
-      double sum = 0.0, worst = 0.0;
+      const bool sampled = method == "lam" || method == "accum" || method == "raytrace" || method == "cbrt";
+      double sum = 0.0, worst = 0.0, worstAtt = 0.0;
       int n = 0;
       for (int y = 0; y < 64; ++y)
         for (int x = 0; x < 64; ++x) {
@@ -76,14 +80,19 @@ TEST(StraddlingLight, EveryMethodShadesAnUnoccludedFloorWithItsIrradiance) {
           sum += ratio;
           worst = std::max(worst, std::abs(ratio - 1.0));
           ++n;
+          if (!sampled) continue;
+          const glm::dvec3 p(f.positions.at(x, y, 0), f.positions.at(x, y, 1), f.positions.at(x, y, 2));
+          const double exact = scene::areaFractionAboveHorizon(sc.lights[0], p, glm::dvec3(0, 1, 0));
+          worstAtt = std::max(worstAtt, std::abs(f.att.at(x, y, 0) - exact));
         }
       const std::string lightName = light.name;
       ASSERT_GT(n, 2000) << method << " " << lightName;
-      std::printf("[horizon] %s %s: mean colour / E %.4f, worst %.4f (area above %.3f)\n", method.c_str(), lightName.c_str(),
-                  sum / n, worst, above);
-      EXPECT_NEAR(sum / n, 1.0, 0.02) << method << " " << lightName
+      std::printf("[horizon] %s %s: mean colour / E %.6f, worst %.6f; worst |ATT - area above| %.6f (area above %.3f)\n",
+                  method.c_str(), lightName.c_str(), sum / n, worst, worstAtt, above);
+      EXPECT_NEAR(sum / n, 1.0, 1e-4) << method << " " << lightName
                                       << writeDiagnostic("straddling_" + method + "_" + lightName, f.color);
-      EXPECT_LE(worst, 0.03) << method << " " << lightName;
+      EXPECT_LE(worst, 1e-3) << method << " " << lightName;
+      EXPECT_LE(worstAtt, 1e-4) << method << " " << lightName << writeDiagnostic("straddling_att_" + method + "_" + lightName, f.att);
     }
   }
 }
