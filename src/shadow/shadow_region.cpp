@@ -6,6 +6,7 @@
 #include <limits>
 #include <vector>
 
+#include "core/polygon.h"
 #include "shadow/light_view.h"
 
 namespace penumbra::shadow {
@@ -230,39 +231,49 @@ Bounds3 regionOf(const scene::Scene& scene, const scene::Light& light, bool& any
     const Bounds3 shadow = footprint(bounds[i], lightBox, all);
     Plane plane;
     if (planeOf(scene.meshes[i], size + kRoundingRel * own, plane)) {
-      // The light's side, if all of it is on one side of the mesh's vertices: beyond their
-      // measured deviation from the plane, plus rounding (not the planar test's allowance: a
-      // light 0.3 m over a 50 km ground quad is above it).
+      // The sides of the plane the light has some of itself on: beyond the vertices' measured
+      // deviation from the plane, plus rounding (not the planar test's allowance: a light
+      // 0.3 m over a 50 km ground quad is above it). Both where it reaches through the plane
+      // (a panel standing through the floor); neither where it lies in it.
       const float sideTol = plane.deviation + kRoundingRel * (own + lightMagnitude);
       const float sc = glm::dot(plane.n, light.position) - plane.d, reach = light.extentAlong(plane.n);
-      const int lightSide = sc - reach > sideTol ? 1 : sc + reach < -sideTol ? -1 : 0;
-      if (lightSide == 0 && crossedPlanes && std::abs(sc) > sideTol) crossedPlanes->push_back(i);
-      if (lightSide != 0) {
-        // A planar mesh with the light off its plane shadows only what lies past the plane, and
-        // only within its footprint: the parts of the meshes reaching past it (none: a floor,
-        // a receiver only; a box sunk into a floor: its sunk half). Its views need those parts
-        // and the mesh's part in front of them: where the rays from the light to them cross
-        // the plane. Signed distances are taken positive past the plane. The crossings are
-        // taken from the vertices of the parts' box cut to the far side (a tilted plane leaves
-        // corners of the box on the light's side, whose rays cross nowhere near): central
-        // projection from a light point maps that convex cut to the hull of its vertices'.
-        const glm::vec3 n = -static_cast<float>(lightSide) * plane.n;
+      auto someOn = [&](float side) { return side * sc + reach > sideTol; };  // some of the light on this side
+      const bool through = someOn(1.0f) && someOn(-1.0f);
+      bool casts = false;
+      for (const float sf : {1.0f, -1.0f}) {
+        if (!someOn(sf)) continue;
+        // A planar mesh shadows, from the light's part on one side, only what lies past the
+        // plane on the other, and only within its footprint: the parts of the meshes reaching
+        // past it (none: a floor under a lamp, a receiver only; a box sunk into a floor: its
+        // sunk half; under a panel standing through the floor, from its part below, all that
+        // stands on the floor). The floor's own points are not among them: a plane shadows
+        // none of itself, and the light's part beyond a point's horizon is the horizon's to
+        // hide. Its views need those parts and the mesh's part in front of them: where the rays
+        // from the light's part to them cross the plane. Signed distances are taken positive
+        // past the plane. The crossings are taken from the vertices of the parts' box cut to
+        // the far side (a tilted plane leaves corners of the box on the light's side, whose
+        // rays cross nowhere near): central projection from a light point maps that convex cut
+        // to the hull of its vertices'. From a light reaching through the plane, the light's
+        // points on this side are its hull cut by the plane, the cut's edge included.
+        const glm::vec3 n = -sf * plane.n;
         const HalfSpace past{n, plane.point};
         const Bounds3 shadowed =
-            tree.pastParts(past, -static_cast<float>(lightSide) * plane.d, kRoundingRel * (own + sceneMagnitude),
-                           static_cast<int>(i), shadow);
+            tree.pastParts(past, -sf * plane.d, kRoundingRel * (own + sceneMagnitude), static_cast<int>(i), shadow);
         if (shadowed.empty()) continue;
-        anyCaster = true;
+        casts = true;
         region.extend(shadowed);
+        const Polygon3 part = through ? clipToHalfSpace(lightPts, -n, -glm::dot(n, plane.point)) : lightPts;
         for (const glm::vec3& r : clipBox(shadowed, {past})) {
           const float sr = glm::dot(n, r - plane.point);
-          for (const glm::vec3& l : lightPts) {
-            const float s = glm::dot(n, l - plane.point);  // < 0: the light's side
+          for (const glm::vec3& l : part) {
+            const float s = glm::dot(n, l - plane.point);  // <= 0: this side of the light's
             if (s < sr) region.extend(l + (r - l) * (s / (s - sr)));
           }
         }
-        continue;
       }
+      anyCaster = anyCaster || casts;
+      if (casts && through && crossedPlanes) crossedPlanes->push_back(i);
+      continue;
     }
     anyCaster = true;
     region.extend(shadow);

@@ -156,6 +156,46 @@ TEST(StabilityRender, ATrenchUnderAHugeGroundIsShadowed) {
   }
 }
 
+// A panel standing on the ground beside a 1 m gap between two ground quads, a third of it below
+// their plane, over a trench 0.5 m down: the quads hide the panel's upper part from the trench
+// floor and its lower part from all above them. While the quads were casters as a whole
+// (their footprint everything above them), the views spanned the ground, and `lam` and `accum`
+// were 0.036 off `raytrace` with 1 km quads and 0.17-0.18 with 50 km ones. Now a plane the
+// light reaches through casts, from each side, only what lies past it on the other.
+TEST(StabilityRender, APanelThroughTheGroundShadowsATrenchAsTheTracerDoes) {
+  auto scene = [](int half) {
+    std::ostringstream j;
+    j << R"({"models": [{"shape": "plane", "size": [)" << 2 * half << ", " << 4 * half << R"(], "translation": [)" << -half
+      << R"(, 0, 0]}, {"shape": "plane", "size": [)" << 2 * half << ", " << 4 * half << R"(], "translation": [)" << half + 1
+      << R"(, 0, 0]}, {"shape": "plane", "size": [7, 10], "translation": [0.5, -0.5, 0]}],
+      "lights": [{"type": "rect", "position": [-1.5, 0.1, 0], "direction": [1, -0.15, 0], "up": [0, 1, 0], "size": [0.6, 0.6]}],
+      "camera": {"position": [0.5, 3.0, 2.5], "target": [0.5, -0.5, 0], "fov_y_deg": 45}})";
+    return scene::parseSceneFile(j.str(), "through_trench.json");
+  };
+  // With 50 km quads what is left (0.015 for `lam`, 0.010 for `accum`) is on the quads' own
+  // surface beside the gap, seen at a few degrees from the panel's lower points: still open.
+  const struct {
+    int half;
+    double bound;
+  } grounds[] = {{500, 0.002}, {25000, 0.03}};
+  for (const auto& g : grounds) {
+    const scene::Scene s = scene(g.half);
+    const hc::Frame ref = hc::renderAny(s, settings(Method::kRaytrace), 160, 120);
+    int shaded = 0;
+    for (int y = 0; y < ref.att.height(); ++y)
+      for (int x = 0; x < ref.att.width(); ++x) shaded += ref.att.at(x, y, 0) < 0.5f;
+    EXPECT_GT(shaded, 160 * 120 / 4) << "the trench floor should be mostly shaded";
+    for (Method m : {Method::kLam, Method::kAccum}) {
+      const hc::Frame f = hc::renderAny(s, settings(m), 160, 120);
+      const hc::Diff d = hc::diffImages(f.att, ref.att);
+      hc::report("stability", std::string("panel through ") + std::to_string(2 * g.half / 1000) + " km quads over a trench, " +
+                                  hc::name(m) + ": mean |diff| against raytrace " + std::to_string(d.mean));
+      EXPECT_LE(d.mean, g.bound) << hc::name(m) << ", " << 2 * g.half << " m quads"
+                                 << hc::diagnose(std::string("through_trench_") + hc::name(m), f.att, ref.att);
+    }
+  }
+}
+
 TEST(StabilityRender, FarFromTheOrigin) {
   const scene::Scene easy = cubeScene(10.0, glm::dvec3(0.0));
   for (double far : {1e4, 1e5})
