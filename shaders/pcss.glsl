@@ -26,6 +26,17 @@ float planeDepth(float dq, vec2 gradW, vec2 duv) {
   return w > 0.0 ? min(1.0 / w, dq) : dq;
 }
 
+// The map's reversed-Z depth at view uv t. Outside the window of a light's one face, 0 (nothing
+// stored): that window holds the whole shadow region, so no caster lies beyond it, where a
+// clamped read returns the edge texel's surface, which the receiver's plane, extrapolated past
+// the edge, takes for a blocker (an unoccluded floor under a light 4 degrees up came out up to
+// 22% dark near the edge). A face of several holds only its part of the region: there the
+// clamped read stands in for the next face's texels.
+float pcssTap(vec2 t, vec2 toMap, int slot, bool oneFace) {
+  if (oneFace && (any(lessThan(t, vec2(0.0))) || any(greaterThan(t, vec2(1.0))))) return 0.0;
+  return texture(uHardMaps, vec3(t * toMap, float(slot))).r;
+}
+
 float pcssShadow(int slot, vec3 p, vec3 n, LightGpu L) {
   LightViewGpu v = hardViews[slot];
   vec3 q = offsetReceiver(v, p, n);
@@ -39,6 +50,7 @@ float pcssShadow(int slot, vec3 p, vec3 n, LightGpu L) {
   // A face smaller than the maps lives in their lower-left res^2 texels (render/depth_views.h):
   // the view's uv in [0, 1] is that corner's.
   vec2 toMap = vec2(res) / vec2(textureSize(uHardMaps, 0).xy);
+  bool oneFace = L.outline.w <= 1;
   float phi = 6.2831853 * fract(sin(dot(gl_FragCoord.xy, vec2(12.9898, 78.233))) * 43758.5453);
   // Receiver-plane depth: each tap compares against the depth q's tangent plane has at that
   // texel, not q's own (a wall seen obliquely is not its own blocker). 1 / depth is affine in
@@ -60,7 +72,7 @@ float pcssShadow(int slot, vec3 p, vec3 n, LightGpu L) {
   int blockers = 0;
   for (int i = 0; i < kPcssBlockerTaps; ++i) {
     vec2 t = uv + vogelTap(i, kPcssBlockerTaps, phi) * searchTexels / res;
-    float z = texture(uHardMaps, vec3(t * toMap, float(slot))).r;
+    float z = pcssTap(t, toMap, slot, oneFace);
     if (z <= 0.0) continue;
     float stored = linearDepthRz(z, v.params.x, v.params.y);
     if (stored * (1.0 + L.shade.z) < planeDepth(dq, gradW, t - uv)) {
@@ -79,7 +91,7 @@ float pcssShadow(int slot, vec3 p, vec3 n, LightGpu L) {
   float lit = 0.0;
   for (int i = 0; i < kPcssFilterTaps; ++i) {
     vec2 t = uv + vogelTap(i, kPcssFilterTaps, phi) * filterTexels / res;
-    float z = texture(uHardMaps, vec3(t * toMap, float(slot))).r;
+    float z = pcssTap(t, toMap, slot, oneFace);
     float stored = z <= 0.0 ? 1e30 : linearDepthRz(z, v.params.x, v.params.y);
     lit += planeDepth(dq, gradW, t - uv) <= stored * (1.0 + L.shade.z) ? 1.0 : 0.0;
   }

@@ -12,7 +12,7 @@ enum class DebugMode {
   kLayerIndex = 0,  // the layer each pixel's surface falls in, one colour per layer
   kLayerCount = 1,  // layers held by the pixel's LAM texel, one colour per count
   kLayerDepth = 2,  // depth of layer k at the pixel's texel (grey; green where the pixel is in k)
-  kLamAtt = 3,      // layer k's ATT in the light centre's view
+  kLamAtt = 3,      // layer k's factor (visible share of the light above its horizon), centre's view
   kLamDepth = 4,    // layer k's depth in the light centre's view
   kError = 5,       // |ATT a - ATT b| * scale: black, red (1), yellow (2), white (3)
 };
