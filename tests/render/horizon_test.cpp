@@ -6,6 +6,8 @@
 
 #include "hard_cases_common.h"
 #include "scene/light.h"
+#include "scene/scene_file.h"
+#include "shadow/exact_attenuation.h"
 
 namespace penumbra::test {
 
@@ -94,6 +96,55 @@ TEST(StraddlingLight, EveryMethodShadesAnUnoccludedFloorWithItsIrradiance) {
       EXPECT_LE(worst, 1e-3) << method << " " << lightName;
       EXPECT_LE(worstAtt, 1e-4) << method << " " << lightName << writeDiagnostic("straddling_att_" + method + "_" + lightName, f.att);
     }
+  }
+}
+
+// Occluded where the horizon cuts the light: a 0.8 m panel standing 0.17 m below the floor (not
+// on a boundary of its samples' strata, so the share of them above the floor is not its area's),
+// facing along it, and a 0.3 m square 0.5 m in front of it, parallel to it and wholly above the
+// floor. From a floor point the square's shadow on the panel lies above the point's horizon
+// (the floor's plane), so the exact ATT is the fraction of the panel above the floor less the
+// square's projection clipped to the panel: areaFractionAboveHorizon + exactAttenuationParallel
+// - 1, both exact. This is where the ratio estimator's sampling decides: the visible share of
+// the samples above the horizon, times the exact area above it.
+TEST(StraddlingLight, AnOccluderParallelToTheLightLeavesTheExactShareAboveTheHorizon) {
+  const scene::Scene sc = scene::parseSceneFile(R"({"models": [{"shape": "plane", "size": [6, 6]},
+      {"shape": "plane", "size": [0.3, 0.3], "rotation_deg": [0, 0, 90], "translation": [-0.5, 0.3, 0]}],
+    "lights": [{"type": "rect", "position": [-1, 0.23, 0], "direction": [1, 0, 0], "up": [0, 1, 0], "size": [0.8, 0.8]}],
+    "ambient": [0, 0, 0], "camera": {"position": [0.8, 2.5, 1.5], "target": [0.4, 0, 0], "fov_y_deg": 50}})",
+                                                "straddling_occluder.json");
+  const scene::Light& light = sc.lights[0];
+  const std::vector<glm::vec3> square = {{-0.5f, 0.15f, -0.15f}, {-0.5f, 0.45f, -0.15f}, {-0.5f, 0.45f, 0.15f}, {-0.5f, 0.15f, 0.15f}};
+  for (shadow::Method m : {shadow::Method::kLam, shadow::Method::kAccum, shadow::Method::kRaytrace, shadow::Method::kCbrt}) {
+    const hc::Frame f = hc::renderAny(sc, hc::accurateSettings(m, 16), 160, 120);
+    Image exact(160, 120, {"Y", "A"});
+    double sum = 0.0, sumPenumbra = 0.0;
+    int n = 0, penumbra = 0;
+    for (int y = 0; y < 120; ++y)
+      for (int x = 0; x < 160; ++x) {
+        const glm::vec3 p(f.positions.at(x, y, 0), f.positions.at(x, y, 1), f.positions.at(x, y, 2));
+        // Floor points past the square (not under it: the test's formula needs it between),
+        // away from the floor's far edge.
+        if (f.positions.at(x, y, 3) == 0.0f || std::abs(p.y) > 1e-4f || p.x < -0.4f || std::abs(p.z) > 2.5f) continue;
+        const double e = scene::areaFractionAboveHorizon(light, glm::dvec3(p), glm::dvec3(0, 1, 0)) +
+                         shadow::exactAttenuationParallel(light, square, p) - 1.0;
+        exact.at(x, y, 0) = static_cast<float>(e);
+        exact.at(x, y, 1) = 1.0f;
+        const double d = std::abs(f.att.at(x, y, 0) - e);
+        sum += d;
+        ++n;
+        if (e < 0.78) {  // the square's shadow (unoccluded, 0.7875 of the panel is above the floor)
+          sumPenumbra += d;
+          ++penumbra;
+        }
+      }
+    std::printf("[horizon] occluded, %s: mean |ATT - exact| %.5f over %d px, in the square's shadow %.5f over %d px\n",
+                hc::name(m), sum / n, n, sumPenumbra / penumbra, penumbra);
+    ASSERT_GT(n, 5000);
+    ASSERT_GT(penumbra, 1000);
+    // HardExact's bound for the soft methods against the same exact reference.
+    EXPECT_LE(sum / n, 0.01) << hc::name(m) << writeDiagnostic(std::string("straddling_occluded_") + hc::name(m), f.att);
+    EXPECT_LE(sumPenumbra / penumbra, 0.01) << hc::name(m);
   }
 }
 
