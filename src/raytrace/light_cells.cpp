@@ -217,7 +217,7 @@ LightCells::Summary LightCells::summarize(const glm::vec3& p, const glm::vec3& n
   Summary s;
   if (aboveCount == 0) return s;  // every cell blocked by the receiver itself
   s.visibleAbove = static_cast<float>(visibleCount) / static_cast<float>(aboveCount);
-  s.attenuation = s.visibleAbove * areaAbove(p, n, aboveCount);
+  s.attenuation = s.visibleAbove * areaAbove(p, n);
   // Weights w_c = cos_i cos_l / r^2 with d = cell point - p: cos_i = n.d / r and, every cell
   // point lying in the light's plane, cos_l = h / r with h = p's height above that plane, the
   // same for all cells. h cancels in the ratio, so w_c is taken as max(n.d, 0) / r^4 (positive
@@ -246,13 +246,8 @@ LightCells::Summary LightCells::summarize(const glm::vec3& p, const glm::vec3& n
   return s;
 }
 
-float LightCells::areaAbove(const glm::vec3& p, const glm::vec3& n, int aboveCount) const {
-  if (centreOnly_ || !light_.isArea()) return 1.0f;  // aboveCount > 0: the one point is above
-  // The whole light above the plane (its centre higher than any point of it reaches down):
-  // no clip. Float rounding of either side is far below the margin.
-  const float centre = glm::dot(n, light_.position - p), reach = light_.extentAlong(n);
-  if (aboveCount == count() && centre > reach * (1.0f + 1e-5f) + 1e-6f * glm::length(light_.position - p))
-    return 1.0f;
+float LightCells::areaAbove(const glm::vec3& p, const glm::vec3& n) const {
+  if (centreOnly_ || !light_.isArea()) return 1.0f;  // summarize calls it only with a cell above
   return static_cast<float>(scene::areaFractionAboveHorizon(light_, glm::dvec3(p), glm::dvec3(n)));
 }
 

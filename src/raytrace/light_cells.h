@@ -73,8 +73,8 @@ class LightCells {
  private:
   LightCells(const scene::Light& light, int cells, std::vector<glm::vec3> points);
   // The fraction of the light's area above the plane through p with unit normal n, for a
-  // pixel with aboveCount > 0 cells above it (Summary::attenuation).
-  float areaAbove(const glm::vec3& p, const glm::vec3& n, int aboveCount) const;
+  // pixel with a cell above it (Summary::attenuation); 1 for centre() and a point light.
+  float areaAbove(const glm::vec3& p, const glm::vec3& n) const;
   // summarize's kSumLanes partial sums of w and w V into sumW, sumWV (zeroed by the caller),
   // four cells at a time; with `uniform` it may stop after the first row with a positive w.
   void partialSums(const glm::vec3& p, const glm::vec3& n, const CellRow* visible, bool uniform, float* sumW,

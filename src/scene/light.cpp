@@ -196,6 +196,11 @@ double areaFractionAboveHorizon(const Light& light, const glm::dvec3& p, const g
       if (!(whole > 0.0)) return centre > 0.0 ? 1.0 : 0.0;
       const glm::dvec3 r = 0.5 * static_cast<double>(light.size.x) * glm::dvec3(light.right());
       const glm::dvec3 u = 0.5 * static_cast<double>(light.size.y) * glm::dvec3(light.upOrtho());
+      // Wholly on one side (the lowest corner above the plane, or the highest below): no clip,
+      // the answer the clip would give without its rounding.
+      const double reach = std::abs(glm::dot(n, r)) + std::abs(glm::dot(n, u));
+      if (centre > reach) return 1.0;
+      if (centre < -reach) return 0.0;
       const glm::dvec3 corners[4] = {-r - u, -r + u, r + u, r - u};
       const double offset = glm::dot(n, p - c);  // the plane: n . q = offset about the centre
       glm::dvec3 kept[8];  // at most 4 corners and 4 crossings, whatever rounding does to the signs
